@@ -1,0 +1,141 @@
+// sidestep run SCENARIO: simulate headless and report.
+#include <cstdio>
+#include <memory>
+
+#include "commands.h"
+#include "core/atomic_file.h"
+#include "core/run.h"
+#include "core/scenario_io.h"
+#include "options.h"
+#include "summary_output.h"
+#include "trace_csv.h"
+
+namespace sidestep::app {
+
+namespace {
+
+constexpr const char* kHelp = R"(usage: sidestep run SCENARIO [options]
+
+Simulate the scenario file headless until every aircraft arrives or sim.duration
+is over, then print a summary.
+
+options:
+  --no-opinion             the safety filter alone (the blocking baseline)
+  --compare                run the filter alone and with opinions, same seed,
+                           and print both with the flight time saved
+  --seed N                 override sim.seed
+  --set SECTION.KEY=VALUE  override a value of the file (repeatable), e.g.
+                           --set model.noise_std=0, --set aircraft.1.bias=-10
+  --csv FILE               one row per aircraft per step:
+                           t,id,x,y,heading,desired,nominal,safe,opinion,attention,mode
+  --json FILE              the summary as JSON ('-' for stdout)
+  --check                  exit 1 if a pair came closer than the radius or an
+                           aircraft did not arrive
+  --quiet                  no summary on stdout
+  --help                   this text
+
+exit codes: 0 success, 1 a --check failed, 2 bad usage or input.
+)";
+
+bool check_passed(const Summary& s) {
+  if (s.safety_violations > 0) return false;
+  for (const AircraftSummary& a : s.aircraft)
+    if (!a.arrived) return false;
+  return true;
+}
+
+}  // namespace
+
+int run_command(const Args& args) {
+  try {
+    const Options opt(args, {"--no-opinion", "--compare", "--check", "--quiet", "--help"},
+                      {"--seed", "--csv", "--json"}, {"--set"});
+    if (opt.has("--help")) {
+      std::fputs(kHelp, stdout);
+      return 0;
+    }
+    if (opt.positionals().size() != 1)
+      throw UsageError{"expected one scenario file (sidestep run --help)"};
+    if (opt.has("--compare") && (opt.has("--no-opinion") || opt.has("--csv")))
+      throw UsageError{"--compare runs both modes; it takes neither --no-opinion nor --csv"};
+
+    std::vector<std::string> overrides = opt.values("--set");
+    if (const auto seed = opt.integer("--seed", 0))
+      overrides.push_back("sim.seed=" + std::to_string(*seed));
+    if (opt.has("--no-opinion")) overrides.push_back("opinion.enabled=false");
+    const ScenarioLoad load = load_scenario_file(opt.positionals()[0], overrides);
+    if (!load.ok()) {
+      std::fprintf(stderr, "sidestep run: %s\n", load.error.c_str());
+      return 2;
+    }
+
+    // Open every output before the run, so a bad path fails fast and leaves nothing.
+    const std::string json_path = opt.value("--json").value_or("");
+    std::unique_ptr<AtomicFile> csv, json;
+    if (const auto path = opt.value("--csv")) csv = std::make_unique<AtomicFile>(*path);
+    if (!json_path.empty() && json_path != "-") json = std::make_unique<AtomicFile>(json_path);
+    for (const auto* f : {csv.get(), json.get()})
+      if (f && !f->ok()) {
+        std::fprintf(stderr, "sidestep run: %s: cannot write the output file\n",
+                     f->path().c_str());
+        return 2;
+      }
+    const bool quiet = opt.has("--quiet") || json_path == "-";
+
+    nlohmann::json out;
+    bool passed = true;
+    if (opt.has("--compare")) {
+      Scenario base = load.scenario;
+      base.opinion.enabled = false;
+      Scenario with = load.scenario;
+      with.opinion.enabled = true;
+      const Summary a = run(base).summary, b = run(with).summary;
+      if (!quiet) {
+        print_summary(stdout, a), std::fputc('\n', stdout);
+        print_summary(stdout, b), std::fputc('\n', stdout);
+        print_comparison(stdout, a, b);
+      }
+      out = {{"filter_only", summary_json(a)}, {"with_opinion", summary_json(b)}};
+      passed = check_passed(a) && check_passed(b);
+    } else {
+      StepObserver observer;
+      if (csv) {
+        write_trace_header(csv->stream());
+        observer = [&](const State& before, const StepWork& w) {
+          write_trace_rows(csv->stream(), before, w.commands);
+        };
+      }
+      const Summary s = run(load.scenario, observer).summary;
+      if (!quiet) print_summary(stdout, s);
+      out = summary_json(s);
+      passed = check_passed(s);
+    }
+
+    if (csv) {
+      if (const std::string err = csv->commit(); !err.empty()) {
+        std::fprintf(stderr, "sidestep run: %s\n", err.c_str());
+        return 2;
+      }
+    }
+    if (json) {
+      json->stream() << out.dump(2) << "\n";
+      if (const std::string err = json->commit(); !err.empty()) {
+        std::fprintf(stderr, "sidestep run: %s\n", err.c_str());
+        return 2;
+      }
+    } else if (json_path == "-") {
+      std::fputs((out.dump(2) + "\n").c_str(), stdout);
+    }
+    if (opt.has("--check") && !passed) {
+      std::fprintf(stderr, "sidestep run: check failed (separation lost or an aircraft did "
+                           "not arrive)\n");
+      return 1;
+    }
+    return 0;
+  } catch (const UsageError& e) {
+    std::fprintf(stderr, "sidestep run: %s\n", e.message.c_str());
+    return 2;
+  }
+}
+
+}  // namespace sidestep::app

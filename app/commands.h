@@ -1,0 +1,13 @@
+#pragma once
+// The sidestep subcommands. Each takes the arguments after its name and returns
+// the exit code: 0 success, 1 a requested check failed, 2 bad usage or input.
+#include <string>
+#include <vector>
+
+namespace sidestep::app {
+
+using Args = std::vector<std::string>;
+
+int run_command(const Args& args);
+
+}  // namespace sidestep::app

@@ -1,0 +1,51 @@
+// sidestep: the headless command line.
+#include <cstdio>
+#include <cstring>
+#include <string>
+
+#include "commands.h"
+
+namespace {
+
+struct Command {
+  const char* name;
+  int (*handler)(const sidestep::app::Args&);
+  const char* summary;
+};
+
+constexpr Command kCommands[] = {
+    {"run", sidestep::app::run_command, "simulate a scenario and summarise it"},
+};
+
+void usage(std::FILE* to) {
+  std::fprintf(to,
+               "sidestep %s: opinion-guided safety filters for airplane encounters\n\n"
+               "usage: sidestep COMMAND [options]   (sidestep COMMAND --help for more)\n\n"
+               "commands:\n",
+               SIDESTEP_VERSION);
+  for (const Command& c : kCommands) std::fprintf(to, "  %-13s %s\n", c.name, c.summary);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc < 2) {
+    usage(stderr);
+    return 2;
+  }
+  const std::string first = argv[1];
+  if (first == "--help" || first == "-h" || first == "help") {
+    usage(stdout);
+    return 0;
+  }
+  if (first == "--version") {
+    std::printf("sidestep %s\n", SIDESTEP_VERSION);
+    return 0;
+  }
+  for (const Command& c : kCommands) {
+    if (first == c.name) return c.handler(sidestep::app::Args(argv + 2, argv + argc));
+  }
+  std::fprintf(stderr, "sidestep: unknown command '%s'\n\n", first.c_str());
+  usage(stderr);
+  return 2;
+}

@@ -1,0 +1,84 @@
+#include "summary_output.h"
+
+#include <iostream>
+
+#include "core/scenario_io.h"
+
+namespace sidestep::app {
+
+nlohmann::json summary_json(const Summary& s) {
+  nlohmann::json j;
+  j["scenario"] = s.scenario;
+  j["seed"] = s.seed;
+  j["opinion"] = s.opinion;
+  j["dt"] = s.dt;
+  j["steps"] = s.steps;
+  j["time"] = s.time;
+  j["radius"] = s.radius;
+  j["min_separation"] = std::isfinite(s.min_separation) ? nlohmann::json(s.min_separation)
+                                                        : nlohmann::json(nullptr);
+  j["safety_violations"] = s.safety_violations;
+  j["separation_tolerance"] = s.separation_tolerance;
+  j["infeasible_steps"] = s.infeasible_steps;
+  j["aircraft"] = nlohmann::json::array();
+  for (const AircraftSummary& a : s.aircraft) {
+    j["aircraft"].push_back({
+        {"id", a.id},
+        {"name", a.name},
+        {"arrived", a.arrived},
+        {"flight_time", a.flight_time ? nlohmann::json(*a.flight_time) : nlohmann::json(nullptr)},
+        {"path_length", a.path_length},
+        {"straight_distance", a.straight_distance},
+        {"time_cruising", a.time_cruising},
+        {"time_avoiding", a.time_avoiding},
+        {"time_blocking", a.time_blocking},
+        {"final_opinion", a.final_opinion},
+    });
+  }
+  j["warnings"] = s.warnings;
+  return j;
+}
+
+void print_summary(std::FILE* to, const Summary& s) {
+  std::fprintf(to, "%s: %s, seed %llu, dt %g s, stopped at %.2f s\n", s.scenario.c_str(),
+               s.opinion ? "opinion-guided filter" : "filter only", s.seed, s.dt, s.time);
+  std::fprintf(to, "  %-10s %8s %9s %9s %9s %9s %9s %8s\n", "aircraft", "flight", "path",
+               "straight", "cruising", "avoiding", "blocking", "opinion");
+  for (const AircraftSummary& a : s.aircraft) {
+    char flight[32];
+    if (a.flight_time) std::snprintf(flight, sizeof flight, "%.2f s", *a.flight_time);
+    else std::snprintf(flight, sizeof flight, "%s", "never");
+    std::fprintf(to, "  %-10s %8s %7.2f m %7.2f m %7.2f s %7.2f s %7.2f s %8.3f\n",
+                 a.name.c_str(), flight, a.path_length, a.straight_distance, a.time_cruising,
+                 a.time_avoiding, a.time_blocking, a.final_opinion);
+  }
+  std::fprintf(to, "  min separation %.3f m (radius %g m), safety violations %lld\n",
+               s.min_separation, s.radius, static_cast<long long>(s.safety_violations));
+  for (const std::string& w : s.warnings) std::fprintf(to, "  warning: %s\n", w.c_str());
+}
+
+void print_comparison(std::FILE* to, const Summary& base, const Summary& with) {
+  std::fprintf(to, "flight time saved by opinions:\n");
+  for (std::size_t i = 0; i < base.aircraft.size() && i < with.aircraft.size(); ++i) {
+    const AircraftSummary &a = base.aircraft[i], &b = with.aircraft[i];
+    if (a.flight_time && b.flight_time)
+      std::fprintf(to, "  %-10s %7.2f s -> %7.2f s  (%+.1f %%)\n", a.name.c_str(),
+                   *a.flight_time, *b.flight_time,
+                   100.0 * (*a.flight_time - *b.flight_time) / *a.flight_time);
+    else
+      std::fprintf(to, "  %-10s %s -> %s\n", a.name.c_str(),
+                   a.flight_time ? "arrived" : "never arrived",
+                   b.flight_time ? "arrived" : "never arrived");
+  }
+}
+
+std::string write_json(const std::string& path, const nlohmann::json& j) {
+  const std::string text = j.dump(2) + "\n";
+  if (path == "-") {
+    std::cout << text << std::flush;
+    return "";
+  }
+  return write_file_atomically(path, text);
+}
+
+}  // namespace sidestep::app

@@ -1,0 +1,15 @@
+#pragma once
+// The per-step trace: one CSV row per aircraft per step (CLI.md columns).
+#include <ostream>
+
+#include "core/simulation.h"
+#include "core/state.h"
+
+namespace sidestep::app {
+
+void write_trace_header(std::ostream& out);
+
+// Rows for the state before a step and the commands decided from it.
+void write_trace_rows(std::ostream& out, const State& before, const Commands& c);
+
+}  // namespace sidestep::app

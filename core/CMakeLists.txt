@@ -1,0 +1,18 @@
+# The model as a library: no OpenGL, no GLFW, no ImGui.
+add_library(sidestep_core STATIC
+  atomic_file.cpp
+  encounters.cpp
+  hash.cpp
+  metrics.cpp
+  opinion.cpp
+  run.cpp
+  safety_filter.cpp
+  scenario_check.cpp
+  scenario_reader.cpp
+  scenario_writer.cpp
+  simulation.cpp
+  symmetry.cpp
+)
+target_include_directories(sidestep_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
+target_link_libraries(sidestep_core PRIVATE sidestep_warnings PkgConfig::TOMLPP
+                      PUBLIC Threads::Threads)

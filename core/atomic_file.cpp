@@ -1,0 +1,29 @@
+#include "atomic_file.h"
+
+#include <cstdio>
+#include <unistd.h>
+
+namespace sidestep {
+
+AtomicFile::AtomicFile(std::string path)
+    : path_(std::move(path)), tmp_(path_ + ".tmp." + std::to_string(::getpid())),
+      out_(tmp_, std::ios::binary | std::ios::trunc) {}
+
+AtomicFile::~AtomicFile() {
+  if (committed_) return;
+  out_.close();
+  std::remove(tmp_.c_str());
+}
+
+std::string AtomicFile::commit() {
+  if (!out_) return path_ + ": cannot write the output file";
+  out_.flush();
+  out_.close();
+  if (out_.fail()) return path_ + ": write failed";
+  if (std::rename(tmp_.c_str(), path_.c_str()) != 0)
+    return path_ + ": cannot move the finished file into place";
+  committed_ = true;
+  return "";
+}
+
+}  // namespace sidestep

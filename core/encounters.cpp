@@ -1,0 +1,47 @@
+#include "encounters.h"
+
+#include <cmath>
+
+namespace sidestep {
+
+void find_pairs(const Scenario& s, const State& st, std::vector<AircraftPair>& out) {
+  out.clear();
+  const int n = static_cast<int>(st.x.size());
+  const double r2 = s.model.sensing_radius * s.model.sensing_radius;
+  for (int i = 0; i < n; ++i) {
+    if (st.arrived[i]) continue;
+    for (int j = i + 1; j < n; ++j) {
+      if (st.arrived[j]) continue;
+      const double dx = st.x[j] - st.x[i], dy = st.y[j] - st.y[i];
+      if (dx * dx + dy * dy <= r2) out.emplace_back(i, j);
+    }
+  }
+}
+
+static bool same_pairs(const std::vector<AircraftPair>& pairs, const State& st) {
+  if (pairs.size() != st.pairs.size()) return false;
+  for (std::size_t k = 0; k < pairs.size(); ++k)
+    if (pairs[k].first != st.pairs[k].i || pairs[k].second != st.pairs[k].j) return false;
+  return true;
+}
+
+void update_pair_states(const std::vector<AircraftPair>& pairs, State& st) {
+  if (same_pairs(pairs, st)) return;  // the usual case: nobody came or went
+  std::vector<PairState> next;
+  next.reserve(pairs.size());
+  std::size_t k = 0;
+  for (const AircraftPair& p : pairs) {
+    while (k < st.pairs.size() &&
+           std::make_pair(st.pairs[k].i, st.pairs[k].j) < p) ++k;
+    if (k < st.pairs.size() && st.pairs[k].i == p.first && st.pairs[k].j == p.second) {
+      next.push_back(st.pairs[k]);
+    } else {
+      PairState fresh;
+      fresh.i = p.first, fresh.j = p.second;
+      next.push_back(fresh);
+    }
+  }
+  st.pairs.swap(next);
+}
+
+}  // namespace sidestep

@@ -1,0 +1,57 @@
+#include "metrics.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace sidestep {
+
+Summary start_summary(const Scenario& s) {
+  Summary out;
+  out.scenario = s.name;
+  out.seed = s.sim.seed;
+  out.opinion = s.opinion.enabled;
+  out.dt = s.sim.dt;
+  out.radius = s.model.radius;
+  out.separation_tolerance = s.model.separation_tolerance;
+  for (std::size_t i = 0; i < s.aircraft.size(); ++i) {
+    AircraftSummary a;
+    a.id = static_cast<int>(i);
+    a.name = s.aircraft[i].name;
+    const AircraftDef& d = s.aircraft[i];
+    a.straight_distance = std::hypot(d.target[0] - d.start[0], d.target[1] - d.start[1]);
+    out.aircraft.push_back(a);
+  }
+  return out;
+}
+
+void accumulate(const Scenario& s, const StepWork& w, Summary& out) {
+  const double dt = s.sim.dt;
+  const Commands& c = w.commands;
+  for (std::size_t i = 0; i < out.aircraft.size(); ++i) {
+    AircraftSummary& a = out.aircraft[i];
+    switch (c.mode[i]) {
+      case Mode::arrived: continue;
+      case Mode::cruising: a.time_cruising += dt; break;
+      case Mode::avoiding: a.time_avoiding += dt; break;
+      case Mode::blocking: a.time_blocking += dt; break;
+    }
+    a.path_length += aircraft_speed(s, i) * dt;
+    a.final_opinion = c.opinion[i];
+  }
+  out.min_separation = std::min(out.min_separation, w.min_distance);
+  if (w.min_distance < s.model.radius - s.model.separation_tolerance) ++out.safety_violations;
+  out.infeasible_steps += w.infeasible_count;
+  ++out.steps;
+}
+
+void finish_summary(const Scenario& s, const State& st, Summary& out) {
+  out.time = st.time;
+  for (std::size_t i = 0; i < out.aircraft.size(); ++i) {
+    AircraftSummary& a = out.aircraft[i];
+    a.arrived = st.arrived[i] != 0;
+    if (a.arrived) a.flight_time = st.arrival_time[i];
+  }
+  (void)s;
+}
+
+}  // namespace sidestep

@@ -1,0 +1,49 @@
+#pragma once
+// The numbers of the run summary, accumulated step by step.
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "params.h"
+#include "simulation.h"
+#include "state.h"
+
+namespace sidestep {
+
+struct AircraftSummary {
+  int id = 0;
+  std::string name;
+  bool arrived = false;
+  std::optional<double> flight_time;  // s, time of arrival; empty if it never arrived
+  double path_length = 0.0;           // m
+  double straight_distance = 0.0;     // m, |target - start|
+  double time_cruising = 0.0, time_avoiding = 0.0, time_blocking = 0.0;  // s
+  double final_opinion = 0.0;  // z steering it on its last flying step
+};
+
+struct Summary {
+  std::string scenario;
+  unsigned long long seed = 0;
+  bool opinion = true;
+  double dt = 0.0;                    // s
+  std::int64_t steps = 0;
+  double time = 0.0;                  // s, when the run stopped
+  double radius = 0.0;                // m
+  double min_separation = kInf;       // m, closest approach of any pair
+  std::int64_t safety_violations = 0; // steps with a pair closer than radius - tolerance
+  double separation_tolerance = 0.0;  // m
+  std::int64_t infeasible_steps = 0;  // aircraft-steps whose unsafe arcs covered the circle
+  std::vector<AircraftSummary> aircraft;
+  std::vector<std::string> warnings;
+};
+
+Summary start_summary(const Scenario& s);
+
+// Add one step: w holds the commands and modes decided at the start of the step.
+void accumulate(const Scenario& s, const StepWork& w, Summary& out);
+
+// Arrival times and the final closest approach, from the state at the end.
+void finish_summary(const Scenario& s, const State& st, Summary& out);
+
+}  // namespace sidestep

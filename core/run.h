@@ -1,0 +1,25 @@
+#pragma once
+// A whole run: step until everyone has arrived or the duration is over.
+#include <functional>
+
+#include "metrics.h"
+#include "params.h"
+#include "simulation.h"
+#include "state.h"
+
+namespace sidestep {
+
+// Called after each step with the state before it and the commands it decided.
+using StepObserver = std::function<void(const State& before, const StepWork& work)>;
+
+struct RunResult {
+  Summary summary;
+  State final_state;
+};
+
+RunResult run(const Scenario& s, const StepObserver& observer = {});
+
+// Number of steps a run of s takes at most.
+std::int64_t max_steps(const Scenario& s);
+
+}  // namespace sidestep

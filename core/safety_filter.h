@@ -1,0 +1,46 @@
+#pragma once
+// The CBF safety filter (E4-E6): the closed form for one threat and the exact
+// filter for several (nearest heading outside the union of unsafe arcs).
+#include <span>
+
+#include "angles.h"
+#include "params.h"
+
+namespace sidestep {
+
+// h = |p_i - p_j|^2 - r^2 (E4), in m^2.
+double barrier(Vec2 p_i, Vec2 p_j, double radius);
+
+// g(p_i, p_j, theta) = alpha/2 h + 2 v (p_i - p_j).[cos, sin] (E5), in m^2/s.
+double cbf_condition(Vec2 p_i, Vec2 p_j, double theta, double speed, double radius,
+                     double alpha);
+
+// The unsafe headings of aircraft i against j: |wrap(theta - bearing)| < half_width.
+struct UnsafeArc {
+  double bearing = 0.0;     // rad, beta_i^j, direction from i to j
+  double half_width = 0.0;  // rad, Delta in [0, pi]; > pi/2 only when h < 0
+};
+
+UnsafeArc unsafe_arc(Vec2 p_i, Vec2 p_j, double speed, double radius, double alpha);
+
+// E6 for one arc. Tie (theta_nom exactly on the bearing): the + side, bearing + Delta.
+double filter_one(const UnsafeArc& arc, double theta_nom);
+
+struct FilterResult {
+  double heading = 0.0;   // rad, the safe heading
+  bool active = false;    // the nominal heading was unsafe and was changed
+  bool feasible = true;   // false: the arcs cover the whole circle
+};
+
+// The nearest heading to theta_nom outside the union of the open arcs. Ties between
+// two equally near candidates go to the counter-clockwise one. If the arcs cover the
+// circle, returns the heading that maximises the least normalised margin
+// min_k cos(Delta_k) - cos(theta - bearing_k) (the least-violating heading).
+FilterResult filter_many(std::span<const UnsafeArc> arcs, double theta_nom);
+
+// Strictly inside the open arc (the filter's boundary headings are safe).
+inline bool inside(const UnsafeArc& arc, double theta) {
+  return arc.half_width > 0.0 && std::abs(wrap(theta - arc.bearing)) < arc.half_width;
+}
+
+}  // namespace sidestep

@@ -1,0 +1,286 @@
+// TOML -> Scenario, with every error naming the file (or --set), the line and the key.
+#include <charconv>
+#include <fstream>
+#include <map>
+#include <set>
+#include <sstream>
+#include <toml++/toml.h>
+
+#include "scenario_check.h"
+#include "scenario_io.h"
+
+namespace sidestep {
+
+namespace {
+
+struct ReadError {
+  std::string message;
+};
+
+std::string where(const toml::source_region& src, const std::string& fallback) {
+  std::ostringstream out;
+  out << (src.path ? *src.path : fallback);
+  if (src.begin.line > 0) out << ":" << src.begin.line;
+  return out.str();
+}
+
+// Reads one scenario, remembering where each key came from for later messages.
+class Reader {
+ public:
+  explicit Reader(std::string source) : source_(std::move(source)) {}
+
+  [[noreturn]] void fail(const toml::source_region& src, const std::string& key,
+                         const std::string& what) const {
+    throw ReadError{where(src, source_) + ": " + key + ": " + what};
+  }
+
+  std::string located(const std::string& key, const std::string& what) const {
+    auto it = places_.find(key);
+    const std::string place = it != places_.end() ? it->second : source_;
+    return place + ": " + key + ": " + what;
+  }
+
+  void only_keys(const toml::table& t, const std::string& prefix,
+                 const std::set<std::string>& allowed) const {
+    for (auto&& [k, v] : t) {
+      if (!allowed.count(std::string(k.str()))) {
+        std::string list;
+        for (const std::string& a : allowed) list += (list.empty() ? "" : ", ") + a;
+        fail(k.source(), prefix + std::string(k.str()), "unknown key (expected one of: " + list + ")");
+      }
+      (void)v;
+    }
+  }
+
+  const toml::table* table(const toml::table& t, const std::string& key) {
+    const toml::node* n = t.get(key);
+    if (!n) return nullptr;
+    if (!n->is_table()) fail(n->source(), key, "expected a table [" + key + "]");
+    return n->as_table();
+  }
+
+  void number(const toml::table& t, const std::string& prefix, const std::string& key,
+              double& out) {
+    const toml::node* n = t.get(key);
+    if (!n) return;
+    remember(prefix + key, *n);
+    if (!n->is_number()) fail(n->source(), prefix + key, "expected a number");
+    out = n->value<double>().value();
+  }
+  void optional_number(const toml::table& t, const std::string& prefix, const std::string& key,
+                       std::optional<double>& out) {
+    if (!t.get(key)) return;
+    double v = 0.0;
+    number(t, prefix, key, v);
+    out = v;
+  }
+  void boolean(const toml::table& t, const std::string& prefix, const std::string& key,
+               bool& out) {
+    const toml::node* n = t.get(key);
+    if (!n) return;
+    remember(prefix + key, *n);
+    if (!n->is_boolean()) fail(n->source(), prefix + key, "expected true or false");
+    out = n->value<bool>().value();
+  }
+  void string(const toml::table& t, const std::string& prefix, const std::string& key,
+              std::string& out) {
+    const toml::node* n = t.get(key);
+    if (!n) return;
+    remember(prefix + key, *n);
+    if (!n->is_string()) fail(n->source(), prefix + key, "expected a string");
+    out = n->value<std::string>().value();
+  }
+  void seed(const toml::table& t, unsigned long long& out) {
+    const toml::node* n = t.get("seed");
+    if (!n) return;
+    remember("sim.seed", *n);
+    if (!n->is_integer() || n->value<std::int64_t>().value() < 0)
+      fail(n->source(), "sim.seed", "expected a non-negative integer");
+    out = static_cast<unsigned long long>(n->value<std::int64_t>().value());
+  }
+  void point(const toml::table& t, const std::string& prefix, const std::string& key,
+             const toml::source_region& owner, Vec2& out) {
+    const toml::node* n = t.get(key);
+    if (!n) fail(owner, prefix + key, "missing required key (expected [x, y] in m)");
+    remember(prefix + key, *n);
+    const toml::array* a = n->as_array();
+    if (!a || a->size() != 2 || !(*a)[0].is_number() || !(*a)[1].is_number())
+      fail(n->source(), prefix + key, "expected two numbers [x, y]");
+    out = {(*a)[0].value<double>().value(), (*a)[1].value<double>().value()};
+  }
+
+  void remember(const std::string& key, const toml::node& n) {
+    places_[key] = where(n.source(), source_);
+  }
+  void remember_table(const std::string& key, const toml::source_region& src) {
+    places_[key] = where(src, source_);
+  }
+
+ private:
+  std::string source_;
+  std::map<std::string, std::string> places_;
+};
+
+void read_sim(Reader& r, const toml::table& root, SimParams& sim) {
+  const toml::table* t = r.table(root, "sim");
+  if (!t) return;
+  r.only_keys(*t, "sim.", {"dt", "duration", "seed"});
+  r.number(*t, "sim.", "dt", sim.dt);
+  r.number(*t, "sim.", "duration", sim.duration);
+  r.seed(*t, sim.seed);
+}
+
+void read_model(Reader& r, const toml::table& root, ModelParams& m) {
+  const toml::table* t = r.table(root, "model");
+  if (!t) return;
+  const std::string p = "model.";
+  r.only_keys(*t, p, {"speed", "radius", "cbf_alpha", "heading_gain", "max_turn_rate",
+                      "noise_std", "noise_per_sqrt_time", "goal_tolerance", "blocking_rate_eps",
+                      "sensing_radius", "separation_tolerance"});
+  r.number(*t, p, "speed", m.speed);
+  r.number(*t, p, "radius", m.radius);
+  r.number(*t, p, "cbf_alpha", m.cbf_alpha);
+  r.number(*t, p, "heading_gain", m.heading_gain);
+  r.number(*t, p, "max_turn_rate", m.max_turn_rate);
+  r.number(*t, p, "noise_std", m.noise_std);
+  r.boolean(*t, p, "noise_per_sqrt_time", m.noise_per_sqrt_time);
+  r.number(*t, p, "goal_tolerance", m.goal_tolerance);
+  r.number(*t, p, "blocking_rate_eps", m.blocking_rate_eps);
+  r.number(*t, p, "sensing_radius", m.sensing_radius);
+  r.number(*t, p, "separation_tolerance", m.separation_tolerance);
+}
+
+void read_opinion(Reader& r, const toml::table& root, OpinionParams& o) {
+  const toml::table* t = r.table(root, "opinion");
+  if (!t) return;
+  const std::string p = "opinion.";
+  r.only_keys(*t, p, {"enabled", "communication", "damping", "self_weight", "other_weight",
+                      "k1", "k2", "kz", "estimate_tau"});
+  r.boolean(*t, p, "enabled", o.enabled);
+  r.boolean(*t, p, "communication", o.communication);
+  r.number(*t, p, "damping", o.damping);
+  r.number(*t, p, "self_weight", o.self_weight);
+  r.number(*t, p, "other_weight", o.other_weight);
+  r.number(*t, p, "k1", o.k1);
+  r.number(*t, p, "k2", o.k2);
+  r.number(*t, p, "kz", o.kz);
+  r.number(*t, p, "estimate_tau", o.estimate_tau);
+}
+
+void read_aircraft(Reader& r, const toml::table& root, std::vector<AircraftDef>& out) {
+  const toml::node* n = root.get("aircraft");
+  if (!n) return;
+  const toml::array* list = n->as_array();
+  if (!list) r.fail(n->source(), "aircraft", "expected [[aircraft]] tables");
+  for (std::size_t i = 0; i < list->size(); ++i) {
+    const std::string key = "aircraft." + std::to_string(i), p = key + ".";
+    const toml::table* t = (*list)[i].as_table();
+    if (!t) r.fail((*list)[i].source(), key, "expected a table");
+    r.remember_table(key, t->source());
+    r.only_keys(*t, p, {"name", "start", "target", "bias", "speed", "heading"});
+    AircraftDef a;
+    a.name = std::string("A").append(std::to_string(i + 1));
+    r.string(*t, p, "name", a.name);
+    r.point(*t, p, "start", t->source(), a.start);
+    r.point(*t, p, "target", t->source(), a.target);
+    r.number(*t, p, "bias", a.bias);
+    r.optional_number(*t, p, "speed", a.speed);
+    r.optional_number(*t, p, "heading", a.heading);
+    out.push_back(a);
+  }
+}
+
+// "model.noise_std=0" -> path {"model", "noise_std"} and the value parsed as TOML
+// (a bare word that is not TOML, such as a name, is taken as a string).
+void apply_override(Reader& r, toml::table& root, const std::string& text) {
+  const toml::source_region none{};
+  const std::size_t eq = text.find('=');
+  if (eq == std::string::npos || eq == 0)
+    throw ReadError{"--set " + text + ": expected SECTION.KEY=VALUE"};
+  const std::string path = text.substr(0, eq), value = text.substr(eq + 1);
+  const std::string origin = "--set " + text;
+  toml::table parsed;
+  try {
+    parsed = toml::parse("v = " + value, origin);
+  } catch (const toml::parse_error&) {
+    parsed = toml::parse("v = \"\"", origin);
+    parsed.insert_or_assign("v", value);
+  }
+  std::vector<std::string> parts;
+  std::stringstream ss(path);
+  for (std::string part; std::getline(ss, part, '.');) parts.push_back(part);
+  toml::node& v = *parsed.get("v");
+  if (parts.size() == 1) {
+    root.insert_or_assign(parts[0], std::move(v));
+  } else if (parts.size() == 2) {
+    toml::node* sect = root.get(parts[0]);
+    if (!sect) root.insert_or_assign(parts[0], toml::table{}), sect = root.get(parts[0]);
+    if (!sect->is_table())
+      throw ReadError{origin + ": " + parts[0] + ": is not a table"};
+    sect->as_table()->insert_or_assign(parts[1], std::move(v));
+  } else if (parts.size() == 3 && parts[0] == "aircraft") {
+    toml::array* list = root.get("aircraft") ? root.get("aircraft")->as_array() : nullptr;
+    std::size_t index = 0;
+    const auto [ptr, ec] =
+        std::from_chars(parts[1].data(), parts[1].data() + parts[1].size(), index);
+    if (ec != std::errc{} || ptr != parts[1].data() + parts[1].size())
+      throw ReadError{origin + ": aircraft." + parts[1] + ": expected an aircraft index"};
+    if (!list || index >= list->size() || !(*list)[index].is_table())
+      throw ReadError{origin + ": aircraft." + parts[1] + ": no such aircraft (the file has " +
+                      std::to_string(list ? list->size() : 0) + ")"};
+    (*list)[index].as_table()->insert_or_assign(parts[2], std::move(v));
+  } else {
+    throw ReadError{origin + ": expected SECTION.KEY=VALUE or aircraft.N.KEY=VALUE"};
+  }
+  (void)r, (void)none;
+}
+
+}  // namespace
+
+ScenarioLoad parse_scenario(std::string_view text, const std::string& source_name,
+                            const std::vector<std::string>& overrides) {
+  ScenarioLoad out;
+  toml::table root;
+  try {
+    root = toml::parse(text, source_name);
+  } catch (const toml::parse_error& e) {
+    out.error = where(e.source(), source_name) + ": TOML syntax error: " +
+                std::string(e.description());
+    return out;
+  }
+  Reader r(source_name);
+  try {
+    for (const std::string& o : overrides) apply_override(r, root, o);
+    r.only_keys(root, "", {"name", "sim", "model", "opinion", "aircraft"});
+    Scenario s = default_scenario();
+    r.string(root, "", "name", s.name);
+    read_sim(r, root, s.sim);
+    read_model(r, root, s.model);
+    read_opinion(r, root, s.opinion);
+    read_aircraft(r, root, s.aircraft);
+    if (const auto problem = find_problem(s)) {
+      out.error = r.located(problem->key, problem->what);
+      return out;
+    }
+    out.scenario = std::move(s);
+  } catch (const ReadError& e) {
+    out.error = e.message;
+  }
+  return out;
+}
+
+ScenarioLoad load_scenario_file(const std::string& path,
+                                const std::vector<std::string>& overrides) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return {Scenario{}, path + ": cannot open the scenario file"};
+  std::stringstream buf;
+  buf << in.rdbuf();
+  return parse_scenario(buf.str(), path, overrides);
+}
+
+std::string validate_scenario(const Scenario& s) {
+  const auto problem = find_problem(s);
+  return problem ? problem->key + ": " + problem->what : std::string();
+}
+
+}  // namespace sidestep

@@ -1,0 +1,54 @@
+#pragma once
+// One simulation step in two phases (RVO2's doStep): every aircraft computes its
+// command from the previous state only, then all integrate. Aircraft order never
+// changes the result.
+#include <cstdint>
+#include <vector>
+
+#include "encounters.h"
+#include "params.h"
+#include "safety_filter.h"
+#include "state.h"
+
+namespace sidestep {
+
+enum class Mode : std::uint8_t { cruising, avoiding, blocking, arrived };
+
+const char* mode_name(Mode m);
+
+// What each aircraft decided during the last step (from the state before it).
+struct Commands {
+  std::vector<double> desired;    // rad, theta*, towards the target
+  std::vector<double> nominal;    // rad, theta_n, opinion-guided (= desired without opinions)
+  std::vector<double> safe;       // rad, theta_s, the filter's output
+  std::vector<double> opinion;    // z of the pair that steers the nominal heading
+  std::vector<double> attention;  // 1/s, the largest attention over the aircraft's pairs
+  std::vector<Mode> mode;         // Def. 1, judged on the desired heading
+  std::vector<std::uint8_t> infeasible;  // 1: the unsafe arcs covered the whole circle
+};
+
+// Per-pair quantities of the last step, in the order of State::pairs.
+struct PairCommands {
+  std::vector<UnsafeArc> arc_i, arc_j;   // i's arc against j and j's against i
+  std::vector<double> attention_i, attention_j;  // 1/s, E9 for each side
+  std::vector<double> bearing_rate;      // rad/s, beta_dot (the same for both sides)
+  std::vector<double> distance;          // m
+  std::vector<double> z_next_i, z_next_j, zhat_next_i, zhat_next_j;
+};
+
+// Scratch and outputs of a step, reused between steps to avoid allocation.
+struct StepWork {
+  Commands commands;
+  PairCommands pair;
+  std::vector<AircraftPair> pairs;
+  std::vector<int> pair_offsets, pair_index;  // per aircraft: its pairs (CSR)
+  std::vector<int> arcs_fill;                 // scratch for building pair_index
+  std::vector<UnsafeArc> arcs;                // one aircraft's arcs
+  double min_distance = kInf;   // m, the closest pair at the start of the step
+  int infeasible_count = 0;     // aircraft whose arcs covered the circle this step
+};
+
+// Advance the state by one step of s.sim.dt.
+void step(const Scenario& s, State& st, StepWork& work);
+
+}  // namespace sidestep

@@ -1,0 +1,3 @@
+#include <gtest/gtest.h>
+#include "core/safety_filter.h"
+TEST(Filter, Placeholder) { EXPECT_TRUE(true); }
