@@ -7,3 +7,4 @@ target_compile_definitions(sidestep_tests PRIVATE
   SIDESTEP_BIN="${CMAKE_BINARY_DIR}/bin")
 include(GoogleTest)
 gtest_discover_tests(sidestep_tests DISCOVERY_TIMEOUT 60)
+add_subdirectory(bench)
