@@ -25,8 +25,8 @@ static bool same_pairs(const std::vector<AircraftPair>& pairs, const State& st) 
   return true;
 }
 
-void update_pair_states(const std::vector<AircraftPair>& pairs, State& st) {
-  if (same_pairs(pairs, st)) return;  // the usual case: nobody came or went
+bool update_pair_states(const std::vector<AircraftPair>& pairs, State& st) {
+  if (same_pairs(pairs, st)) return false;  // the usual case: nobody came or went
   std::vector<PairState> next;
   next.reserve(pairs.size());
   std::size_t k = 0;
@@ -42,6 +42,7 @@ void update_pair_states(const std::vector<AircraftPair>& pairs, State& st) {
     }
   }
   st.pairs.swap(next);
+  return true;
 }
 
 }  // namespace sidestep

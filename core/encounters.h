@@ -14,7 +14,7 @@ using AircraftPair = std::pair<int, int>;  // (i, j) with i < j
 void find_pairs(const Scenario& s, const State& st, std::vector<AircraftPair>& out);
 
 // Keep the opinion state of pairs that persist, start new pairs neutral and drop the
-// rest, so st.pairs matches `pairs` (both sorted).
-void update_pair_states(const std::vector<AircraftPair>& pairs, State& st);
+// rest, so st.pairs matches `pairs` (both sorted). Returns false when nothing changed.
+bool update_pair_states(const std::vector<AircraftPair>& pairs, State& st);
 
 }  // namespace sidestep

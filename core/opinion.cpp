@@ -16,8 +16,7 @@ double attention(const OpinionParams& p, bool desired_unsafe, double bearing_rat
   return desired_unsafe ? p.k1 / (std::abs(bearing_rate) + p.k2) : 0.0;
 }
 
-double guided_heading(const OpinionParams& p, double desired, double bearing, double z) {
-  const double t = std::tanh(p.kz * z);
+double guided_heading(double desired, double bearing, double t) {
   return desired + std::abs(t) * wrap(bearing - desired) + t * (kPi / 2.0);
 }
 
@@ -25,9 +24,8 @@ double estimated_opinion(double heading_other, double bearing_other_to_self) {
   return wrap(heading_other - bearing_other_to_self);
 }
 
-double low_pass(double filtered, double input, double tau, double dt) {
-  if (tau <= 0.0) return input;
-  return filtered + (1.0 - std::exp(-dt / tau)) * (input - filtered);
+double low_pass_gain(double tau, double dt) {
+  return tau > 0.0 ? 1.0 - std::exp(-dt / tau) : 1.0;
 }
 
 double critical_attention(const OpinionParams& p) {

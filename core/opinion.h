@@ -12,14 +12,19 @@ double opinion_rate(const OpinionParams& p, double z_self, double z_other, doubl
 // u_i = k1 1[g(theta*) < 0] / (|beta_dot| + k2) (E9), in 1/s.
 double attention(const OpinionParams& p, bool desired_unsafe, double bearing_rate);
 
-// theta_n = theta* + |tanh(kz z)| wrap(beta - theta*) + tanh(kz z) pi/2 (E10), in rad.
-double guided_heading(const OpinionParams& p, double desired, double bearing, double z);
+// theta_n = theta* + |t| wrap(beta - theta*) + t pi/2 with t = tanh(kz z) (E10), in rad.
+double guided_heading(double desired, double bearing, double tanh_kz_z);
 
 // zhat_j = wrap(theta_j - beta_j^i) (E11): j's heading relative to its bearing to i.
 double estimated_opinion(double heading_other, double bearing_other_to_self);
 
-// One step of the first-order low-pass with time constant tau (s); tau = 0: raw input.
-double low_pass(double filtered, double input, double tau, double dt);
+// Gain of one step dt (s) of a first-order low-pass with time constant tau (s):
+// 1 - exp(-dt / tau); 1 (the raw input) for tau = 0.
+double low_pass_gain(double tau, double dt);
+
+inline double low_pass(double filtered, double input, double gain) {
+  return gain >= 1.0 ? input : filtered + gain * (input - filtered);
+}
 
 // Critical attention of the two-agent system at z = 0 with b = 0: u* = d / (a + |gamma|).
 double critical_attention(const OpinionParams& p);

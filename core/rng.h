@@ -21,9 +21,13 @@ inline double unit_uniform(std::uint64_t bits) {
   return (static_cast<double>(bits >> 11) + 1.0) * (1.0 / 9007199254740992.0);
 }
 
-// A standard normal deviate for (seed, stream, counter), by Box-Muller.
-inline double standard_normal(std::uint64_t seed, std::uint64_t stream, std::uint64_t counter) {
-  const std::uint64_t key = splitmix64(splitmix64(seed) ^ splitmix64(stream + 0x632be59bd9b4e019ULL));
+// The key of one stream (an aircraft) under a seed.
+inline std::uint64_t stream_key(std::uint64_t seed, std::uint64_t stream) {
+  return splitmix64(splitmix64(seed) ^ splitmix64(stream + 0x632be59bd9b4e019ULL));
+}
+
+// A standard normal deviate for draw `counter` of a stream, by Box-Muller.
+inline double standard_normal(std::uint64_t key, std::uint64_t counter) {
   const std::uint64_t a = splitmix64(key ^ (2 * counter));
   const std::uint64_t b = splitmix64(key ^ (2 * counter + 1));
   return std::sqrt(-2.0 * std::log(unit_uniform(a))) * std::cos(2.0 * kPi * unit_uniform(b));

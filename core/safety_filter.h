@@ -23,6 +23,10 @@ struct UnsafeArc {
 
 UnsafeArc unsafe_arc(Vec2 p_i, Vec2 p_j, double speed, double radius, double alpha);
 
+// The same from known geometry: bearing (rad), distance (m) and h = distance^2 - r^2.
+UnsafeArc unsafe_arc_from(double bearing, double distance, double h, double speed,
+                          double alpha);
+
 // E6 for one arc. Tie (theta_nom exactly on the bearing): the + side, bearing + Delta.
 double filter_one(const UnsafeArc& arc, double theta_nom);
 

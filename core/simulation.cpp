@@ -22,13 +22,15 @@ const char* mode_name(Mode m) {
 State initial_state(const Scenario& s) {
   State st;
   const std::size_t n = s.aircraft.size();
-  st.x.resize(n), st.y.resize(n), st.heading.resize(n);
+  st.x.resize(n), st.y.resize(n), st.heading.resize(n), st.vx.resize(n), st.vy.resize(n);
   st.arrived.assign(n, 0), st.arrival_time.assign(n, 0.0);
   for (std::size_t i = 0; i < n; ++i) {
     const AircraftDef& a = s.aircraft[i];
     st.x[i] = a.start[0], st.y[i] = a.start[1];
     st.heading[i] = a.heading.value_or(
         std::atan2(a.target[1] - a.start[1], a.target[0] - a.start[0]));
+    st.vx[i] = aircraft_speed(s, i) * std::cos(st.heading[i]);
+    st.vy[i] = aircraft_speed(s, i) * std::sin(st.heading[i]);
   }
   return st;
 }
@@ -37,9 +39,17 @@ bool all_arrived(const State& st) {
   return std::all_of(st.arrived.begin(), st.arrived.end(), [](auto a) { return a != 0; });
 }
 
-static void resize_work(std::size_t n, std::size_t pairs, StepWork& w) {
+static void resize_work(const Scenario& s, std::size_t n, std::size_t pairs, StepWork& w) {
+  if (w.noise_key.size() != n || w.noise_seed != s.sim.seed) {
+    w.noise_key.resize(n);
+    for (std::size_t i = 0; i < n; ++i) w.noise_key[i] = stream_key(s.sim.seed, i);
+    w.noise_seed = s.sim.seed;
+  }
   Commands& c = w.commands;
-  for (auto* v : {&c.desired, &c.nominal, &c.safe, &c.opinion, &c.attention}) v->resize(n);
+  if (c.desired.size() == n && w.pair.distance.size() == pairs) return;
+  for (auto* v : {&c.desired, &c.nominal, &c.safe, &c.opinion, &c.attention, &w.to_target_x,
+                  &w.to_target_y})
+    v->resize(n);
   c.mode.resize(n), c.infeasible.resize(n);
   PairCommands& p = w.pair;
   p.arc_i.resize(pairs), p.arc_j.resize(pairs);
@@ -50,6 +60,8 @@ static void resize_work(std::size_t n, std::size_t pairs, StepWork& w) {
 
 // Per aircraft, the indices of its pairs (compressed rows), in pair order.
 static void index_pairs(std::size_t n, const std::vector<PairState>& pairs, StepWork& w) {
+  if (w.pair_offsets.size() == n + 1 && w.indexed_pairs == w.pairs) return;  // unchanged
+  w.indexed_pairs = w.pairs;
   w.pair_offsets.assign(n + 1, 0);
   for (const PairState& p : pairs) ++w.pair_offsets[p.i + 1], ++w.pair_offsets[p.j + 1];
   for (std::size_t i = 0; i < n; ++i) w.pair_offsets[i + 1] += w.pair_offsets[i];
@@ -63,23 +75,24 @@ static void index_pairs(std::size_t n, const std::vector<PairState>& pairs, Step
 }
 
 // Phase 1a: geometry, attention and the next opinions of one pair.
-static void command_pair(const Scenario& s, const State& st, std::size_t k, StepWork& w) {
+static void command_pair(const Scenario& s, const State& st, std::size_t k, double estimate_gain,
+                         StepWork& w) {
   const PairState& ps = st.pairs[k];
   const int i = ps.i, j = ps.j;
-  const Vec2 pi = position(st, i), pj = position(st, j);
   const double vi = aircraft_speed(s, i), vj = aircraft_speed(s, j);
   const ModelParams& m = s.model;
   const OpinionParams& op = s.opinion;
   PairCommands& pc = w.pair;
 
-  const double rx = pj[0] - pi[0], ry = pj[1] - pi[1];
-  const double rvx = vj * std::cos(st.heading[j]) - vi * std::cos(st.heading[i]);
-  const double rvy = vj * std::sin(st.heading[j]) - vi * std::sin(st.heading[i]);
+  const double rx = st.x[j] - st.x[i], ry = st.y[j] - st.y[i];  // from i to j, m
+  const double rvx = st.vx[j] - st.vx[i], rvy = st.vy[j] - st.vy[i];
   const double d2 = rx * rx + ry * ry;
-  pc.distance[k] = std::sqrt(d2);
+  const double dist = std::sqrt(d2), h = d2 - m.radius * m.radius;  // E4
+  const double bearing = std::atan2(ry, rx);
+  pc.distance[k] = dist;
   pc.bearing_rate[k] = d2 > 0.0 ? (rx * rvy - ry * rvx) / d2 : 0.0;  // E7
-  pc.arc_i[k] = unsafe_arc(pi, pj, vi, m.radius, m.cbf_alpha);
-  pc.arc_j[k] = unsafe_arc(pj, pi, vj, m.radius, m.cbf_alpha);
+  pc.arc_i[k] = unsafe_arc_from(bearing, dist, h, vi, m.cbf_alpha);
+  pc.arc_j[k] = unsafe_arc_from(wrap(bearing + kPi), dist, h, vj, m.cbf_alpha);
 
   if (!op.enabled) {
     pc.attention_i[k] = pc.attention_j[k] = 0.0;
@@ -87,20 +100,21 @@ static void command_pair(const Scenario& s, const State& st, std::size_t k, Step
     pc.zhat_next_i[k] = pc.zhat_next_j[k] = 0.0;
     return;
   }
-  const double dt = s.sim.dt;
-  const double* desired = w.commands.desired.data();
-  const bool unsafe_i = cbf_condition(pi, pj, desired[i], vi, m.radius, m.cbf_alpha) < 0.0;
-  const bool unsafe_j = cbf_condition(pj, pi, desired[j], vj, m.radius, m.cbf_alpha) < 0.0;
-  pc.attention_i[k] = attention(op, unsafe_i, pc.bearing_rate[k]);
-  pc.attention_j[k] = attention(op, unsafe_j, pc.bearing_rate[k]);
+  // E5 on the desired headings: g = alpha/2 h + 2 v (p_i - p_j) . direction.
+  const double g_i =
+      0.5 * m.cbf_alpha * h - 2.0 * vi * (rx * w.to_target_x[i] + ry * w.to_target_y[i]);
+  const double g_j =
+      0.5 * m.cbf_alpha * h + 2.0 * vj * (rx * w.to_target_x[j] + ry * w.to_target_y[j]);
+  pc.attention_i[k] = attention(op, g_i < 0.0, pc.bearing_rate[k]);
+  pc.attention_j[k] = attention(op, g_j < 0.0, pc.bearing_rate[k]);
 
   // E11: each reads the other's opinion from its heading relative to its bearing.
   const double raw_i = estimated_opinion(st.heading[j], pc.arc_j[k].bearing);
   const double raw_j = estimated_opinion(st.heading[i], pc.arc_i[k].bearing);
-  const double tau = op.estimate_tau;
-  pc.zhat_next_i[k] = ps.estimate_started ? low_pass(ps.zhat[0], raw_i, tau, dt) : raw_i;
-  pc.zhat_next_j[k] = ps.estimate_started ? low_pass(ps.zhat[1], raw_j, tau, dt) : raw_j;
+  pc.zhat_next_i[k] = ps.estimate_started ? low_pass(ps.zhat[0], raw_i, estimate_gain) : raw_i;
+  pc.zhat_next_j[k] = ps.estimate_started ? low_pass(ps.zhat[1], raw_j, estimate_gain) : raw_j;
 
+  const double dt = s.sim.dt;
   const double other_i = op.communication ? ps.z[1] : pc.zhat_next_i[k];
   const double other_j = op.communication ? ps.z[0] : pc.zhat_next_j[k];
   pc.z_next_i[k] = ps.z[0] + dt * opinion_rate(op, ps.z[0], other_i, pc.attention_i[k],
@@ -133,10 +147,10 @@ static void command_aircraft(const Scenario& s, const State& st, std::size_t i,
     w.arcs.push_back(arc);
     if (op.enabled) {
       const double z = st.pairs[k].z[first ? 0 : 1];
-      const double zs = std::abs(std::tanh(op.kz * z));
-      if (zs > strength) {
-        strength = zs, opinion = z;
-        nominal = guided_heading(op, desired, arc.bearing, z);
+      const double t = std::tanh(op.kz * z);
+      if (std::abs(t) > strength) {
+        strength = std::abs(t), opinion = z;
+        nominal = guided_heading(desired, arc.bearing, t);
       }
       att = std::max(att, first ? w.pair.attention_i[k] : w.pair.attention_j[k]);
     }
@@ -168,14 +182,16 @@ static void integrate_aircraft(const Scenario& s, State& st, std::size_t i,
   }
   const double std_dev = m.noise_std * (m.noise_per_sqrt_time ? std::sqrt(dt) : 1.0);
   if (std_dev > 0.0)
-    h += std_dev * standard_normal(s.sim.seed, i, static_cast<std::uint64_t>(st.step));
+    h += std_dev * standard_normal(w.noise_key[i], static_cast<std::uint64_t>(st.step));
   h = wrap(h);
   const double v = aircraft_speed(s, i);
   st.heading[i] = h;
-  st.x[i] += v * dt * std::cos(h);
-  st.y[i] += v * dt * std::sin(h);
+  st.vx[i] = v * std::cos(h), st.vy[i] = v * std::sin(h);
+  st.x[i] += dt * st.vx[i];
+  st.y[i] += dt * st.vy[i];
   const Vec2 g = s.aircraft[i].target;
-  if (std::hypot(g[0] - st.x[i], g[1] - st.y[i]) <= m.goal_tolerance) {
+  const double gx = g[0] - st.x[i], gy = g[1] - st.y[i];
+  if (gx * gx + gy * gy <= m.goal_tolerance * m.goal_tolerance) {
     st.arrived[i] = 1;
     st.arrival_time[i] = static_cast<double>(st.step + 1) * dt;
   }
@@ -186,18 +202,21 @@ void step(const Scenario& s, State& st, StepWork& w) {
   find_pairs(s, st, w.pairs);
   update_pair_states(w.pairs, st);
   const std::size_t np = st.pairs.size();
-  resize_work(n, np, w);
+  resize_work(s, n, np, w);
   index_pairs(n, st.pairs, w);
 
   for (std::size_t i = 0; i < n; ++i) {
     const Vec2 g = s.aircraft[i].target;
-    w.commands.desired[i] = st.arrived[i] ? st.heading[i]
-                                          : std::atan2(g[1] - st.y[i], g[0] - st.x[i]);
+    const double gx = g[0] - st.x[i], gy = g[1] - st.y[i], len = std::sqrt(gx * gx + gy * gy);
+    w.commands.desired[i] = st.arrived[i] ? st.heading[i] : std::atan2(gy, gx);
+    w.to_target_x[i] = len > 0.0 ? gx / len : 0.0;
+    w.to_target_y[i] = len > 0.0 ? gy / len : 0.0;
   }
   // Phase 1: commands from the previous state only.
+  const double estimate_gain = low_pass_gain(s.opinion.estimate_tau, s.sim.dt);
   w.min_distance = kInf;
   for (std::size_t k = 0; k < np; ++k) {
-    command_pair(s, st, k, w);
+    command_pair(s, st, k, estimate_gain, w);
     w.min_distance = std::min(w.min_distance, w.pair.distance[k]);
   }
   w.infeasible_count = 0;

@@ -43,7 +43,11 @@ struct StepWork {
   std::vector<AircraftPair> pairs;
   std::vector<int> pair_offsets, pair_index;  // per aircraft: its pairs (CSR)
   std::vector<int> arcs_fill;                 // scratch for building pair_index
+  std::vector<AircraftPair> indexed_pairs;    // the pairs pair_index was built for
   std::vector<UnsafeArc> arcs;                // one aircraft's arcs
+  std::vector<double> to_target_x, to_target_y;  // per aircraft, unit vector to the target
+  std::vector<std::uint64_t> noise_key;          // per aircraft, its noise stream's key
+  unsigned long long noise_seed = 0;             // the seed noise_key was made for
   double min_distance = kInf;   // m, the closest pair at the start of the step
   int infeasible_count = 0;     // aircraft whose arcs covered the circle this step
 };

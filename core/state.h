@@ -21,6 +21,7 @@ struct State {
   std::int64_t step = 0;   // steps taken
   std::vector<double> x, y;     // m, positions
   std::vector<double> heading;  // rad
+  std::vector<double> vx, vy;   // m/s, velocity flown on the last step (p'), for beta_dot
   std::vector<std::uint8_t> arrived;  // 1 once within goal_tolerance of the target
   std::vector<double> arrival_time;   // s, valid where arrived
   std::vector<PairState> pairs;       // sorted by (i, j)
