@@ -1,7 +1,9 @@
 # The model as a library: no OpenGL, no GLFW, no ImGui.
 add_library(sidestep_core STATIC
   atomic_file.cpp
+  broad_phase.cpp
   encounters.cpp
+  generators.cpp
   hash.cpp
   metrics.cpp
   opinion.cpp
@@ -12,7 +14,8 @@ add_library(sidestep_core STATIC
   scenario_writer.cpp
   simulation.cpp
   symmetry.cpp
+  thread_pool.cpp
 )
 target_include_directories(sidestep_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
-target_link_libraries(sidestep_core PRIVATE sidestep_warnings PkgConfig::TOMLPP
+target_link_libraries(sidestep_core PRIVATE sidestep_warnings PkgConfig::TOMLPP PkgConfig::BOX2D
                       PUBLIC Threads::Threads)

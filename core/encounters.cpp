@@ -25,9 +25,10 @@ static bool same_pairs(const std::vector<AircraftPair>& pairs, const State& st) 
   return true;
 }
 
-bool update_pair_states(const std::vector<AircraftPair>& pairs, State& st) {
+bool update_pair_states(const std::vector<AircraftPair>& pairs, State& st,
+                        std::vector<PairState>& next) {
   if (same_pairs(pairs, st)) return false;  // the usual case: nobody came or went
-  std::vector<PairState> next;
+  next.clear();
   next.reserve(pairs.size());
   std::size_t k = 0;
   for (const AircraftPair& p : pairs) {

@@ -15,6 +15,8 @@ void find_pairs(const Scenario& s, const State& st, std::vector<AircraftPair>& o
 
 // Keep the opinion state of pairs that persist, start new pairs neutral and drop the
 // rest, so st.pairs matches `pairs` (both sorted). Returns false when nothing changed.
-bool update_pair_states(const std::vector<AircraftPair>& pairs, State& st);
+// scratch: reused storage for the new list.
+bool update_pair_states(const std::vector<AircraftPair>& pairs, State& st,
+                        std::vector<PairState>& scratch);
 
 }  // namespace sidestep

@@ -8,8 +8,12 @@ namespace sidestep {
 
 double opinion_rate(const OpinionParams& p, double z_self, double z_other, double attention,
                     double bias) {
-  return -p.damping * z_self +
-         attention * std::tanh(p.self_weight * z_self + p.other_weight * z_other + bias);
+  const double drive = p.self_weight * z_self + p.other_weight * z_other + bias;
+  // Without attention the drive cannot act: 0 * tanh(x) is a zero with the sign of x,
+  // so skipping tanh gives the same bits (most pairs of a crowd are out of reach).
+  const double pull = attention == 0.0 && !std::isnan(drive) ? std::copysign(0.0, drive)
+                                                             : attention * std::tanh(drive);
+  return -p.damping * z_self + pull;
 }
 
 double attention(const OpinionParams& p, bool desired_unsafe, double bearing_rate) {

@@ -53,22 +53,30 @@ static double least_margin(std::span<const UnsafeArc> arcs, double theta) {
   return m;
 }
 
+// The maximum of the least margin (a minimum of sinusoids, 1-D) lies where one
+// margin peaks (theta = bearing + pi, straight away from that threat) or where two
+// margins cross: cos(theta - b_a) - cos(theta - b_b) = cos(D_a) - cos(D_b), which is
+// R cos(theta - psi) = C with (R cos psi, R sin psi) = (cos b_a - cos b_b, sin b_a - sin b_b).
+// Checking those O(k^2) candidates is exact (up to rounding) and needs no grid.
 static double least_violating(std::span<const UnsafeArc> arcs, double theta_nom) {
-  constexpr int kSamples = 3600;  // 0.1 degree grid, then a golden-section polish
   double best = theta_nom, best_m = least_margin(arcs, theta_nom);
-  for (int s = 0; s < kSamples; ++s) {
-    const double th = -kPi + 2.0 * kPi * s / kSamples;
+  auto consider = [&](double th) {
     const double m = least_margin(arcs, th);
     if (m > best_m) best_m = m, best = th;
+  };
+  for (std::size_t a = 0; a < arcs.size(); ++a) {
+    consider(arcs[a].bearing + kPi);
+    for (std::size_t b = a + 1; b < arcs.size(); ++b) {
+      const double px = std::cos(arcs[a].bearing) - std::cos(arcs[b].bearing);
+      const double py = std::sin(arcs[a].bearing) - std::sin(arcs[b].bearing);
+      const double r = std::hypot(px, py);
+      const double c = std::cos(arcs[a].half_width) - std::cos(arcs[b].half_width);
+      if (r <= 0.0 || std::abs(c) > r) continue;
+      const double psi = std::atan2(py, px), off = std::acos(c / r);
+      consider(psi + off), consider(psi - off);
+    }
   }
-  double lo = best - 2.0 * kPi / kSamples, hi = best + 2.0 * kPi / kSamples;
-  const double ratio = 0.5 * (std::sqrt(5.0) - 1.0);
-  for (int it = 0; it < 40; ++it) {
-    const double a = hi - ratio * (hi - lo), b = lo + ratio * (hi - lo);
-    if (least_margin(arcs, a) > least_margin(arcs, b)) hi = b; else lo = a;
-  }
-  const double polished = 0.5 * (lo + hi);
-  return wrap(least_margin(arcs, polished) > best_m ? polished : best);
+  return wrap(best);
 }
 
 FilterResult filter_many(std::span<const UnsafeArc> arcs, double theta_nom) {

@@ -1,11 +1,49 @@
 #include "scenario_check.h"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <unordered_map>
+#include <utility>
+#include <vector>
 #include <sstream>
 
 namespace sidestep {
 
 namespace {
+
+// The first aircraft i (by id) whose start is closer than radius to an earlier one,
+// and the earliest such j < i. A grid of radius-sized cells keeps it linear in N.
+std::optional<std::pair<std::size_t, std::size_t>> first_close_starts(
+    const std::vector<AircraftDef>& aircraft, double radius) {
+  auto cell = [radius](double v) {  // clamped: far-out coordinates share an edge cell
+    return static_cast<long long>(std::clamp(std::floor(v / radius), -1e15, 1e15));
+  };
+  auto key = [](long long cx, long long cy) {
+    return static_cast<std::uint64_t>(cx) * 0x9e3779b97f4a7c15ULL ^ static_cast<std::uint64_t>(cy);
+  };
+  std::unordered_map<std::uint64_t, std::vector<std::size_t>> cells;
+  cells.reserve(aircraft.size());
+  for (std::size_t i = 0; i < aircraft.size(); ++i) {
+    const Vec2 a = aircraft[i].start;
+    const long long cx = cell(a[0]), cy = cell(a[1]);
+    std::optional<std::size_t> earliest;
+    for (long long dx = -1; dx <= 1; ++dx)
+      for (long long dy = -1; dy <= 1; ++dy) {
+        const auto it = cells.find(key(cx + dx, cy + dy));
+        if (it == cells.end()) continue;
+        for (std::size_t j : it->second) {
+          const Vec2 b = aircraft[j].start;
+          if (std::hypot(a[0] - b[0], a[1] - b[1]) < radius && (!earliest || j < *earliest))
+            earliest = j;
+        }
+      }
+    if (earliest) return std::make_pair(i, *earliest);
+    cells[key(cx, cy)].push_back(i);
+  }
+  return std::nullopt;
+}
+
 struct Rules {
   std::optional<ScenarioProblem> problem;
 
@@ -69,15 +107,11 @@ std::optional<ScenarioProblem> find_problem(const Scenario& s) {
       r.fail(key + ".target", "must be farther than model.goal_tolerance from start");
   }
   // Two starts closer than r: the CBF would begin outside its safe set.
-  for (std::size_t i = 0; i < s.aircraft.size() && !r.problem; ++i)
-    for (std::size_t j = 0; j < i; ++j) {
-      const Vec2 a = s.aircraft[i].start, b = s.aircraft[j].start;
-      if (std::hypot(a[0] - b[0], a[1] - b[1]) < m.radius) {
-        r.fail("aircraft." + std::to_string(i) + ".start",
-               "starts closer than model.radius to aircraft " + std::to_string(j));
-        break;
-      }
-    }
+  if (!r.problem) {
+    if (const auto clash = first_close_starts(s.aircraft, m.radius))
+      r.fail("aircraft." + std::to_string(clash->first) + ".start",
+             "starts closer than model.radius to aircraft " + std::to_string(clash->second));
+  }
   return r.problem;
 }
 

@@ -6,6 +6,7 @@
 #include <sstream>
 #include <toml++/toml.h>
 
+#include "generators.h"
 #include "scenario_check.h"
 #include "scenario_io.h"
 
@@ -190,6 +191,82 @@ void read_aircraft(Reader& r, const toml::table& root, std::vector<AircraftDef>&
   }
 }
 
+// [[generate]] tables: crowds appended after the [[aircraft]] (core/generators.h).
+void read_generate(Reader& r, const toml::table& root, Scenario& s) {
+  const toml::node* n = root.get("generate");
+  if (!n) return;
+  const toml::array* list = n->as_array();
+  if (!list) r.fail(n->source(), "generate", "expected [[generate]] tables");
+  for (std::size_t g = 0; g < list->size(); ++g) {
+    const std::string key = "generate." + std::to_string(g), p = key + ".";
+    const toml::table* t = (*list)[g].as_table();
+    if (!t) r.fail((*list)[g].source(), key, "expected a table");
+    std::string kind;
+    r.string(*t, p, "kind", kind);
+    const toml::node* count_node = t->get("count");
+    if (!count_node) r.fail(t->source(), p + "count", "missing required key (number of aircraft)");
+    const auto count = count_node->value<std::int64_t>();
+    if (!count_node->is_integer() || *count < 1 || *count > 10'000'000)
+      r.fail(count_node->source(), p + "count", "expected an integer from 1 to 10000000");
+    std::string prefix = kind;
+    r.string(*t, p, "name", prefix);
+    std::vector<AircraftDef> made;
+    if (kind == "ring") {
+      r.only_keys(*t, p, {"kind", "count", "name", "radius", "center"});
+      double radius = 0.0;
+      Vec2 center{0.0, 0.0};
+      if (!t->get("radius")) r.fail(t->source(), p + "radius", "missing required key (m)");
+      r.number(*t, p, "radius", radius);
+      if (!(radius > 0.0) || !std::isfinite(radius))
+        r.fail(t->get("radius")->source(), p + "radius", "must be a finite number > 0");
+      if (t->get("center")) r.point(*t, p, "center", t->source(), center);
+      made = ring_crowd(static_cast<int>(*count), radius, center, prefix);
+    } else if (kind == "random") {
+      r.only_keys(*t, p, {"kind", "count", "name", "box", "min_distance", "seed"});
+      const toml::node* box = t->get("box");
+      const toml::array* corners = box ? box->as_array() : nullptr;
+      if (!box) r.fail(t->source(), p + "box", "missing required key (expected [[x0, y0], [x1, y1]] in m)");
+      if (!corners || corners->size() != 2 || !(*corners)[0].is_array() || !(*corners)[1].is_array())
+        r.fail(box->source(), p + "box", "expected two corners [[x0, y0], [x1, y1]]");
+      const toml::source_region& at = box->source();
+      auto corner = [&](std::size_t c) {
+        const toml::array* xy = (*corners)[c].as_array();
+        if (xy->size() != 2 || !(*xy)[0].is_number() || !(*xy)[1].is_number())
+          r.fail(at, p + "box", "expected two corners [[x0, y0], [x1, y1]] of numbers");
+        return Vec2{(*xy)[0].value<double>().value(), (*xy)[1].value<double>().value()};
+      };
+      const Vec2 lower = corner(0), upper = corner(1);
+      if (!(lower[0] < upper[0] && lower[1] < upper[1]) || !std::isfinite(upper[0] - lower[0]) ||
+          !std::isfinite(upper[1] - lower[1]))
+        r.fail(at, p + "box", "expected finite corners with x0 < x1 and y0 < y1");
+      double min_distance = 2.0 * s.model.radius;
+      r.number(*t, p, "min_distance", min_distance);
+      if (!(min_distance >= s.model.radius) || !std::isfinite(min_distance))
+        r.fail(t->get("min_distance") ? t->get("min_distance")->source() : t->source(),
+               p + "min_distance", "must be finite and at least model.radius");
+      std::uint64_t seed = 1;
+      if (const toml::node* sn = t->get("seed")) {
+        if (!sn->is_integer() || *sn->value<std::int64_t>() < 0)
+          r.fail(sn->source(), p + "seed", "expected a non-negative integer");
+        seed = static_cast<std::uint64_t>(*sn->value<std::int64_t>());
+      }
+      made = random_crowd(static_cast<int>(*count), lower, upper, min_distance, seed, prefix);
+      if (made.empty())
+        r.fail(count_node->source(), p + "count",
+               "cannot place this many aircraft min_distance apart in the box (use a bigger "
+               "box or a smaller min_distance)");
+    } else {
+      r.fail(t->get("kind") ? t->get("kind")->source() : t->source(), p + "kind",
+             "expected \"ring\" or \"random\"");
+    }
+    for (std::size_t k = 0; k < made.size(); ++k)
+      r.remember_table("aircraft." + std::to_string(s.aircraft.size() + k), t->source());
+    s.aircraft.insert(s.aircraft.end(), made.begin(), made.end());
+  }
+  // A crowd needs a finite sensing radius; without one, derive it from the filter's reach.
+  if (std::isinf(s.model.sensing_radius)) s.model.sensing_radius = default_sensing_radius(s);
+}
+
 // "model.noise_std=0" -> path {"model", "noise_std"} and the value parsed as TOML
 // (a bare word that is not TOML, such as a name, is taken as a string).
 void apply_override(Reader& r, toml::table& root, const std::string& text) {
@@ -251,13 +328,14 @@ ScenarioLoad parse_scenario(std::string_view text, const std::string& source_nam
   Reader r(source_name);
   try {
     for (const std::string& o : overrides) apply_override(r, root, o);
-    r.only_keys(root, "", {"name", "sim", "model", "opinion", "aircraft"});
+    r.only_keys(root, "", {"name", "sim", "model", "opinion", "aircraft", "generate"});
     Scenario s = default_scenario();
     r.string(root, "", "name", s.name);
     read_sim(r, root, s.sim);
     read_model(r, root, s.model);
     read_opinion(r, root, s.opinion);
     read_aircraft(r, root, s.aircraft);
+    read_generate(r, root, s);
     if (const auto problem = find_problem(s)) {
       out.error = r.located(problem->key, problem->what);
       return out;

@@ -124,10 +124,10 @@ static void command_pair(const Scenario& s, const State& st, std::size_t k, doub
 }
 
 // Phase 1b: one aircraft's nominal and safe heading and its mode. With several
-// pairs, the pair with the strongest opinion |tanh(kz z)| steers the nominal heading
-// (the first pair on a tie) and the filter avoids the union of all unsafe arcs.
+// pairs, the pair with the strongest opinion |tanh(kz z)| (the largest |z|, the first
+// pair on a tie) steers the nominal heading and the filter avoids the union of all unsafe arcs.
 static void command_aircraft(const Scenario& s, const State& st, std::size_t i,
-                             StepWork& w) {
+                             std::vector<UnsafeArc>& arcs, StepWork& w) {
   Commands& c = w.commands;
   if (st.arrived[i]) {
     c.nominal[i] = c.safe[i] = c.desired[i];
@@ -137,21 +137,19 @@ static void command_aircraft(const Scenario& s, const State& st, std::size_t i,
   }
   const OpinionParams& op = s.opinion;
   const double desired = c.desired[i];
-  double nominal = desired, opinion = 0.0, strength = -1.0, att = 0.0;
+  double opinion = 0.0, strength = -1.0, att = 0.0;
+  double steering_bearing = 0.0;  // rad, to the other aircraft of the strongest-opinion pair
   bool desired_unsafe = false, blocking = false;
-  w.arcs.clear();
+  arcs.clear();
   for (int q = w.pair_offsets[i]; q < w.pair_offsets[i + 1]; ++q) {
     const int k = w.pair_index[q];
     const bool first = st.pairs[k].i == static_cast<int>(i);
     const UnsafeArc& arc = first ? w.pair.arc_i[k] : w.pair.arc_j[k];
-    w.arcs.push_back(arc);
+    arcs.push_back(arc);
     if (op.enabled) {
+      // |tanh(kz z)| grows with |z|: compare |z| and take tanh once, for the winner.
       const double z = st.pairs[k].z[first ? 0 : 1];
-      const double t = std::tanh(op.kz * z);
-      if (std::abs(t) > strength) {
-        strength = std::abs(t), opinion = z;
-        nominal = guided_heading(desired, arc.bearing, t);
-      }
+      if (std::abs(z) > strength) strength = std::abs(z), opinion = z, steering_bearing = arc.bearing;
       att = std::max(att, first ? w.pair.attention_i[k] : w.pair.attention_j[k]);
     }
     if (inside(arc, desired)) {
@@ -159,7 +157,12 @@ static void command_aircraft(const Scenario& s, const State& st, std::size_t i,
       if (std::abs(w.pair.bearing_rate[k]) < s.model.blocking_rate_eps) blocking = true;
     }
   }
-  const FilterResult f = filter_many(w.arcs, nominal);
+  double nominal = desired;
+  if (strength >= 0.0) {
+    const double t = opinion == 0.0 ? opinion : std::tanh(op.kz * opinion);  // tanh(+-0) = +-0
+    nominal = guided_heading(desired, steering_bearing, t);
+  }
+  const FilterResult f = filter_many(arcs, nominal);
   c.nominal[i] = nominal, c.safe[i] = f.heading;
   c.opinion[i] = opinion, c.attention[i] = att;
   c.infeasible[i] = f.feasible ? 0 : 1;
@@ -197,41 +200,85 @@ static void integrate_aircraft(const Scenario& s, State& st, std::size_t i,
   }
 }
 
+StepWork::StepWork(int threads) {
+  if (threads > 1) pool = std::make_unique<ThreadPool>(threads);
+}
+
+// fn(chunk, begin, end) over [0, n): on the pool's threads, or inline.
+template <class Fn>
+static void for_chunks(StepWork& w, std::size_t n, std::size_t min_chunk, const Fn& fn) {
+  if (w.pool) w.pool->for_chunks(n, fn, min_chunk);
+  else fn(0, std::size_t{0}, n);
+}
+
+static int chunk_count(const StepWork& w, std::size_t n, std::size_t min_chunk) {
+  return w.pool ? w.pool->chunks(n, min_chunk) : 1;
+}
+
+static void find_all_pairs(const Scenario& s, const State& st, StepWork& w) {
+  if (std::isinf(s.model.sensing_radius)) find_pairs(s, st, w.pairs);
+  else w.broad_phase.find_pairs(st, s.model.sensing_radius, w.pool.get(), w.pairs);
+}
+
+// Grains: below these many items per thread a loop stays on one thread.
+constexpr std::size_t kAircraftGrain = 2048, kPairGrain = 1024;
+
 void step(const Scenario& s, State& st, StepWork& w) {
   const std::size_t n = st.x.size();
-  find_pairs(s, st, w.pairs);
-  update_pair_states(w.pairs, st);
+  find_all_pairs(s, st, w);
+  update_pair_states(w.pairs, st, w.pair_scratch);
   const std::size_t np = st.pairs.size();
   resize_work(s, n, np, w);
   index_pairs(n, st.pairs, w);
 
-  for (std::size_t i = 0; i < n; ++i) {
-    const Vec2 g = s.aircraft[i].target;
-    const double gx = g[0] - st.x[i], gy = g[1] - st.y[i], len = std::sqrt(gx * gx + gy * gy);
-    w.commands.desired[i] = st.arrived[i] ? st.heading[i] : std::atan2(gy, gx);
-    w.to_target_x[i] = len > 0.0 ? gx / len : 0.0;
-    w.to_target_y[i] = len > 0.0 ? gy / len : 0.0;
-  }
+  for_chunks(w, n, kAircraftGrain, [&](int, std::size_t b, std::size_t e) {
+    for (std::size_t i = b; i < e; ++i) {
+      const Vec2 g = s.aircraft[i].target;
+      const double gx = g[0] - st.x[i], gy = g[1] - st.y[i];
+      const double len = std::sqrt(gx * gx + gy * gy);
+      w.commands.desired[i] = st.arrived[i] ? st.heading[i] : std::atan2(gy, gx);
+      w.to_target_x[i] = len > 0.0 ? gx / len : 0.0;
+      w.to_target_y[i] = len > 0.0 ? gy / len : 0.0;
+    }
+  });
   // Phase 1: commands from the previous state only.
   const double estimate_gain = low_pass_gain(s.opinion.estimate_tau, s.sim.dt);
-  w.min_distance = kInf;
-  for (std::size_t k = 0; k < np; ++k) {
-    command_pair(s, st, k, estimate_gain, w);
-    w.min_distance = std::min(w.min_distance, w.pair.distance[k]);
-  }
+  w.chunk_min.assign(static_cast<std::size_t>(chunk_count(w, np, kPairGrain)), kInf);
+  for_chunks(w, np, kPairGrain, [&](int c, std::size_t b, std::size_t e) {
+    double closest = kInf;
+    for (std::size_t k = b; k < e; ++k) {
+      command_pair(s, st, k, estimate_gain, w);
+      closest = std::min(closest, w.pair.distance[k]);
+    }
+    w.chunk_min[static_cast<std::size_t>(c)] = closest;
+  });
+  w.min_distance = *std::min_element(w.chunk_min.begin(), w.chunk_min.end());
+  const int aircraft_chunks = chunk_count(w, n, kAircraftGrain);
+  w.chunk_infeasible.assign(static_cast<std::size_t>(aircraft_chunks), 0);
+  if (w.chunk_arcs.size() < static_cast<std::size_t>(aircraft_chunks))
+    w.chunk_arcs.resize(static_cast<std::size_t>(aircraft_chunks));
+  for_chunks(w, n, kAircraftGrain, [&](int c, std::size_t b, std::size_t e) {
+    int infeasible = 0;
+    for (std::size_t i = b; i < e; ++i) {
+      command_aircraft(s, st, i, w.chunk_arcs[static_cast<std::size_t>(c)], w);
+      infeasible += w.commands.infeasible[i];
+    }
+    w.chunk_infeasible[static_cast<std::size_t>(c)] = infeasible;
+  });
   w.infeasible_count = 0;
-  for (std::size_t i = 0; i < n; ++i) {
-    command_aircraft(s, st, i, w);
-    w.infeasible_count += w.commands.infeasible[i];
-  }
+  for (int f : w.chunk_infeasible) w.infeasible_count += f;
   // Phase 2: integrate.
-  for (std::size_t i = 0; i < n; ++i) integrate_aircraft(s, st, i, w);
-  for (std::size_t k = 0; k < np; ++k) {
-    PairState& ps = st.pairs[k];
-    ps.z[0] = w.pair.z_next_i[k], ps.z[1] = w.pair.z_next_j[k];
-    ps.zhat[0] = w.pair.zhat_next_i[k], ps.zhat[1] = w.pair.zhat_next_j[k];
-    ps.estimate_started = s.opinion.enabled;
-  }
+  for_chunks(w, n, kAircraftGrain, [&](int, std::size_t b, std::size_t e) {
+    for (std::size_t i = b; i < e; ++i) integrate_aircraft(s, st, i, w);
+  });
+  for_chunks(w, np, kPairGrain, [&](int, std::size_t b, std::size_t e) {
+    for (std::size_t k = b; k < e; ++k) {
+      PairState& ps = st.pairs[k];
+      ps.z[0] = w.pair.z_next_i[k], ps.z[1] = w.pair.z_next_j[k];
+      ps.zhat[0] = w.pair.zhat_next_i[k], ps.zhat[1] = w.pair.zhat_next_j[k];
+      ps.estimate_started = s.opinion.enabled;
+    }
+  });
   ++st.step;
   st.time = static_cast<double>(st.step) * s.sim.dt;
 }

@@ -3,12 +3,15 @@
 // command from the previous state only, then all integrate. Aircraft order never
 // changes the result.
 #include <cstdint>
+#include <memory>
 #include <vector>
 
+#include "broad_phase.h"
 #include "encounters.h"
 #include "params.h"
 #include "safety_filter.h"
 #include "state.h"
+#include "thread_pool.h"
 
 namespace sidestep {
 
@@ -36,20 +39,28 @@ struct PairCommands {
   std::vector<double> z_next_i, z_next_j, zhat_next_i, zhat_next_j;
 };
 
-// Scratch and outputs of a step, reused between steps to avoid allocation.
+// Scratch and outputs of a step, reused between steps to avoid allocation. It owns the
+// worker threads of the parallel step: every thread count gives the same bits.
 struct StepWork {
+  explicit StepWork(int threads = 1);
+
   Commands commands;
   PairCommands pair;
   std::vector<AircraftPair> pairs;
   std::vector<int> pair_offsets, pair_index;  // per aircraft: its pairs (CSR)
   std::vector<int> arcs_fill;                 // scratch for building pair_index
   std::vector<AircraftPair> indexed_pairs;    // the pairs pair_index was built for
-  std::vector<UnsafeArc> arcs;                // one aircraft's arcs
+  std::vector<std::vector<UnsafeArc>> chunk_arcs;  // per chunk: one aircraft's arcs
+  std::vector<PairState> pair_scratch;        // for update_pair_states
+  std::vector<double> chunk_min;              // per chunk: the closest pair, m
+  std::vector<int> chunk_infeasible;          // per chunk: infeasible aircraft
   std::vector<double> to_target_x, to_target_y;  // per aircraft, unit vector to the target
   std::vector<std::uint64_t> noise_key;          // per aircraft, its noise stream's key
   unsigned long long noise_seed = 0;             // the seed noise_key was made for
   double min_distance = kInf;   // m, the closest pair at the start of the step
   int infeasible_count = 0;     // aircraft whose arcs covered the circle this step
+  BroadPhase broad_phase;       // used when model.sensing_radius is finite
+  std::unique_ptr<ThreadPool> pool;  // null: one thread
 };
 
 // Advance the state by one step of s.sim.dt.

@@ -1,0 +1,93 @@
+#include "generators.h"
+
+#include <algorithm>
+#include <cmath>
+#include <unordered_map>
+
+#include "angles.h"
+#include "rng.h"
+
+namespace sidestep {
+
+std::vector<AircraftDef> ring_crowd(int count, double radius, Vec2 center,
+                                    const std::string& prefix) {
+  std::vector<AircraftDef> out(static_cast<std::size_t>(std::max(count, 0)));
+  for (int k = 0; k < count; ++k) {
+    const double a = 2.0 * kPi * k / count;
+    AircraftDef& d = out[static_cast<std::size_t>(k)];
+    d.name = prefix + std::to_string(k + 1);
+    d.start = {center[0] + radius * std::cos(a), center[1] + radius * std::sin(a)};
+    d.target = {center[0] - radius * std::cos(a), center[1] - radius * std::sin(a)};
+  }
+  return out;
+}
+
+namespace {
+
+// Points at least `spacing` apart, found through a grid of spacing-sized cells.
+class SpacedPoints {
+ public:
+  explicit SpacedPoints(double spacing) : spacing_(spacing) {}
+  bool fits(Vec2 p) const {
+    const long cx = cell(p[0]), cy = cell(p[1]);
+    for (long dx = -1; dx <= 1; ++dx)
+      for (long dy = -1; dy <= 1; ++dy) {
+        const auto it = cells_.find(key(cx + dx, cy + dy));
+        if (it == cells_.end()) continue;
+        for (const Vec2& q : it->second)
+          if (std::hypot(p[0] - q[0], p[1] - q[1]) < spacing_) return false;
+      }
+    return true;
+  }
+  void add(Vec2 p) { cells_[key(cell(p[0]), cell(p[1]))].push_back(p); }
+
+ private:
+  long cell(double v) const { return static_cast<long>(std::floor(v / spacing_)); }
+  static std::uint64_t key(long cx, long cy) {
+    return (static_cast<std::uint64_t>(cx) << 32) ^ (static_cast<std::uint64_t>(cy) & 0xffffffffULL);
+  }
+  double spacing_;
+  std::unordered_map<std::uint64_t, std::vector<Vec2>> cells_;
+};
+
+}  // namespace
+
+std::vector<AircraftDef> random_crowd(int count, Vec2 lower, Vec2 upper, double min_distance,
+                                      std::uint64_t seed, const std::string& prefix) {
+  std::vector<AircraftDef> out;
+  out.reserve(static_cast<std::size_t>(std::max(count, 0)));
+  SpacedPoints starts(min_distance), targets(min_distance);
+  const std::uint64_t key = stream_key(seed, 0x63726f7764ULL);  // "crowd"
+  std::uint64_t draw = 0;
+  auto uniform_point = [&] {
+    const double u = unit_uniform(splitmix64(key ^ draw++));
+    const double v = unit_uniform(splitmix64(key ^ draw++));
+    return Vec2{lower[0] + u * (upper[0] - lower[0]), lower[1] + v * (upper[1] - lower[1])};
+  };
+  const std::uint64_t max_tries = 1000 + 200ULL * static_cast<std::uint64_t>(count);
+  for (std::uint64_t tries = 0; static_cast<int>(out.size()) < count; ++tries) {
+    if (tries > max_tries) return {};
+    const Vec2 a = uniform_point(), b = uniform_point();
+    if (std::hypot(b[0] - a[0], b[1] - a[1]) <= min_distance) continue;
+    if (!starts.fits(a) || !targets.fits(b)) continue;
+    starts.add(a), targets.add(b);
+    AircraftDef d;
+    d.name = prefix + std::to_string(out.size() + 1);
+    d.start = a, d.target = b;
+    out.push_back(d);
+  }
+  return out;
+}
+
+double filter_reach(const ModelParams& m, double speed) {
+  const double q = 2.0 * speed / m.cbf_alpha;
+  return q + std::sqrt(q * q + m.radius * m.radius);
+}
+
+double default_sensing_radius(const Scenario& s) {
+  double fastest = s.model.speed;
+  for (const AircraftDef& a : s.aircraft) fastest = std::max(fastest, a.speed.value_or(0.0));
+  return 1.5 * filter_reach(s.model, fastest);
+}
+
+}  // namespace sidestep
