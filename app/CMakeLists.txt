@@ -1,5 +1,6 @@
 # The executables. Nothing here is reusable; nothing depends on app/.
 add_executable(sidestep
+  cmd_bench.cpp
   cmd_run.cpp
   main.cpp
   options.cpp

@@ -24,6 +24,7 @@ options:
   --compare                run the filter alone and with opinions, same seed,
                            and print both with the flight time saved
   --seed N                 override sim.seed
+  --threads T              step on T threads (default 1; the result is identical)
   --set SECTION.KEY=VALUE  override a value of the file (repeatable), e.g.
                            --set model.noise_std=0, --set aircraft.1.bias=-10
   --csv FILE               one row per aircraft per step:
@@ -49,7 +50,7 @@ bool check_passed(const Summary& s) {
 int run_command(const Args& args) {
   try {
     const Options opt(args, {"--no-opinion", "--compare", "--check", "--quiet", "--help"},
-                      {"--seed", "--csv", "--json"}, {"--set"});
+                      {"--seed", "--csv", "--json", "--threads"}, {"--set"});
     if (opt.has("--help")) {
       std::fputs(kHelp, stdout);
       return 0;
@@ -59,6 +60,8 @@ int run_command(const Args& args) {
     if (opt.has("--compare") && (opt.has("--no-opinion") || opt.has("--csv")))
       throw UsageError{"--compare runs both modes; it takes neither --no-opinion nor --csv"};
 
+    const int threads = static_cast<int>(opt.integer("--threads", 1).value_or(1));
+    if (threads > 256) throw UsageError{"--threads: at most 256"};
     std::vector<std::string> overrides = opt.values("--set");
     if (const auto seed = opt.integer("--seed", 0))
       overrides.push_back("sim.seed=" + std::to_string(*seed));
@@ -89,7 +92,7 @@ int run_command(const Args& args) {
       base.opinion.enabled = false;
       Scenario with = load.scenario;
       with.opinion.enabled = true;
-      const Summary a = run(base).summary, b = run(with).summary;
+      const Summary a = run(base, {}, threads).summary, b = run(with, {}, threads).summary;
       if (!quiet) {
         print_summary(stdout, a), std::fputc('\n', stdout);
         print_summary(stdout, b), std::fputc('\n', stdout);
@@ -105,7 +108,7 @@ int run_command(const Args& args) {
           write_trace_rows(csv->stream(), before, w.commands);
         };
       }
-      const Summary s = run(load.scenario, observer).summary;
+      const Summary s = run(load.scenario, observer, threads).summary;
       if (!quiet) print_summary(stdout, s);
       out = summary_json(s);
       passed = check_passed(s);

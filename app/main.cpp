@@ -15,6 +15,7 @@ struct Command {
 
 constexpr Command kCommands[] = {
     {"run", sidestep::app::run_command, "simulate a scenario and summarise it"},
+    {"bench", sidestep::app::bench_command, "time the step on a dense crowd"},
 };
 
 void usage(std::FILE* to) {

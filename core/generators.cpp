@@ -90,4 +90,13 @@ double default_sensing_radius(const Scenario& s) {
   return 1.5 * filter_reach(s.model, fastest);
 }
 
+Scenario benchmark_crowd(int count, std::uint64_t seed) {
+  Scenario s = default_scenario();
+  s.name = "benchmark crowd of " + std::to_string(count);
+  const double side = 10.0 * std::sqrt(static_cast<double>(count));  // m
+  s.aircraft = random_crowd(count, {0.0, 0.0}, {side, side}, 3.0, seed, "C");
+  s.model.sensing_radius = default_sensing_radius(s);
+  return s;
+}
+
 }  // namespace sidestep

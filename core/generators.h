@@ -21,6 +21,11 @@ std::vector<AircraftDef> ring_crowd(int count, double radius, Vec2 center,
 std::vector<AircraftDef> random_crowd(int count, Vec2 lower, Vec2 upper, double min_distance,
                                       std::uint64_t seed, const std::string& prefix);
 
+// The dense crowd of the benchmarks: count random start/target pairs at one aircraft
+// per 100 m^2 (a square of side sqrt(count) * 10 m), starts and targets 3 m apart,
+// the default sensing radius and the default model otherwise.
+Scenario benchmark_crowd(int count, std::uint64_t seed = 1);
+
 // Beyond this distance (m) the unsafe arc of an aircraft flying at `speed` is empty:
 // Delta > 0 iff alpha (d^2 - r^2) < 4 v d, i.e. d < 2v/alpha + sqrt(4v^2/alpha^2 + r^2).
 double filter_reach(const ModelParams& m, double speed);

@@ -26,10 +26,10 @@ static void add_warnings(const Scenario& s, Summary& out) {
   }
 }
 
-RunResult run(const Scenario& s, const StepObserver& observer) {
+RunResult run(const Scenario& s, const StepObserver& observer, int threads) {
   RunResult r{start_summary(s), initial_state(s)};
   State& st = r.final_state;
-  StepWork work;
+  StepWork work(threads);
   State before;
   const std::int64_t n = max_steps(s);
   for (std::int64_t k = 0; k < n && !all_arrived(st); ++k) {

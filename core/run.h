@@ -17,7 +17,8 @@ struct RunResult {
   State final_state;
 };
 
-RunResult run(const Scenario& s, const StepObserver& observer = {});
+// threads: how many threads step on (the result is the same for every count).
+RunResult run(const Scenario& s, const StepObserver& observer = {}, int threads = 1);
 
 // Number of steps a run of s takes at most.
 std::int64_t max_steps(const Scenario& s);
