@@ -85,14 +85,19 @@ FilterResult filter_many(std::span<const UnsafeArc> arcs, double theta_nom) {
     return {th, th != theta_nom, true};
   }
   if (!inside_any(arcs, theta_nom)) return {theta_nom, false, true};
-  // The nearest safe heading is an arc end that no other arc covers.
+  // The nearest safe heading is an arc end that no other arc covers. An end is not
+  // tested against its own arc: rounding in wrap() can put it a hair inside.
   bool found = false;
   double best = 0.0, best_dist = 0.0, best_signed = 0.0;
-  for (const UnsafeArc& a : arcs) {
+  for (std::size_t k = 0; k < arcs.size(); ++k) {
+    const UnsafeArc& a = arcs[k];
     if (a.half_width <= 0.0) continue;
     for (double side : {+1.0, -1.0}) {
       const double c = wrap(a.bearing + side * a.half_width);
-      if (inside_any(arcs, c)) continue;
+      bool covered = false;
+      for (std::size_t other = 0; other < arcs.size() && !covered; ++other)
+        covered = other != k && inside(arcs[other], c);
+      if (covered) continue;
       const double signed_dist = wrap(c - theta_nom);
       const double dist = std::abs(signed_dist);
       if (!found || dist < best_dist || (dist == best_dist && signed_dist > best_signed)) {

@@ -1,5 +1,9 @@
 add_executable(sidestep_tests
+  test_broad_phase.cpp
   test_filter.cpp
+  test_multi_filter.cpp
+  test_threads.cpp
+  test_two_aircraft_equality.cpp
 )
 target_link_libraries(sidestep_tests PRIVATE sidestep_core sidestep_warnings GTest::gtest_main)
 target_compile_definitions(sidestep_tests PRIVATE

@@ -1,0 +1,63 @@
+// The Box2D broad phase finds exactly the all-pairs search's pairs, step after step.
+#include <gtest/gtest.h>
+
+#include "core/broad_phase.h"
+#include "core/encounters.h"
+#include "core/generators.h"
+#include "core/rng.h"
+#include "core/simulation.h"
+
+namespace sidestep {
+namespace {
+
+// A crowd moved by random walks (big jumps now and then) with some arrivals.
+void expect_same_pairs_as_all_pairs(int count, double radius, ThreadPool* pool, std::uint64_t seed) {
+  Scenario s = benchmark_crowd(count, seed);
+  s.model.sensing_radius = radius;
+  State st = initial_state(s);
+  BroadPhase bp;
+  std::vector<AircraftPair> fast, slow;
+  const std::uint64_t key = stream_key(seed, 99);
+  std::uint64_t draw = 0;
+  for (int k = 0; k < 120; ++k) {
+    bp.find_pairs(st, radius, pool, fast);
+    find_pairs(s, st, slow);
+    ASSERT_EQ(fast, slow) << count << " aircraft, step " << k;
+    for (std::size_t i = 0; i < st.x.size(); ++i) {
+      const double jump = (k % 40 == 39) ? 3.0 : 0.15;  // m per step
+      st.x[i] += jump * (2.0 * unit_uniform(splitmix64(key ^ draw++)) - 1.0);
+      st.y[i] += jump * (2.0 * unit_uniform(splitmix64(key ^ draw++)) - 1.0);
+      if (unit_uniform(splitmix64(key ^ draw++)) < 0.002) st.arrived[i] = 1;
+    }
+  }
+  EXPECT_GT(slow.size(), 0u);
+  EXPECT_GT(bp.rebuilds(), 2);  // the skin ran out: the tree was queried again
+}
+
+TEST(BroadPhase, MatchesAllPairsOnRandomCrowds) {
+  expect_same_pairs_as_all_pairs(300, 6.35, nullptr, 1);
+  expect_same_pairs_as_all_pairs(1000, 12.0, nullptr, 2);
+  expect_same_pairs_as_all_pairs(500, 2.0, nullptr, 3);
+}
+
+TEST(BroadPhase, MatchesAllPairsOnThreads) {
+  ThreadPool pool(3);
+  expect_same_pairs_as_all_pairs(2500, 6.35, &pool, 4);
+}
+
+TEST(BroadPhase, PairsAtExactlyTheRadiusCount) {
+  Scenario s = default_scenario();
+  for (int k = 0; k < 3; ++k) {
+    AircraftDef a;
+    a.start = {1000.0 + 5.0 * k, -2000.0}, a.target = {0.0, 0.0};
+    s.aircraft.push_back(a);
+  }
+  const State st = initial_state(s);
+  BroadPhase bp;
+  std::vector<AircraftPair> pairs;
+  bp.find_pairs(st, 5.0, nullptr, pairs);
+  EXPECT_EQ(pairs, (std::vector<AircraftPair>{{0, 1}, {1, 2}}));
+}
+
+}  // namespace
+}  // namespace sidestep
