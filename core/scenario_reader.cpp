@@ -37,6 +37,8 @@ class Reader {
 
   std::string located(const std::string& key, const std::string& what) const {
     auto it = places_.find(key);
+    if (it == places_.end() && key.rfind('.') != std::string::npos)  // a generated aircraft
+      it = places_.find(key.substr(0, key.rfind('.')));
     const std::string place = it != places_.end() ? it->second : source_;
     return place + ": " + key + ": " + what;
   }

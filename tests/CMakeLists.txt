@@ -1,6 +1,8 @@
 add_executable(sidestep_tests
   test_broad_phase.cpp
+  test_eight.cpp
   test_filter.cpp
+  test_generators.cpp
   test_multi_filter.cpp
   test_threads.cpp
   test_two_aircraft_equality.cpp
