@@ -6,28 +6,6 @@
 
 namespace sidestep {
 
-double opinion_rate(const OpinionParams& p, double z_self, double z_other, double attention,
-                    double bias) {
-  const double drive = p.self_weight * z_self + p.other_weight * z_other + bias;
-  // Without attention the drive cannot act: 0 * tanh(x) is a zero with the sign of x,
-  // so skipping tanh gives the same bits (most pairs of a crowd are out of reach).
-  const double pull = attention == 0.0 && !std::isnan(drive) ? std::copysign(0.0, drive)
-                                                             : attention * std::tanh(drive);
-  return -p.damping * z_self + pull;
-}
-
-double attention(const OpinionParams& p, bool desired_unsafe, double bearing_rate) {
-  return desired_unsafe ? p.k1 / (std::abs(bearing_rate) + p.k2) : 0.0;
-}
-
-double guided_heading(double desired, double bearing, double t) {
-  return desired + std::abs(t) * wrap(bearing - desired) + t * (kPi / 2.0);
-}
-
-double estimated_opinion(double heading_other, double bearing_other_to_self) {
-  return wrap(heading_other - bearing_other_to_self);
-}
-
 double low_pass_gain(double tau, double dt) {
   return tau > 0.0 ? 1.0 - std::exp(-dt / tau) : 1.0;
 }

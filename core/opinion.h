@@ -1,22 +1,39 @@
 #pragma once
 // Nonlinear opinion dynamics (E8), attention (E9), the opinion-guided heading (E10)
 // and the communication-free estimate of the other's opinion (E11).
+#include <cmath>
+
+#include "angles.h"
 #include "params.h"
 
 namespace sidestep {
 
-// z_i' = -d z_i + u_i tanh(a z_i + gamma z_j + b_i) (E8), in 1/s.
-double opinion_rate(const OpinionParams& p, double z_self, double z_other, double attention,
-                    double bias);
+// z_i' = -d z_i + u_i tanh(a z_i + gamma z_j + b_i) (E8), in 1/s. Inline: the step
+// calls the small functions of this header for every pair and aircraft.
+inline double opinion_rate(const OpinionParams& p, double z_self, double z_other,
+                           double attention, double bias) {
+  const double drive = p.self_weight * z_self + p.other_weight * z_other + bias;
+  // Without attention the drive cannot act: 0 * tanh(x) is a zero with the sign of x,
+  // so skipping tanh gives the same bits (most pairs of a crowd are out of reach).
+  const double pull = attention == 0.0 && !std::isnan(drive) ? std::copysign(0.0, drive)
+                                                             : attention * std::tanh(drive);
+  return -p.damping * z_self + pull;
+}
 
 // u_i = k1 1[g(theta*) < 0] / (|beta_dot| + k2) (E9), in 1/s.
-double attention(const OpinionParams& p, bool desired_unsafe, double bearing_rate);
+inline double attention(const OpinionParams& p, bool desired_unsafe, double bearing_rate) {
+  return desired_unsafe ? p.k1 / (std::abs(bearing_rate) + p.k2) : 0.0;
+}
 
 // theta_n = theta* + |t| wrap(beta - theta*) + t pi/2 with t = tanh(kz z) (E10), in rad.
-double guided_heading(double desired, double bearing, double tanh_kz_z);
+inline double guided_heading(double desired, double bearing, double t) {
+  return desired + std::abs(t) * wrap(bearing - desired) + t * (kPi / 2.0);
+}
 
 // zhat_j = wrap(theta_j - beta_j^i) (E11): j's heading relative to its bearing to i.
-double estimated_opinion(double heading_other, double bearing_other_to_self);
+inline double estimated_opinion(double heading_other, double bearing_other_to_self) {
+  return wrap(heading_other - bearing_other_to_self);
+}
 
 // Gain of one step dt (s) of a first-order low-pass with time constant tau (s):
 // 1 - exp(-dt / tau); 1 (the raw input) for tau = 0.

@@ -17,27 +17,10 @@ double cbf_condition(Vec2 p_i, Vec2 p_j, double theta, double speed, double radi
          2.0 * speed * (dx * std::cos(theta) + dy * std::sin(theta));
 }
 
-UnsafeArc unsafe_arc_from(double bearing, double distance, double h, double speed,
-                          double alpha) {
-  // cos(Delta) = alpha h / (4 v d), clamped to [-1, 1] so that h < 0 gives
-  // Delta > pi/2 instead of NaN; coincident aircraft: every heading is unsafe.
-  const double c = distance > 0.0 ? alpha * h / (4.0 * speed * distance) : -1.0;
-  UnsafeArc arc;
-  arc.bearing = bearing;
-  arc.half_width = c >= 1.0 ? 0.0 : std::acos(std::max(c, -1.0));
-  return arc;
-}
-
 UnsafeArc unsafe_arc(Vec2 p_i, Vec2 p_j, double speed, double radius, double alpha) {
   const double dist = std::hypot(p_j[0] - p_i[0], p_j[1] - p_i[1]);
   return unsafe_arc_from(std::atan2(p_j[1] - p_i[1], p_j[0] - p_i[0]), dist,
                          barrier(p_i, p_j, radius), speed, alpha);
-}
-
-double filter_one(const UnsafeArc& arc, double theta_nom) {
-  const double e = wrap(theta_nom - arc.bearing);
-  if (arc.half_width <= 0.0 || std::abs(e) >= arc.half_width) return theta_nom;
-  return e >= 0.0 ? wrap(arc.bearing + arc.half_width) : wrap(arc.bearing - arc.half_width);
 }
 
 static bool inside_any(std::span<const UnsafeArc> arcs, double theta) {

@@ -1,6 +1,8 @@
 #pragma once
 // The CBF safety filter (E4-E6): the closed form for one threat and the exact
 // filter for several (nearest heading outside the union of unsafe arcs).
+#include <algorithm>
+#include <cmath>
 #include <span>
 
 #include "angles.h"
@@ -24,11 +26,24 @@ struct UnsafeArc {
 UnsafeArc unsafe_arc(Vec2 p_i, Vec2 p_j, double speed, double radius, double alpha);
 
 // The same from known geometry: bearing (rad), distance (m) and h = distance^2 - r^2.
-UnsafeArc unsafe_arc_from(double bearing, double distance, double h, double speed,
-                          double alpha);
+// Inline (with filter_one): the step calls both for every pair.
+inline UnsafeArc unsafe_arc_from(double bearing, double distance, double h, double speed,
+                                 double alpha) {
+  // cos(Delta) = alpha h / (4 v d), clamped to [-1, 1] so that h < 0 gives
+  // Delta > pi/2 instead of NaN; coincident aircraft: every heading is unsafe.
+  const double c = distance > 0.0 ? alpha * h / (4.0 * speed * distance) : -1.0;
+  UnsafeArc arc;
+  arc.bearing = bearing;
+  arc.half_width = c >= 1.0 ? 0.0 : std::acos(std::max(c, -1.0));
+  return arc;
+}
 
 // E6 for one arc. Tie (theta_nom exactly on the bearing): the + side, bearing + Delta.
-double filter_one(const UnsafeArc& arc, double theta_nom);
+inline double filter_one(const UnsafeArc& arc, double theta_nom) {
+  const double e = wrap(theta_nom - arc.bearing);
+  if (arc.half_width <= 0.0 || std::abs(e) >= arc.half_width) return theta_nom;
+  return e >= 0.0 ? wrap(arc.bearing + arc.half_width) : wrap(arc.bearing - arc.half_width);
+}
 
 struct FilterResult {
   double heading = 0.0;   // rad, the safe heading

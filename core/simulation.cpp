@@ -162,10 +162,13 @@ static void command_aircraft(const Scenario& s, const State& st, std::size_t i,
     const double t = opinion == 0.0 ? opinion : std::tanh(op.kz * opinion);  // tanh(+-0) = +-0
     nominal = guided_heading(desired, steering_bearing, t);
   }
-  const FilterResult f = filter_many(arcs, nominal);
-  c.nominal[i] = nominal, c.safe[i] = f.heading;
-  c.opinion[i] = opinion, c.attention[i] = att;
-  c.infeasible[i] = f.feasible ? 0 : 1;
+  c.nominal[i] = nominal, c.opinion[i] = opinion, c.attention[i] = att;
+  if (arcs.size() == 1) {  // what filter_many does with one arc, without the call
+    c.safe[i] = filter_one(arcs[0], nominal), c.infeasible[i] = 0;
+  } else {
+    const FilterResult f = filter_many(arcs, nominal);
+    c.safe[i] = f.heading, c.infeasible[i] = f.feasible ? 0 : 1;
+  }
   c.mode[i] = !desired_unsafe ? Mode::cruising : blocking ? Mode::blocking : Mode::avoiding;
 }
 
@@ -242,8 +245,12 @@ void step(const Scenario& s, State& st, StepWork& w) {
     }
   });
   // Phase 1: commands from the previous state only.
-  const double estimate_gain = low_pass_gain(s.opinion.estimate_tau, s.sim.dt);
-  w.chunk_min.assign(static_cast<std::size_t>(chunk_count(w, np, kPairGrain)), kInf);
+  if (w.gain_tau != s.opinion.estimate_tau || w.gain_dt != s.sim.dt) {
+    w.estimate_gain = low_pass_gain(s.opinion.estimate_tau, s.sim.dt);
+    w.gain_tau = s.opinion.estimate_tau, w.gain_dt = s.sim.dt;
+  }
+  const double estimate_gain = w.estimate_gain;
+  w.chunk_min.resize(static_cast<std::size_t>(chunk_count(w, np, kPairGrain)));
   for_chunks(w, np, kPairGrain, [&](int c, std::size_t b, std::size_t e) {
     double closest = kInf;
     for (std::size_t k = b; k < e; ++k) {
@@ -254,7 +261,7 @@ void step(const Scenario& s, State& st, StepWork& w) {
   });
   w.min_distance = *std::min_element(w.chunk_min.begin(), w.chunk_min.end());
   const int aircraft_chunks = chunk_count(w, n, kAircraftGrain);
-  w.chunk_infeasible.assign(static_cast<std::size_t>(aircraft_chunks), 0);
+  w.chunk_infeasible.resize(static_cast<std::size_t>(aircraft_chunks));
   if (w.chunk_arcs.size() < static_cast<std::size_t>(aircraft_chunks))
     w.chunk_arcs.resize(static_cast<std::size_t>(aircraft_chunks));
   for_chunks(w, n, kAircraftGrain, [&](int c, std::size_t b, std::size_t e) {

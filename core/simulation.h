@@ -57,6 +57,8 @@ struct StepWork {
   std::vector<double> to_target_x, to_target_y;  // per aircraft, unit vector to the target
   std::vector<std::uint64_t> noise_key;          // per aircraft, its noise stream's key
   unsigned long long noise_seed = 0;             // the seed noise_key was made for
+  double estimate_gain = 0.0;                    // low_pass_gain(estimate_tau, dt), cached
+  double gain_tau = -1.0, gain_dt = -1.0;        // s, what estimate_gain was made for
   double min_distance = kInf;   // m, the closest pair at the start of the step
   int infeasible_count = 0;     // aircraft whose arcs covered the circle this step
   BroadPhase broad_phase;       // used when model.sensing_radius is finite

@@ -1,6 +1,12 @@
-# Benchmarks (Google Benchmark), separate from the tests. Run: build/bin/sidestep_bench
+# Benchmarks (Google Benchmark), separate from the tests. Run: build/bin/sidestep_bench,
+# build/bin/sidestep_bench_crowd (or tests/bench/run_crowd_bench for the CSV).
 add_executable(sidestep_bench
   bench_step.cpp
 )
 target_link_libraries(sidestep_bench PRIVATE sidestep_core sidestep_warnings benchmark::benchmark_main)
 target_compile_definitions(sidestep_bench PRIVATE SIDESTEP_SCENARIOS="${PROJECT_SOURCE_DIR}/scenarios")
+
+add_executable(sidestep_bench_crowd
+  bench_crowd.cpp
+)
+target_link_libraries(sidestep_bench_crowd PRIVATE sidestep_core sidestep_warnings benchmark::benchmark_main)
