@@ -3,12 +3,30 @@
 #include <algorithm>
 #include <box2d/b2_dynamic_tree.h>
 #include <cmath>
+#include <cstdint>
+#include <unordered_map>
 
 namespace sidestep {
 
 struct BroadPhase::Tree {
-  b2DynamicTree tree;
-  std::vector<int> proxy;  // per aircraft, -1 once it has arrived
+  double tile = 1.0;  // m, side of a tile
+  std::unordered_map<std::uint64_t, b2DynamicTree> tiles;
+  std::vector<int> proxy;            // per aircraft: its proxy in its tile's tree, -1 once arrived
+  std::vector<std::uint64_t> where;  // per aircraft: its tile
+
+  long cell(double v) const {  // clamped: far-out coordinates share an edge tile
+    return static_cast<long>(std::clamp(std::floor(v / tile), -1e9, 1e9));
+  }
+  static std::uint64_t key(long cx, long cy) {
+    return (static_cast<std::uint64_t>(cx) << 32) ^ (static_cast<std::uint64_t>(cy) & 0xffffffffULL);
+  }
+  std::uint64_t tile_of(double x, double y) const { return key(cell(x), cell(y)); }
+  void insert(std::size_t i, double x, double y, const b2AABB& box) {
+    where[i] = tile_of(x, y);
+    void* id = reinterpret_cast<void*>(static_cast<std::intptr_t>(i));
+    proxy[i] = tiles[where[i]].CreateProxy(box, id);
+  }
+  void remove(std::size_t i) { tiles[where[i]].DestroyProxy(proxy[i]), proxy[i] = -1; }
 };
 
 namespace {
@@ -25,7 +43,7 @@ b2AABB box_around(double x, double y, double half) {
 
 // Collects the proxies a query box hits (Box2D's callback protocol).
 struct Collector {
-  const b2DynamicTree* tree;
+  const b2DynamicTree* tree = nullptr;
   int self;
   std::vector<int>* out;
   bool QueryCallback(int proxy_id) {
@@ -43,14 +61,12 @@ BroadPhase::~BroadPhase() = default;
 void BroadPhase::reset(const State& st, double radius) {
   const std::size_t n = st.x.size();
   tree_ = std::make_unique<Tree>();
-  tree_->proxy.assign(n, -1);
+  tree_->proxy.assign(n, -1), tree_->where.assign(n, 0);
   radius_ = radius;
   skin_ = 0.25 * radius;  // rebuild after an aircraft moved radius / 8 (measured, docs/scaling.md)
-  for (std::size_t i = 0; i < n; ++i) {
-    if (st.arrived[i]) continue;
-    void* id = reinterpret_cast<void*>(static_cast<std::intptr_t>(i));
-    tree_->proxy[i] = tree_->tree.CreateProxy(box_around(st.x[i], st.y[i], 0.0), id);
-  }
+  tree_->tile = 4.0 * (radius_ + skin_);
+  for (std::size_t i = 0; i < n; ++i)
+    if (!st.arrived[i]) tree_->insert(i, st.x[i], st.y[i], box_around(st.x[i], st.y[i], 0.0));
   anchor_x_.clear(), anchor_y_.clear();  // forces a rebuild
 }
 
@@ -72,18 +88,23 @@ bool BroadPhase::moved_too_far(const State& st, ThreadPool* pool) const {
 void BroadPhase::rebuild(const State& st, ThreadPool* pool) {
   ++rebuilds_;
   const std::size_t n = st.x.size();
-  b2DynamicTree& tree = tree_->tree;
-  std::vector<int>& proxy = tree_->proxy;
+  Tree& t = *tree_;
+  std::vector<int>& proxy = t.proxy;
   const bool first = anchor_x_.size() != n;
   for (std::size_t i = 0; i < n; ++i) {
     if (proxy[i] < 0) continue;
     if (st.arrived[i]) {
-      tree.DestroyProxy(proxy[i]), proxy[i] = -1;
+      t.remove(i);
+      continue;
+    }
+    const b2AABB box = box_around(st.x[i], st.y[i], 0.0);
+    if (t.tile_of(st.x[i], st.y[i]) != t.where[i]) {  // crossed into another tile
+      t.remove(i), t.insert(i, st.x[i], st.y[i], box);
       continue;
     }
     const b2Vec2 moved(first ? 0.0f : static_cast<float>(st.x[i] - anchor_x_[i]),
                        first ? 0.0f : static_cast<float>(st.y[i] - anchor_y_[i]));
-    tree.MoveProxy(proxy[i], box_around(st.x[i], st.y[i], 0.0), moved);
+    t.tiles[t.where[i]].MoveProxy(proxy[i], box, moved);
   }
   anchor_x_ = st.x, anchor_y_ = st.y;
 
@@ -95,12 +116,20 @@ void BroadPhase::rebuild(const State& st, ThreadPool* pool) {
     std::vector<int>& out = chunk_candidates_[static_cast<std::size_t>(c)];
     std::vector<int>& count = counts[static_cast<std::size_t>(c)];
     out.clear(), count.assign(e - b, 0);
-    Collector collect{&tree, 0, &out};
+    Collector collect{nullptr, 0, &out};
     for (std::size_t i = b; i < e; ++i) {
       if (proxy[i] < 0) continue;
       const std::size_t before = out.size();
       collect.self = static_cast<int>(i);
-      tree.Query(&collect, box_around(st.x[i], st.y[i], radius_ + skin_));
+      const double reach = radius_ + skin_;
+      const b2AABB box = box_around(st.x[i], st.y[i], reach);
+      for (long cx = t.cell(st.x[i] - reach); cx <= t.cell(st.x[i] + reach); ++cx)
+        for (long cy = t.cell(st.y[i] - reach); cy <= t.cell(st.y[i] + reach); ++cy) {
+          const auto tile = t.tiles.find(Tree::key(cx, cy));  // read only: safe on threads
+          if (tile == t.tiles.end()) continue;
+          collect.tree = &tile->second;
+          tile->second.Query(&collect, box);
+        }
       std::sort(out.begin() + static_cast<long>(before), out.end());
       count[i - b] = static_cast<int>(out.size() - before);
     }

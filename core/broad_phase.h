@@ -1,9 +1,11 @@
 #pragma once
 // Which aircraft are near which, with Box2D's dynamic tree (the only file that
-// includes Box2D is broad_phase.cpp). A proxy per flying aircraft; the tree is
-// queried with a box of the sensing radius plus a skin, and the candidates it finds
-// are kept until some aircraft has moved half the skin (a Verlet list), so most
-// steps only check the candidates' exact distances.
+// includes Box2D is broad_phase.cpp). A proxy per flying aircraft, in the tree of its
+// square tile (one b2DynamicTree per tile of 4 (radius + skin): Box2D 2.4's greedy
+// insertion builds poor trees from 100k spread-out points, 30 us per query, see
+// docs/scaling.md). The trees are queried with a box of the sensing radius plus a
+// skin, and the candidates found are kept until some aircraft has moved half the
+// skin (a Verlet list), so most steps only check the candidates' exact distances.
 #include <memory>
 #include <vector>
 
@@ -29,7 +31,7 @@ class BroadPhase {
   long rebuilds() const { return rebuilds_; }
 
  private:
-  struct Tree;  // the b2DynamicTree and its proxy ids
+  struct Tree;  // the b2DynamicTrees of the tiles and the proxy ids
   void reset(const State& st, double radius);
   void rebuild(const State& st, ThreadPool* pool);
   bool moved_too_far(const State& st, ThreadPool* pool) const;

@@ -27,7 +27,7 @@ namespace {
 // Points at least `spacing` apart, found through a grid of spacing-sized cells.
 class SpacedPoints {
  public:
-  explicit SpacedPoints(double spacing) : spacing_(spacing) {}
+  SpacedPoints(double spacing, std::size_t expected) : spacing_(spacing) { cells_.reserve(expected); }
   bool fits(Vec2 p) const {
     const long cx = cell(p[0]), cy = cell(p[1]);
     for (long dx = -1; dx <= 1; ++dx)
@@ -56,7 +56,8 @@ std::vector<AircraftDef> random_crowd(int count, Vec2 lower, Vec2 upper, double 
                                       std::uint64_t seed, const std::string& prefix) {
   std::vector<AircraftDef> out;
   out.reserve(static_cast<std::size_t>(std::max(count, 0)));
-  SpacedPoints starts(min_distance), targets(min_distance);
+  const std::size_t expected = static_cast<std::size_t>(std::max(count, 0));
+  SpacedPoints starts(min_distance, expected), targets(min_distance, expected);
   const std::uint64_t key = stream_key(seed, 0x63726f7764ULL);  // "crowd"
   std::uint64_t draw = 0;
   auto uniform_point = [&] {
