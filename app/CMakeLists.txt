@@ -1,9 +1,11 @@
 # The executables. Nothing here is reusable; nothing depends on app/.
 add_executable(sidestep
   cmd_run.cpp
+  cmd_sweep.cpp
   main.cpp
   options.cpp
   summary_output.cpp
+  sweep_output.cpp
   trace_csv.cpp
 )
 target_compile_definitions(sidestep PRIVATE SIDESTEP_VERSION="${PROJECT_VERSION}")

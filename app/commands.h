@@ -9,5 +9,7 @@ namespace sidestep::app {
 using Args = std::vector<std::string>;
 
 int run_command(const Args& args);
+int sweep_command(const Args& args);
+int merge_command(const Args& args);
 
 }  // namespace sidestep::app

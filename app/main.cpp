@@ -15,6 +15,8 @@ struct Command {
 
 constexpr Command kCommands[] = {
     {"run", sidestep::app::run_command, "simulate a scenario and summarise it"},
+    {"sweep", sidestep::app::sweep_command, "Monte Carlo encounters, filter only vs opinions"},
+    {"merge", sidestep::app::merge_command, "join the CSV files of sharded sweeps"},
 };
 
 void usage(std::FILE* to) {

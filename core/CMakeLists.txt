@@ -11,6 +11,9 @@ add_library(sidestep_core STATIC
   scenario_reader.cpp
   scenario_writer.cpp
   simulation.cpp
+  sweep.cpp
+  sweep_csv.cpp
+  sweep_spec.cpp
   symmetry.cpp
 )
 target_include_directories(sidestep_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)

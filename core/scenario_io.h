@@ -18,10 +18,14 @@ struct ScenarioLoad {
 
 // overrides: "SECTION.KEY=VALUE" or "aircraft.N.KEY=VALUE", applied before checking,
 // so an override is checked like the file itself and named in the error.
+// extra_tables: top-level tables the caller reads itself (e.g. "sweep"); the scenario
+// reader accepts and ignores them instead of calling them unknown.
 ScenarioLoad load_scenario_file(const std::string& path,
-                                const std::vector<std::string>& overrides = {});
+                                const std::vector<std::string>& overrides = {},
+                                const std::vector<std::string>& extra_tables = {});
 ScenarioLoad parse_scenario(std::string_view text, const std::string& source_name,
-                            const std::vector<std::string>& overrides = {});
+                            const std::vector<std::string>& overrides = {},
+                            const std::vector<std::string>& extra_tables = {});
 
 // The check that a loaded scenario is physically possible (radius > 0, dt > 0, at
 // least two aircraft, start != target, no two starts closer than the radius).

@@ -238,7 +238,8 @@ void apply_override(Reader& r, toml::table& root, const std::string& text) {
 }  // namespace
 
 ScenarioLoad parse_scenario(std::string_view text, const std::string& source_name,
-                            const std::vector<std::string>& overrides) {
+                            const std::vector<std::string>& overrides,
+                            const std::vector<std::string>& extra_tables) {
   ScenarioLoad out;
   toml::table root;
   try {
@@ -251,7 +252,9 @@ ScenarioLoad parse_scenario(std::string_view text, const std::string& source_nam
   Reader r(source_name);
   try {
     for (const std::string& o : overrides) apply_override(r, root, o);
-    r.only_keys(root, "", {"name", "sim", "model", "opinion", "aircraft"});
+    std::set<std::string> top_level{"name", "sim", "model", "opinion", "aircraft"};
+    top_level.insert(extra_tables.begin(), extra_tables.end());
+    r.only_keys(root, "", top_level);
     Scenario s = default_scenario();
     r.string(root, "", "name", s.name);
     read_sim(r, root, s.sim);
@@ -270,12 +273,13 @@ ScenarioLoad parse_scenario(std::string_view text, const std::string& source_nam
 }
 
 ScenarioLoad load_scenario_file(const std::string& path,
-                                const std::vector<std::string>& overrides) {
+                                const std::vector<std::string>& overrides,
+                                const std::vector<std::string>& extra_tables) {
   std::ifstream in(path, std::ios::binary);
   if (!in) return {Scenario{}, path + ": cannot open the scenario file"};
   std::stringstream buf;
   buf << in.rdbuf();
-  return parse_scenario(buf.str(), path, overrides);
+  return parse_scenario(buf.str(), path, overrides, extra_tables);
 }
 
 std::string validate_scenario(const Scenario& s) {
