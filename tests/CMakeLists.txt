@@ -1,7 +1,8 @@
 add_executable(sidestep_tests
   test_filter.cpp
+  test_sweep.cpp
 )
-target_link_libraries(sidestep_tests PRIVATE sidestep_core sidestep_warnings GTest::gtest_main)
+target_link_libraries(sidestep_tests PRIVATE sidestep_core sidestep_warnings GTest::gmock GTest::gtest_main)
 target_compile_definitions(sidestep_tests PRIVATE
   SIDESTEP_SCENARIOS="${PROJECT_SOURCE_DIR}/scenarios"
   SIDESTEP_BIN="${CMAKE_BINARY_DIR}/bin")
