@@ -1,5 +1,7 @@
 # The executables. Nothing here is reusable; nothing depends on app/.
 add_executable(sidestep
+  bifurcation_plot.cpp
+  cmd_bifurcation.cpp
   cmd_run.cpp
   cmd_sweep.cpp
   main.cpp
@@ -9,4 +11,4 @@ add_executable(sidestep
   trace_csv.cpp
 )
 target_compile_definitions(sidestep PRIVATE SIDESTEP_VERSION="${PROJECT_VERSION}")
-target_link_libraries(sidestep PRIVATE sidestep_core sidestep_warnings nlohmann_json::nlohmann_json)
+target_link_libraries(sidestep PRIVATE sidestep_core sidestep_chart sidestep_warnings nlohmann_json::nlohmann_json)

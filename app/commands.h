@@ -11,5 +11,6 @@ using Args = std::vector<std::string>;
 int run_command(const Args& args);
 int sweep_command(const Args& args);
 int merge_command(const Args& args);
+int bifurcation_command(const Args& args);
 
 }  // namespace sidestep::app

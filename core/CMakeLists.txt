@@ -1,6 +1,7 @@
 # The model as a library: no OpenGL, no GLFW, no ImGui.
 add_library(sidestep_core STATIC
   atomic_file.cpp
+  bifurcation.cpp
   encounters.cpp
   hash.cpp
   metrics.cpp
@@ -17,5 +18,5 @@ add_library(sidestep_core STATIC
   symmetry.cpp
 )
 target_include_directories(sidestep_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
-target_link_libraries(sidestep_core PRIVATE sidestep_warnings PkgConfig::TOMLPP
+target_link_libraries(sidestep_core PRIVATE sidestep_warnings PkgConfig::TOMLPP Eigen3::Eigen
                       PUBLIC Threads::Threads)

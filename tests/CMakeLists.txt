@@ -1,5 +1,6 @@
 add_executable(sidestep_tests
   test_filter.cpp
+  test_bifurcation.cpp
   test_sweep.cpp
 )
 target_link_libraries(sidestep_tests PRIVATE sidestep_core sidestep_warnings GTest::gmock GTest::gtest_main)
