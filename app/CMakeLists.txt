@@ -2,9 +2,11 @@
 add_executable(sidestep
   bifurcation_plot.cpp
   cmd_bifurcation.cpp
+  cmd_map.cpp
   cmd_run.cpp
   cmd_sweep.cpp
   main.cpp
+  map_run.cpp
   options.cpp
   summary_output.cpp
   sweep_output.cpp

@@ -12,5 +12,6 @@ int run_command(const Args& args);
 int sweep_command(const Args& args);
 int merge_command(const Args& args);
 int bifurcation_command(const Args& args);
+int map_command(const Args& args);
 
 }  // namespace sidestep::app

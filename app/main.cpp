@@ -17,6 +17,7 @@ constexpr Command kCommands[] = {
     {"run", sidestep::app::run_command, "simulate a scenario and summarise it"},
     {"sweep", sidestep::app::sweep_command, "Monte Carlo encounters, filter only vs opinions"},
     {"merge", sidestep::app::merge_command, "join the CSV files of sharded sweeps"},
+    {"map", sidestep::app::map_command, "heat maps of blocking and saving over two values"},
     {"bifurcation", sidestep::app::bifurcation_command, "equilibria of the opinion dynamics vs attention"},
 };
 

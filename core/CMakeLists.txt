@@ -6,6 +6,7 @@ add_library(sidestep_core STATIC
   hash.cpp
   metrics.cpp
   opinion.cpp
+  param_map.cpp
   run.cpp
   safety_filter.cpp
   scenario_check.cpp

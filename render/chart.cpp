@@ -162,6 +162,7 @@ void draw_legend(Image& img, const Frame& f, const Font& font, const std::vector
     } else if (e[i].line) {
       draw_line(img, x0 + 6, y, x0 + 32, y, 2.0, e[i].colour);
     }
+    draw_shape(img, e[i].shape, x0 + 19, y, 6.5, kAxis);
     draw_shape(img, e[i].shape, x0 + 19, y, 5, e[i].colour);
     font.draw(img, e[i].label, x0 + 40, y + kTickPx * 0.35, kTickPx, kBlack);
   }
@@ -246,7 +247,7 @@ Image draw_line_chart(const LineChart& c, const Font& font, int width, int heigh
   }
   for (const Mark& m : c.marks) {
     const double x = f.px(m.x), y = f.py(m.y);
-    draw_shape(img, m.shape, x, y, m.size + 1.5, kWhite);
+    draw_shape(img, m.shape, x, y, m.size + 1.5, kAxis);
     draw_shape(img, m.shape, x, y, m.size, m.colour);
     if (!m.label.empty()) legend.push_back({m.label, m.colour, false, false, m.shape});
   }
@@ -270,13 +271,15 @@ Image draw_heat_map(const HeatMap& m, const Font& font, int width, int height) {
   for (int iy = 0; iy < m.ny; ++iy)
     for (int ix = 0; ix < m.nx; ++ix) {
       const double v = m.values[static_cast<std::size_t>(iy) * m.nx + ix];
-      fill_rect(img, f.px(m.x0 + ix * dx), f.py(m.y0 + (iy + 1) * dy), f.px(m.x0 + (ix + 1) * dx),
-                f.py(m.y0 + iy * dy), std::isfinite(v) ? colour(v) : Rgb{190, 190, 190});
+      // Edges snapped to whole pixels: neighbouring cells meet without a seam.
+      fill_rect(img, std::round(f.px(m.x0 + ix * dx)), std::round(f.py(m.y0 + (iy + 1) * dy)),
+                std::round(f.px(m.x0 + (ix + 1) * dx)), std::round(f.py(m.y0 + iy * dy)),
+                std::isfinite(v) ? colour(v) : Rgb{190, 190, 190});
     }
   draw_axes(img, f, font, m.x_label, m.y_label, m.title, false);
   std::vector<LegendEntry> legend;
   for (const Mark& k : m.marks) {
-    draw_shape(img, k.shape, f.px(k.x), f.py(k.y), k.size + 1.5, kWhite);
+    draw_shape(img, k.shape, f.px(k.x), f.py(k.y), k.size + 1.5, kAxis);
     draw_shape(img, k.shape, f.px(k.x), f.py(k.y), k.size, k.colour);
     if (!k.label.empty()) legend.push_back({k.label, k.colour, false, false, k.shape});
   }
