@@ -3,6 +3,7 @@ add_executable(sidestep
   bifurcation_plot.cpp
   cmd_bifurcation.cpp
   cmd_map.cpp
+  cmd_reproduce.cpp
   cmd_run.cpp
   cmd_sweep.cpp
   main.cpp
@@ -11,6 +12,8 @@ add_executable(sidestep
   summary_output.cpp
   sweep_output.cpp
   trace_csv.cpp
+  trace_charts.cpp
 )
-target_compile_definitions(sidestep PRIVATE SIDESTEP_VERSION="${PROJECT_VERSION}")
+target_compile_definitions(sidestep PRIVATE SIDESTEP_VERSION="${PROJECT_VERSION}"
+  SIDESTEP_SCENARIOS="${PROJECT_SOURCE_DIR}/scenarios")
 target_link_libraries(sidestep PRIVATE sidestep_core sidestep_chart sidestep_warnings nlohmann_json::nlohmann_json)

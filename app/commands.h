@@ -13,5 +13,6 @@ int sweep_command(const Args& args);
 int merge_command(const Args& args);
 int bifurcation_command(const Args& args);
 int map_command(const Args& args);
+int reproduce_command(const Args& args);
 
 }  // namespace sidestep::app

@@ -18,6 +18,7 @@ constexpr Command kCommands[] = {
     {"sweep", sidestep::app::sweep_command, "Monte Carlo encounters, filter only vs opinions"},
     {"merge", sidestep::app::merge_command, "join the CSV files of sharded sweeps"},
     {"map", sidestep::app::map_command, "heat maps of blocking and saving over two values"},
+    {"reproduce", sidestep::app::reproduce_command, "rerun the paper's experiments, write a report"},
     {"bifurcation", sidestep::app::bifurcation_command, "equilibria of the opinion dynamics vs attention"},
 };
 
