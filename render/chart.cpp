@@ -197,7 +197,7 @@ std::vector<double> nice_ticks(double low, double high, int target) {
   const double raw = (high - low) / std::max(1, target);
   const double mag = std::pow(10.0, std::floor(std::log10(raw)));
   double step = mag;
-  for (double m : {1.0, 2.0, 2.5, 5.0, 10.0})
+  for (double m : {1.0, 2.0, 5.0, 10.0})  // no 2.5: its ticks would need one more decimal
     if (raw <= m * mag * 1.0001) {
       step = m * mag;
       break;

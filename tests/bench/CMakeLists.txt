@@ -1,6 +1,7 @@
 # Benchmarks (Google Benchmark), separate from the tests. Run: build/bin/sidestep_bench
 add_executable(sidestep_bench
   bench_step.cpp
+  bench_sweep.cpp
 )
 target_link_libraries(sidestep_bench PRIVATE sidestep_core sidestep_warnings benchmark::benchmark_main)
 target_compile_definitions(sidestep_bench PRIVATE SIDESTEP_SCENARIOS="${PROJECT_SOURCE_DIR}/scenarios")
