@@ -147,9 +147,11 @@ void symmetric(Report& r) {
   }
   if (shown[1] || shown[0]) {
     const Trace& t = shown[1] ? *shown[1] : *shown[0];
+    const std::string which = std::string(shown[1] ? "anticlockwise" : "clockwise") + " swap, seed " +
+                              std::to_string(&t - traces.data() + 1);
     r.figure("symmetric-opinions.png",
-             chart::draw_line_chart(opinion_chart(s, "Symmetric crossing: opinions", t), r.font),
-             "Opinions of the swap above. When the filter activates both aircraft are in blocking "
+             chart::draw_line_chart(opinion_chart(s, "Symmetric crossing: opinions (" + which + ")", t), r.font),
+             "Opinions in the " + which + ". When the filter activates both aircraft are in blocking "
              "mode at once, with attention k1/k2 = 20 /s: their opinions start with opposite signs "
              "and flip for about half a second before one side wins.");
   }
@@ -195,7 +197,8 @@ void blocking(Report& r) {
                fmt("%.0f", max_blocking(b.summary)) + " s); solid, with opinions.");
   r.figure("blocking-opinions.png",
            chart::draw_line_chart(opinion_chart(s, "Blocking encounter: opinions", t), r.font),
-           "Opinions in the blocking encounter with opinions.");
+           "Opinions in the blocking encounter: only A1 forms an opinion and detours; A2 never "
+           "sees its desired heading unsafe, so its attention and opinion stay zero.");
 }
 
 void biased(Report& r) {
