@@ -293,11 +293,9 @@ void sweeps(Report& r) {
           "approach |\n|---|---|---|---|---|---|---|---|---|\n"
        << "| paper | 200 | 19.7 % | - | (\"prone to blocking\") | 0 | - | 0 | - |\n"
        << sweep_row("sweep-paper, seed 1", main_summary);
-  std::int64_t extra_blocked = 0;
   for (unsigned long long seed = 2; seed <= (r.quick ? 2u : 5u); ++seed) {
     paper.seed = seed;
     const SweepSummary s = summarise(run_sweep(paper, 0, runs, r.threads));
-    extra_blocked += s.blocked_runs_with_opinion;
     r.md << sweep_row("sweep-paper, seed " + std::to_string(seed), s);
   }
   const SweepSummary wide = summarise(run_sweep(spec_of("sweep-wide.toml"), 0, runs, r.threads));
@@ -305,7 +303,6 @@ void sweeps(Report& r) {
        << "Mean saving over the runs that block with the filter alone: "
        << pct(main_summary.mean_saving_blocked_runs) << " (sweep-paper), "
        << pct(wide.mean_saving_blocked_runs) << " (sweep-wide).\n";
-  (void)extra_blocked;
   std::vector<double> savings;
   for (const RunRecord& rec : main_runs)
     for (const AircraftOutcome& a : rec.aircraft)
@@ -427,7 +424,6 @@ int reproduce_command(const Args& args) {
     r.font = chart::Font::load(chart::default_font_path(), err);
     if (!err.empty()) throw UsageError{err};
     const auto t0 = std::chrono::steady_clock::now();
-    std::ostringstream body;
     for (auto* step : {symmetric, blocking, biased, eight, sweeps, bifurcation, maps}) {
       step(r);
       std::fprintf(stderr, ".");
