@@ -253,8 +253,12 @@ void eight(Report& r) {
        << t.summary.safety_violations << " |\n"
        << "| time until all arrived | " << fmt("%.2f s", b.summary.time) << " | "
        << fmt("%.2f s", t.summary.time) << " |\n";
-  r.figure("eight-trajectories.png",
-           chart::draw_line_chart(trajectory_chart(s, "Eight aircraft", nullptr, &t), r.font, 900, 800),
+  chart::LineChart c = trajectory_chart(s, "Eight aircraft", nullptr, &t);
+  double lo = kInf, hi = -kInf;
+  for (const AircraftDef& a : s.aircraft)
+    lo = std::min({lo, a.start[0], a.target[0]}), hi = std::max({hi, a.start[0], a.target[0]});
+  c.x_range = chart::Range{lo - 0.08 * (hi - lo), hi + 0.45 * (hi - lo)};  // room for the legend
+  r.figure("eight-trajectories.png", chart::draw_line_chart(c, r.font, 1000, 700),
            "Eight aircraft with opinions.");
 }
 

@@ -68,3 +68,21 @@ TEST(ReproCommands, MapWritesOneRowPerCell) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(ReproCommands, QuickReproductionWritesTheReportAndFigures) {
+  const fs::path dir = temp("repro");
+  ASSERT_EQ(exit_code("reproduce --quick --threads 2 --out " + dir.string()), 0);
+  std::ifstream in(dir / "REPORT.md");
+  std::stringstream text;
+  text << in.rdbuf();
+  for (const char* expected : {"22.3 %", "19.7 %", "u* = 0.500000", "## Differences from the paper"})
+    EXPECT_THAT(text.str(), ::testing::HasSubstr(expected));
+  for (const char* png : {"bifurcation.png", "blocking-trajectories.png", "map-blocking.png",
+                          "sweep-savings.png", "gains-saving.png"})
+    EXPECT_GT(fs::file_size(dir / png), 10000u) << png;
+  fs::remove_all(dir);
+}
+
+}  // namespace
