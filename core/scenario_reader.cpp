@@ -17,11 +17,22 @@ struct ReadError {
   std::string message;
 };
 
+// "FILE:LINE", or just "--set KEY=VALUE" for a value that came from the command line.
 std::string where(const toml::source_region& src, const std::string& fallback) {
   std::ostringstream out;
-  out << (src.path ? *src.path : fallback);
-  if (src.begin.line > 0) out << ":" << src.begin.line;
+  const std::string path = src.path ? *src.path : fallback;
+  out << path;
+  if (src.begin.line > 0 && path.rfind("--set ", 0) != 0) out << ":" << src.begin.line;
   return out.str();
+}
+
+std::string toml_string_literal(const std::string& s) {
+  std::string out = "\"";
+  for (char c : s) {
+    if (c == '"' || c == '\\') out += '\\';
+    out += c;
+  }
+  return out + "\"";
 }
 
 // Reads one scenario, remembering where each key came from for later messages.
@@ -192,8 +203,7 @@ void read_aircraft(Reader& r, const toml::table& root, std::vector<AircraftDef>&
 
 // "model.noise_std=0" -> path {"model", "noise_std"} and the value parsed as TOML
 // (a bare word that is not TOML, such as a name, is taken as a string).
-void apply_override(Reader& r, toml::table& root, const std::string& text) {
-  const toml::source_region none{};
+void apply_override(toml::table& root, const std::string& text) {
   const std::size_t eq = text.find('=');
   if (eq == std::string::npos || eq == 0)
     throw ReadError{"--set " + text + ": expected SECTION.KEY=VALUE"};
@@ -203,21 +213,28 @@ void apply_override(Reader& r, toml::table& root, const std::string& text) {
   try {
     parsed = toml::parse("v = " + value, origin);
   } catch (const toml::parse_error&) {
-    parsed = toml::parse("v = \"\"", origin);
-    parsed.insert_or_assign("v", value);
+    try {
+      parsed = toml::parse("v = " + toml_string_literal(value), origin);
+    } catch (const toml::parse_error&) {
+      throw ReadError{origin + ": the value is neither TOML nor a plain string"};
+    }
   }
   std::vector<std::string> parts;
   std::stringstream ss(path);
   for (std::string part; std::getline(ss, part, '.');) parts.push_back(part);
   toml::node& v = *parsed.get("v");
+  // The key carries the --set text as its source, so errors about it name the option.
+  const auto key = [&](const std::string& name) {
+    return toml::key(name, toml::source_region{v.source()});
+  };
   if (parts.size() == 1) {
-    root.insert_or_assign(parts[0], std::move(v));
+    root.insert_or_assign(key(parts[0]), std::move(v));
   } else if (parts.size() == 2) {
     toml::node* sect = root.get(parts[0]);
     if (!sect) root.insert_or_assign(parts[0], toml::table{}), sect = root.get(parts[0]);
     if (!sect->is_table())
       throw ReadError{origin + ": " + parts[0] + ": is not a table"};
-    sect->as_table()->insert_or_assign(parts[1], std::move(v));
+    sect->as_table()->insert_or_assign(key(parts[1]), std::move(v));
   } else if (parts.size() == 3 && parts[0] == "aircraft") {
     toml::array* list = root.get("aircraft") ? root.get("aircraft")->as_array() : nullptr;
     std::size_t index = 0;
@@ -228,11 +245,10 @@ void apply_override(Reader& r, toml::table& root, const std::string& text) {
     if (!list || index >= list->size() || !(*list)[index].is_table())
       throw ReadError{origin + ": aircraft." + parts[1] + ": no such aircraft (the file has " +
                       std::to_string(list ? list->size() : 0) + ")"};
-    (*list)[index].as_table()->insert_or_assign(parts[2], std::move(v));
+    (*list)[index].as_table()->insert_or_assign(key(parts[2]), std::move(v));
   } else {
     throw ReadError{origin + ": expected SECTION.KEY=VALUE or aircraft.N.KEY=VALUE"};
   }
-  (void)r, (void)none;
 }
 
 }  // namespace
@@ -250,7 +266,7 @@ ScenarioLoad parse_scenario(std::string_view text, const std::string& source_nam
   }
   Reader r(source_name);
   try {
-    for (const std::string& o : overrides) apply_override(r, root, o);
+    for (const std::string& o : overrides) apply_override(root, o);
     r.only_keys(root, "", {"name", "sim", "model", "opinion", "aircraft"});
     Scenario s = default_scenario();
     r.string(root, "", "name", s.name);

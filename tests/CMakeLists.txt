@@ -1,10 +1,19 @@
 add_executable(sidestep_tests
+  test_cli.cpp
+  test_determinism.cpp
   test_filter.cpp
+  test_lemma1.cpp
+  test_opinion.cpp
+  test_scenario_errors.cpp
+  test_separation_property.cpp
+  test_symmetric.cpp
 )
-target_link_libraries(sidestep_tests PRIVATE sidestep_core sidestep_warnings GTest::gtest_main)
+target_link_libraries(sidestep_tests PRIVATE sidestep_core sidestep_warnings GTest::gtest_main GTest::gmock)
 target_compile_definitions(sidestep_tests PRIVATE
   SIDESTEP_SCENARIOS="${PROJECT_SOURCE_DIR}/scenarios"
   SIDESTEP_BIN="${CMAKE_BINARY_DIR}/bin")
+add_dependencies(sidestep_tests sidestep)
 include(GoogleTest)
 gtest_discover_tests(sidestep_tests DISCOVERY_TIMEOUT 60)
+
 add_subdirectory(bench)

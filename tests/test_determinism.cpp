@@ -1,0 +1,62 @@
+// Same file + same seed = bit-identical state; another seed gives another state.
+#include <gtest/gtest.h>
+
+#include "core/hash.h"
+#include "core/run.h"
+#include "core/simulation.h"
+#include "scenario_fixture.h"
+
+namespace sidestep {
+namespace {
+
+Summary run_summary(const Scenario& s) { return run(s).summary; }
+
+std::uint64_t hash_after(const Scenario& s, int steps) {
+  State st = initial_state(s);
+  StepWork work;
+  for (int k = 0; k < steps; ++k) step(s, st, work);
+  return state_hash(st);
+}
+
+TEST(Determinism, RerunsGiveTheSameStateHash) {
+  for (const char* name : {"symmetric.toml", "blocking.toml", "biased.toml"}) {
+    const Scenario s = testing::shipped(name);
+    EXPECT_EQ(hash_after(s, 2500), hash_after(s, 2500)) << name;
+  }
+}
+
+TEST(Determinism, SeedsGiveDifferentStates) {
+  Scenario a = testing::shipped("symmetric.toml"), b = a;
+  b.sim.seed = a.sim.seed + 1;
+  EXPECT_NE(hash_after(a, 2500), hash_after(b, 2500));
+}
+
+TEST(Determinism, AircraftOrderDoesNotChangeTheOutcome) {
+  // Swapping the two aircraft swaps their trajectories exactly, noise included,
+  // except that each keeps its own noise stream (stream = aircraft index).
+  Scenario a = testing::shipped("blocking.toml");
+  a.model.noise_std = 0.0;
+  Scenario b = a;
+  std::swap(b.aircraft[0], b.aircraft[1]);
+  State sa = initial_state(a), sb = initial_state(b);
+  StepWork wa, wb;
+  for (int k = 0; k < 3000; ++k) step(a, sa, wa), step(b, sb, wb);
+  EXPECT_EQ(sa.x[0], sb.x[1]);
+  EXPECT_EQ(sa.y[0], sb.y[1]);
+  EXPECT_EQ(sa.heading[1], sb.heading[0]);
+}
+
+TEST(Determinism, NoiseFreeAsymmetricCrossingIsInsensitiveToDt) {
+  // MODEL.md: noise-free asymmetric crossings are deterministic and insensitive to dt.
+  Scenario coarse = testing::shipped("blocking.toml", {"model.noise_std=0"});
+  Scenario fine = coarse;
+  fine.sim.dt = 0.001;
+  const Summary a = run_summary(coarse), b = run_summary(fine);
+  for (std::size_t i = 0; i < 2; ++i) {
+    ASSERT_TRUE(a.aircraft[i].flight_time && b.aircraft[i].flight_time);
+    EXPECT_NEAR(*a.aircraft[i].flight_time, *b.aircraft[i].flight_time, 0.1);
+  }
+}
+
+}  // namespace
+}  // namespace sidestep
