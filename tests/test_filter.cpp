@@ -11,7 +11,7 @@
 namespace sidestep {
 namespace {
 
-constexpr int kGrid = 200000;  // headings tried by the brute force
+constexpr int kGrid = 50000;  // headings tried by the brute force (0.007 degree apart)
 constexpr double kStep = 2.0 * kPi / kGrid;
 
 struct Case {

@@ -13,6 +13,9 @@ namespace {
 
 constexpr int kSeeds = 100;
 constexpr double kBlockedSeconds = 1.0;  // a run is blocked at >= 1 s in blocking mode
+// With opinions an aircraft is briefly classified as blocking while the opinions
+// form (0.33 s on average, 1.01 s at most over 200 seeds, docs/model.md).
+constexpr double kLongestTransient = 1.5;  // s
 
 double max_blocking(const Summary& s) {
   double m = 0.0;
@@ -54,13 +57,16 @@ struct BearingTurn {
 
 TEST(SymmetricCrossing, OpinionsResolveItBothWays) {
   const Scenario base = testing::shipped("symmetric.toml");
-  int clockwise = 0, anticlockwise = 0;
+  int clockwise = 0, anticlockwise = 0, blocked = 0;
+  double blocking = 0.0;
   for (int seed = 1; seed <= kSeeds; ++seed) {
     Scenario s = base;
     s.sim.seed = seed;
     BearingTurn turn;
     const RunResult r = run(s, [&](const State& before, const StepWork&) { turn.add(before); });
-    EXPECT_LT(max_blocking(r.summary), kBlockedSeconds) << "seed " << seed;
+    EXPECT_LT(max_blocking(r.summary), kLongestTransient) << "seed " << seed;
+    blocked += max_blocking(r.summary) >= kBlockedSeconds;
+    blocking += max_blocking(r.summary);
     EXPECT_EQ(r.summary.safety_violations, 0) << "seed " << seed;
     EXPECT_GE(r.summary.min_separation, 2.0 * s.model.radius) << "seed " << seed;
     for (const AircraftSummary& a : r.summary.aircraft) {
@@ -70,6 +76,8 @@ TEST(SymmetricCrossing, OpinionsResolveItBothWays) {
     EXPECT_NEAR(std::abs(turn.total), kPi, 0.5) << "seed " << seed;
     (turn.total > 0 ? anticlockwise : clockwise) += 1;
   }
+  EXPECT_LE(blocked, kSeeds / 50);  // filter alone: every seed
+  EXPECT_LT(blocking / kSeeds, 0.5);
   // The noise picks the direction: both occur, neither is rare.
   EXPECT_GE(clockwise, kSeeds / 5);
   EXPECT_GE(anticlockwise, kSeeds / 5);
