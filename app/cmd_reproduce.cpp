@@ -94,7 +94,9 @@ int swap_sense(const Trace& t) {
 
 void symmetric(Report& r) {
   const Scenario s = r.load("symmetric.toml");
-  const int seeds = r.quick ? 6 : 20;
+  const int seeds = r.quick ? 6 : 100;
+  double longest_opinion_blocking = 0.0;
+  int longest_seed = 0;
   int anticlockwise = 0, blocked_filter = 0, blocked_opinion = 0, violations = 0;
   int stuck = 0, counted = 0;  // filter-only runs with an aircraft that never arrived; savings counted
   double saving_sum = 0.0, min_sep = kInf;
@@ -111,6 +113,8 @@ void symmetric(Report& r) {
     anticlockwise += sense > 0;
     blocked_filter += max_blocking(b.summary) >= kBlockedAfter;
     blocked_opinion += max_blocking(t.summary) >= kBlockedAfter;
+    if (max_blocking(t.summary) > longest_opinion_blocking)
+      longest_opinion_blocking = max_blocking(t.summary), longest_seed = seed;
     violations += (b.summary.safety_violations > 0) + (t.summary.safety_violations > 0);
     min_sep = std::min({min_sep, b.summary.min_separation, t.summary.min_separation});
     const double mean_saved = 0.5 * (saved(b.summary, t.summary, 0) + saved(b.summary, t.summary, 1));
@@ -125,6 +129,8 @@ void symmetric(Report& r) {
        << "| | result |\n|---|---|\n"
        << "| runs blocked filter-only (>= 1 s blocking) | " << blocked_filter << " / " << seeds << " |\n"
        << "| runs blocked with opinions | " << blocked_opinion << " / " << seeds << " |\n"
+       << "| longest blocking with opinions | " << fmt("%.2f s", longest_opinion_blocking)
+       << " (seed " << longest_seed << ") |\n"
        << "| anticlockwise / clockwise swaps | " << anticlockwise << " / " << seeds - anticlockwise << " |\n"
        << "| filter-only runs in which an aircraft never arrived within " << s.sim.duration
        << " s (the deadlock the paper calls catastrophic) | " << stuck << " / " << seeds << " |\n"
@@ -469,8 +475,17 @@ int reproduce_command(const Args& args) {
            "blocking with opinions\"). Inspecting the longest one (sweep seed 2, run 16): both "
            "aircraft enter blocking mode on the same step with attention k1/k2 = 20 /s, so each "
            "step of dt = 0.01 s moves z by up to u dt = 0.2; their first opinions have opposite "
-           "signs (+0.20 and -0.20) and they flip for 0.36 s before agreeing. The paper does "
-           "not say how it judged the mode; by the 1 s threshold we agree with it.\n"
+           "signs (+0.20 and -0.20) and they flip for 0.36 s before agreeing. The exactly "
+           "symmetric crossing is the hardest case for this transient: over its seeds "
+           "(section 1) the longest spell is about 1 s (seed 56: 1.01 s, which the strict "
+           "1 s rule counts as blocked; docs/model.md measures the same over 200 seeds). "
+           "The paper does not say how it judged the mode; apart from that borderline "
+           "transient we agree with it.\n"
+        << "- **Which way the symmetric pair swaps**: the paper says the noise decides at "
+           "random. Ours swaps both ways, but over 100 seeds not evenly (see section 1; a fair "
+           "coin gives 50 +- 10 at 95 %). Something deterministic favours one sense; we have "
+           "not traced it (candidates: the filter's explicit tie rule, bearing + Delta when "
+           "the desired heading is exactly on the arc's axis, or an ordering asymmetry).\n"
         << "- **Opinion signs**: the aircraft do not settle on opinions of equal size; the "
            "one that yields holds a strong opinion while the other's decays quickly, so we "
            "judge the swap by its geometry (the turning sense of the line between the two), "
