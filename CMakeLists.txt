@@ -18,8 +18,10 @@ pkg_check_modules(TOMLPP REQUIRED IMPORTED_TARGET tomlplusplus)
 pkg_check_modules(BOX2D REQUIRED IMPORTED_TARGET box2d)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(Threads REQUIRED)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 
 add_subdirectory(core)
+add_subdirectory(render)
 add_subdirectory(app)
 
 include(CTest)

@@ -15,6 +15,11 @@ struct Command {
 
 constexpr Command kCommands[] = {
     {"run", sidestep::app::run_command, "simulate a scenario and summarise it"},
+    {"sweep", sidestep::app::sweep_command, "Monte Carlo encounters, filter only vs opinions"},
+    {"merge", sidestep::app::merge_command, "join the CSV files of sharded sweeps"},
+    {"map", sidestep::app::map_command, "heat maps of blocking and saving over two values"},
+    {"reproduce", sidestep::app::reproduce_command, "rerun the paper's experiments, write a report"},
+    {"bifurcation", sidestep::app::bifurcation_command, "equilibria of the opinion dynamics vs attention"},
     {"bench", sidestep::app::bench_command, "time the step on a dense crowd"},
 };
 

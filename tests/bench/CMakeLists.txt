@@ -2,6 +2,7 @@
 # build/bin/sidestep_bench_crowd (or tests/bench/run_crowd_bench for the CSV).
 add_executable(sidestep_bench
   bench_step.cpp
+  bench_sweep.cpp
 )
 target_link_libraries(sidestep_bench PRIVATE sidestep_core sidestep_warnings benchmark::benchmark_main)
 target_compile_definitions(sidestep_bench PRIVATE SIDESTEP_SCENARIOS="${PROJECT_SOURCE_DIR}/scenarios")
