@@ -1,4 +1,5 @@
 add_executable(sidestep_tests
+  test_bench_cli.cpp
   test_bifurcation.cpp
   test_broad_phase.cpp
   test_chart.cpp
