@@ -19,6 +19,8 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(Threads REQUIRED)
 
 add_subdirectory(core)
+add_subdirectory(render)
+add_subdirectory(offscreen)
 add_subdirectory(app)
 
 include(CTest)

@@ -7,6 +7,7 @@
 #include "core/run.h"
 #include "core/scenario_io.h"
 #include "options.h"
+#include "scenario_options.h"
 #include "summary_output.h"
 #include "trace_csv.h"
 
@@ -59,11 +60,7 @@ int run_command(const Args& args) {
     if (opt.has("--compare") && (opt.has("--no-opinion") || opt.has("--csv")))
       throw UsageError{"--compare runs both modes; it takes neither --no-opinion nor --csv"};
 
-    std::vector<std::string> overrides = opt.values("--set");
-    if (const auto seed = opt.integer("--seed", 0))
-      overrides.push_back("sim.seed=" + std::to_string(*seed));
-    if (opt.has("--no-opinion")) overrides.push_back("opinion.enabled=false");
-    const ScenarioLoad load = load_scenario_file(opt.positionals()[0], overrides);
+    const ScenarioLoad load = load_scenario_file(opt.positionals()[0], scenario_overrides(opt));
     if (!load.ok()) {
       std::fprintf(stderr, "sidestep run: %s\n", load.error.c_str());
       return 2;

@@ -9,5 +9,6 @@ namespace sidestep::app {
 using Args = std::vector<std::string>;
 
 int run_command(const Args& args);
+int render_command(const Args& args);
 
 }  // namespace sidestep::app

@@ -15,6 +15,7 @@ struct Command {
 
 constexpr Command kCommands[] = {
     {"run", sidestep::app::run_command, "simulate a scenario and summarise it"},
+    {"render", sidestep::app::render_command, "draw a scenario: .mp4 video, .png frame or figure"},
 };
 
 void usage(std::FILE* to) {

@@ -5,6 +5,7 @@ add_library(sidestep_core STATIC
   hash.cpp
   metrics.cpp
   opinion.cpp
+  recording.cpp
   run.cpp
   safety_filter.cpp
   scenario_check.cpp

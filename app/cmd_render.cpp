@@ -1,0 +1,279 @@
+// sidestep render SCENARIO --out FILE: frames, videos and figures, headless (OSMesa).
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <csignal>
+#include <cstdio>
+
+#include "commands.h"
+#include "core/recording.h"
+#include "core/scenario_io.h"
+#include "frame_output.h"
+#include "offscreen/osmesa_context.h"
+#include "options.h"
+#include "progress_bar.h"
+#include "render/frame_target.h"
+#include "render/opinion_plot.h"
+#include "render/renderer.h"
+#include "scenario_options.h"
+
+namespace sidestep::app {
+
+namespace {
+
+constexpr const char* kHelp = R"(usage: sidestep render SCENARIO --out FILE [options]
+
+Simulate the scenario and draw it headless (OSMesa, no display needed).
+FILE ending in .mp4 is an H.264 video (needs the ffmpeg executable), .png one frame
+(or the figure with --figure), and a folder (a name without extension, or ending
+in /) gets numbered PNG frames frame_00000.png, ...
+
+options:
+  --out FILE               the output (required)
+  --width N --height N     image size in pixels (default 1280 x 720)
+  --fps F                  video frames per second (default 30)
+  --speed S                simulated seconds per video second (default 1)
+  --time T                 for .png: the moment drawn, s (default: the end)
+  --hold S                 seconds the last frame is held in a video (default 1)
+  --compare                filter only (left) and with opinions (right), labelled,
+                           with the flight times
+  --figure                 the paper-style figure (trajectories, opinions below);
+                           with --compare the two runs side by side
+  --select N               draw the filter arcs of aircraft N (default 0 when the
+                           scenario has at most 4 aircraft; -1: none)
+  --no-opinion, --seed N, --set SECTION.KEY=VALUE   as for `sidestep run`
+  --quiet                  no text on stdout
+  --help                   this text
+
+exit codes: 0 success, 2 bad usage or input (nothing is written then).
+)";
+
+struct Panel {
+  Scenario scenario;
+  RecordedRun run;
+  std::string label, note;
+};
+
+std::string flight_times(const Summary& s) {
+  std::string out;
+  for (const AircraftSummary& a : s.aircraft) {
+    char buf[96];
+    if (a.flight_time)
+      std::snprintf(buf, sizeof buf, "%s %s %.1f s", out.empty() ? "flight time" : " \xC2\xB7",
+                    a.name.c_str(), *a.flight_time);
+    else
+      std::snprintf(buf, sizeof buf, "%s %s not arrived", out.empty() ? "flight time" : " \xC2\xB7",
+                    a.name.c_str());
+    out += buf;
+  }
+  return out;
+}
+
+// The recording interval: every video frame, but at most ~20 M aircraft-frames kept.
+double record_interval(const Scenario& s, double wanted) {
+  const double steps = s.sim.duration / s.sim.dt;
+  const double budget = 2.0e7 / std::max<double>(1.0, static_cast<double>(s.aircraft.size()));
+  return std::max({wanted, s.sim.dt, s.sim.duration / std::max(1.0, std::min(steps, budget))});
+}
+
+struct Job {
+  std::vector<Panel> panels;
+  int width = 1280, height = 720;
+  int selected = -1;
+  bool figure = false;
+};
+
+// Draws all panels side by side at time t into the bound framebuffer.
+void draw_frame(render::Renderer& r, const Job& job, double t) {
+  r.begin_frame(job.width, job.height);
+  const int count = static_cast<int>(job.panels.size());
+  const int w = job.width / count;
+  if (job.figure) {
+    for (int k = 0; k < count; ++k) {
+      const Panel& p = job.panels[static_cast<std::size_t>(k)];
+      render::FigureInput fig;
+      fig.scenario = &p.scenario;
+      fig.run = &p.run.recording;
+      fig.title = p.label;
+      r.draw_figure(fig, {k * w, 0, w, job.height});
+    }
+  } else {
+    // One camera and one plot scale for all panels, so they compare directly.
+    render::DrawOptions options;
+    options.selected = job.selected;
+    render::Bounds bounds;
+    double span = 0.0, zl = 0.0;
+    for (const Panel& p : job.panels) {
+      const render::Bounds b = render::run_bounds(p.scenario, &p.run.recording);
+      bounds.add(b.min_x, b.min_y), bounds.add(b.max_x, b.max_y);
+      span = std::max(span, p.run.recording.end_time());
+      zl = std::max(zl, render::opinion_limit(p.run.recording));
+    }
+    options.plot_time_span = span, options.plot_z_limit = zl;
+    const render::Viewport first{0, 0, w, job.height};
+    const render::Viewport scene = render::scene_viewport(first, options);
+    const render::Camera cam = render::fit_camera(
+        bounds, scene, std::max(24, std::min(scene.width, scene.height) / 14));
+    for (int k = 0; k < count; ++k) {
+      const Panel& p = job.panels[static_cast<std::size_t>(k)];
+      render::FrameInput in;
+      in.scenario = &p.scenario;
+      in.run = &p.run.recording;
+      in.time = t;
+      in.label = p.label, in.note = p.note;
+      in.options = options;
+      in.options.legend = k == 0;
+      // The camera is relative to each panel's scene, so one camera is one world scale.
+      const render::Viewport vp{k * w, 0, w, job.height};
+      r.draw(in, vp, cam);
+    }
+  }
+  if (count > 1) {
+    render::DrawList& d = r.scratch();
+    d.clear();
+    for (int k = 1; k < count; ++k)
+      d.line({static_cast<float>(k * w), 0}, {static_cast<float>(k * w), static_cast<float>(job.height)},
+             2.0f, render::palette::grid);
+    r.submit(d);
+    d.clear();
+  }
+}
+
+}  // namespace
+
+int render_command(const Args& args) {
+  try {
+    std::vector<std::string> flags = {"--compare", "--figure", "--quiet", "--help"};
+    std::vector<std::string> valued = {"--out", "--width", "--height", "--fps", "--speed",
+                                       "--time", "--hold", "--select"};
+    flags.insert(flags.end(), kScenarioFlags.begin(), kScenarioFlags.end());
+    valued.insert(valued.end(), kScenarioValued.begin(), kScenarioValued.end());
+    const Options opt(args, flags, valued, kScenarioRepeatable);
+    if (opt.has("--help")) {
+      std::fputs(kHelp, stdout);
+      return 0;
+    }
+    if (opt.positionals().size() != 1)
+      throw UsageError{"expected one scenario file (sidestep render --help)"};
+    const auto out_path = opt.value("--out");
+    if (!out_path) throw UsageError{"--out FILE is required (.mp4, .png or a folder)"};
+    if (opt.has("--compare") && opt.has("--no-opinion"))
+      throw UsageError{"--compare draws both modes; it does not take --no-opinion"};
+    Job job;
+    job.width = static_cast<int>(opt.integer("--width", 1).value_or(1280));
+    job.height = static_cast<int>(opt.integer("--height", 1).value_or(720));
+    if (job.width > 8192 || job.height > 8192) throw UsageError{"--width/--height: at most 8192"};
+    const double fps = opt.number("--fps", 1e-3).value_or(30.0);
+    const double speed = opt.number("--speed", 1e-6).value_or(1.0);
+    const double hold = opt.number("--hold", 0.0).value_or(1.0);
+    if (fps > 240) throw UsageError{"--fps: at most 240"};
+    job.figure = opt.has("--figure");
+    std::string err;
+    const OutputKind kind = output_kind(*out_path, err);
+    if (!err.empty()) throw UsageError{err};
+    if (job.figure && kind != OutputKind::png) throw UsageError{"--figure writes a .png"};
+    if (opt.has("--time") && kind != OutputKind::png)
+      throw UsageError{"--time picks the moment of a .png frame"};
+
+    const ScenarioLoad load = load_scenario_file(opt.positionals()[0], scenario_overrides(opt));
+    if (!load.ok()) {
+      std::fprintf(stderr, "sidestep render: %s\n", load.error.c_str());
+      return 2;
+    }
+    const long long select_default = load.scenario.aircraft.size() <= 4 ? 0 : -1;
+    job.selected = static_cast<int>(opt.integer("--select", -1).value_or(select_default));
+    if (job.selected >= static_cast<int>(load.scenario.aircraft.size()))
+      throw UsageError{"--select: the scenario has " + std::to_string(load.scenario.aircraft.size()) +
+                       " aircraft (0-based)"};
+
+    // Open the output first: a bad path fails before any work and leaves nothing.
+    std::unique_ptr<FrameOutput> output = open_output(kind, *out_path, job.width, job.height, fps, err);
+    if (!output) {
+      std::fprintf(stderr, "sidestep render: %s\n", err.c_str());
+      return 2;
+    }
+    std::signal(SIGPIPE, SIG_IGN);  // a dying ffmpeg is an error message, not a kill
+
+    const auto t0 = std::chrono::steady_clock::now();
+    const double interval = record_interval(load.scenario, kind == OutputKind::mp4 ? speed / fps : 0.02);
+    const auto add_panel = [&](bool opinion, const char* label) {
+      Panel& p = job.panels.emplace_back();
+      p.scenario = load.scenario;
+      p.scenario.opinion.enabled = opinion;
+      p.label = label;
+    };
+    if (opt.has("--compare")) {
+      add_panel(false, "filter only (blocking baseline)");
+      add_panel(true, "with opinions");
+    } else {
+      add_panel(load.scenario.opinion.enabled,
+                load.scenario.opinion.enabled ? "with opinions" : "filter only");
+    }
+    for (Panel& p : job.panels) {
+      p.run = record_run(p.scenario, interval);
+      p.note = flight_times(p.run.summary);
+      if (job.figure) p.label += " \xE2\x80\x94 " + p.note;
+    }
+
+    auto context = offscreen::OsmesaContext::create(job.width, job.height, err);
+    if (!context) {
+      std::fprintf(stderr, "sidestep render: %s\n", err.c_str());
+      return 2;
+    }
+    const std::vector<unsigned char> font = render::read_default_font(err);
+    if (!err.empty()) {
+      std::fprintf(stderr, "sidestep render: %s\n", err.c_str());
+      return 2;
+    }
+    auto renderer = render::Renderer::create(context->get_proc(), font, err);
+    if (!renderer) {
+      std::fprintf(stderr, "sidestep render: %s\n", err.c_str());
+      return 2;
+    }
+    render::FrameTarget target(renderer->gl(), job.width, job.height);
+    if (!target.error().empty()) {
+      std::fprintf(stderr, "sidestep render: %s\n", target.error().c_str());
+      return 2;
+    }
+    target.bind();
+
+    double end = 0.0;
+    for (const Panel& p : job.panels) end = std::max(end, p.run.recording.end_time());
+    render::Image image{job.width, job.height, {}};
+    long frames = 1;
+    if (kind == OutputKind::png) {
+      draw_frame(*renderer, job, opt.number("--time", 0.0).value_or(end));
+      target.read_rgba(image.rgba);
+      err = output->write(image);
+    } else {
+      frames = std::max(1L, std::lround((end / speed + hold) * fps));
+      ProgressBar bar("rendering", frames);
+      for (long k = 0; k < frames && err.empty(); ++k) {
+        draw_frame(*renderer, job, std::min(end, static_cast<double>(k) / fps * speed));
+        target.read_rgba(image.rgba);
+        err = output->write(image);
+        bar.update(k + 1);
+      }
+    }
+    if (err.empty()) err = output->finish();
+    if (!err.empty()) {
+      std::fprintf(stderr, "sidestep render: %s\n", err.c_str());
+      return 2;
+    }
+    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    if (!opt.has("--quiet")) {
+      if (kind == OutputKind::png)
+        std::printf("wrote %s (%dx%d)\n", out_path->c_str(), job.width, job.height);
+      else
+        std::printf("wrote %s: %ld frames, %dx%d, %.3g fps, %.2f s of video, in %.1f s\n",
+                    out_path->c_str(), frames, job.width, job.height, fps,
+                    static_cast<double>(frames) / fps, wall);
+    }
+    return 0;
+  } catch (const UsageError& e) {
+    std::fprintf(stderr, "sidestep render: %s\n", e.message.c_str());
+    return 2;
+  }
+}
+
+}  // namespace sidestep::app

@@ -1,0 +1,95 @@
+#include "recording.h"
+
+#include <algorithm>
+
+#include "run.h"
+
+namespace sidestep {
+
+std::size_t Recording::frame_at(double t) const {
+  if (time.empty()) return 0;
+  const auto it = std::upper_bound(time.begin(), time.end(), t + 1e-9);
+  return it == time.begin() ? 0 : static_cast<std::size_t>(it - time.begin()) - 1;
+}
+
+Recorder::Recorder(const Scenario& s, double interval)
+    : interval_(interval > 0.0 ? interval : 0.0) {
+  rec_.aircraft = s.aircraft.size();
+  rec_.pair_begin.push_back(0);
+}
+
+void Recorder::observe(const State& before, const StepWork& work) {
+  if (finished_ || before.time + 1e-9 < next_time_) return;
+  append(before, &work);
+  // Keep the sample times on the grid k * interval even when dt does not divide it.
+  while (next_time_ <= before.time + 1e-9) next_time_ += interval_ > 0.0 ? interval_ : 1e-300;
+}
+
+void Recorder::finish(const State& final_state) {
+  if (finished_) return;
+  append(final_state, nullptr);
+  finished_ = true;
+}
+
+void Recorder::append(const State& st, const StepWork* work) {
+  Recording& r = rec_;
+  const std::size_t n = r.aircraft;
+  const std::size_t prev = r.frames() == 0 ? 0 : r.at(r.frames() - 1, 0);
+  const bool have_prev = r.frames() > 0;
+  r.time.push_back(st.time);
+  for (std::size_t i = 0; i < n; ++i) {
+    r.x.push_back(static_cast<float>(st.x[i]));
+    r.y.push_back(static_cast<float>(st.y[i]));
+    r.heading.push_back(static_cast<float>(st.heading[i]));
+    if (work) {
+      const Commands& c = work->commands;
+      r.desired.push_back(static_cast<float>(c.desired[i]));
+      r.nominal.push_back(static_cast<float>(c.nominal[i]));
+      r.safe.push_back(static_cast<float>(c.safe[i]));
+      r.opinion.push_back(static_cast<float>(c.opinion[i]));
+      r.mode.push_back(c.mode[i]);
+    } else {  // the final state: no new commands; repeat the last, mark arrivals
+      const float h = static_cast<float>(st.heading[i]);
+      r.desired.push_back(have_prev ? r.desired[prev + i] : h);
+      r.nominal.push_back(have_prev ? r.nominal[prev + i] : h);
+      r.safe.push_back(have_prev ? r.safe[prev + i] : h);
+      r.opinion.push_back(have_prev ? r.opinion[prev + i] : 0.0f);
+      r.mode.push_back(st.arrived[i] ? Mode::arrived
+                                     : have_prev ? r.mode[prev + i] : Mode::cruising);
+    }
+  }
+  if (work) {
+    // work.pairs (and work.pair) are this step's pairs; their opinions are the ones
+    // in `st` when the pair already existed, neutral when it is new.
+    const PairCommands& pc = work->pair;
+    for (std::size_t k = 0; k < work->pairs.size(); ++k) {
+      RecordedPair p;
+      p.i = work->pairs[k].first, p.j = work->pairs[k].second;
+      const auto it = std::lower_bound(
+          st.pairs.begin(), st.pairs.end(), work->pairs[k],
+          [](const PairState& a, const AircraftPair& b) { return std::pair(a.i, a.j) < b; });
+      if (it != st.pairs.end() && it->i == p.i && it->j == p.j)
+        p.z_i = static_cast<float>(it->z[0]), p.z_j = static_cast<float>(it->z[1]);
+      p.arc_i = pc.arc_i[k], p.arc_j = pc.arc_j[k];
+      p.opinion_active = pc.attention_i[k] > 0.0 || pc.attention_j[k] > 0.0;
+      r.pairs.push_back(p);
+    }
+  } else {
+    for (const PairState& ps : st.pairs) {
+      RecordedPair p;
+      p.i = ps.i, p.j = ps.j;
+      p.z_i = static_cast<float>(ps.z[0]), p.z_j = static_cast<float>(ps.z[1]);
+      r.pairs.push_back(p);
+    }
+  }
+  r.pair_begin.push_back(static_cast<int>(r.pairs.size()));
+}
+
+RecordedRun record_run(const Scenario& s, double interval) {
+  Recorder rec(s, interval);
+  RunResult result = run(s, [&](const State& before, const StepWork& w) { rec.observe(before, w); });
+  rec.finish(result.final_state);
+  return {std::move(rec.recording()), std::move(result.summary)};
+}
+
+}  // namespace sidestep

@@ -1,0 +1,68 @@
+#pragma once
+// A plain-data recording of a run, sampled in time: what the renderer (trails, the
+// opinion plot) and the editor's timeline need. No GL. Frame k holds the state at
+// time[k] and the commands decided from it; the last frame is the final state.
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#include "metrics.h"
+#include "params.h"
+#include "simulation.h"
+#include "state.h"
+
+namespace sidestep {
+
+// One encounter pair in one frame.
+struct RecordedPair {
+  int i = 0, j = 0;
+  float z_i = 0.0f, z_j = 0.0f;          // opinions of i and of j
+  UnsafeArc arc_i, arc_j;                // i's unsafe arc against j, and j's against i
+  bool opinion_active = false;           // either side paid attention (E9 > 0)
+};
+
+struct Recording {
+  std::size_t aircraft = 0;
+  std::vector<double> time;  // s, one per frame
+  // Per frame and aircraft, index frame * aircraft + i (see at()).
+  std::vector<float> x, y;                          // m
+  std::vector<float> heading, desired, nominal, safe;  // rad
+  std::vector<float> opinion;                       // z steering the nominal heading
+  std::vector<Mode> mode;
+  std::vector<int> pair_begin;  // frames + 1 offsets into pairs
+  std::vector<RecordedPair> pairs;
+
+  std::size_t frames() const { return time.size(); }
+  std::size_t at(std::size_t frame, std::size_t i) const { return frame * aircraft + i; }
+  // The last frame at or before t (frame 0 before the start).
+  std::size_t frame_at(double t) const;
+  double end_time() const { return time.empty() ? 0.0 : time.back(); }
+};
+
+// Builds a recording step by step: feed it every step's (before, work) from a run's
+// observer, then finish() with the final state. Frames are kept every interval
+// seconds (0: every step).
+class Recorder {
+ public:
+  Recorder(const Scenario& s, double interval);
+  void observe(const State& before, const StepWork& work);
+  void finish(const State& final_state);
+  Recording& recording() { return rec_; }
+
+ private:
+  void append(const State& st, const StepWork* work);
+  Recording rec_;
+  double interval_;
+  double next_time_ = 0.0;
+  bool finished_ = false;
+};
+
+struct RecordedRun {
+  Recording recording;
+  Summary summary;
+};
+
+// Run the scenario and record it every interval seconds.
+RecordedRun record_run(const Scenario& s, double interval);
+
+}  // namespace sidestep

@@ -1,0 +1,24 @@
+# The OpenGL 3.3-core renderer. Draws into whatever context is current; links no GL
+# library: the entry point passes its get-proc-address (see gl_api.h).
+add_library(sidestep_render STATIC
+  camera.cpp
+  draw_list.cpp
+  figure_painter.cpp
+  font_atlas.cpp
+  frame_target.cpp
+  gl_api.cpp
+  image_io.cpp
+  legend.cpp
+  opinion_plot.cpp
+  palette.cpp
+  renderer.cpp
+  scene_painter.cpp
+)
+target_include_directories(sidestep_render PUBLIC ${PROJECT_SOURCE_DIR})
+target_compile_definitions(sidestep_render PRIVATE SIDESTEP_ASSET_DIR="${PROJECT_SOURCE_DIR}/assets")
+target_link_libraries(sidestep_render PUBLIC sidestep_core PRIVATE sidestep_warnings sidestep_stb)
+
+# The stb implementations (Debian's libstb-dev headers), without our warning flags.
+add_library(sidestep_stb STATIC stb_impl.c)
+target_compile_options(sidestep_stb PRIVATE -w)
+target_link_libraries(sidestep_stb PRIVATE m)

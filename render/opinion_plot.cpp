@@ -1,0 +1,91 @@
+#include "opinion_plot.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+namespace sidestep::render {
+
+double nice_step(double range, int ticks) {
+  if (!(range > 0.0)) return 1.0;
+  const double raw = range / std::max(1, ticks);
+  const double p = std::pow(10.0, std::floor(std::log10(raw)));
+  const double m = raw / p;
+  return (m < 1.5 ? 1.0 : m < 3.5 ? 2.0 : m < 7.5 ? 5.0 : 10.0) * p;
+}
+
+double opinion_limit(const Recording& rec) {
+  double z = 0.1;
+  for (float v : rec.opinion) z = std::max(z, static_cast<double>(std::abs(v)));
+  const double step = nice_step(z, 4);
+  return std::ceil(z / step - 1e-9) * step;
+}
+
+static std::string format_tick(double v, double step) {
+  char buf[32];
+  const int decimals = step >= 1.0 ? 0 : static_cast<int>(std::ceil(-std::log10(step) - 1e-9));
+  std::snprintf(buf, sizeof buf, "%.*f", decimals, std::abs(v) < 1e-12 ? 0.0 : v);
+  return buf;
+}
+
+void paint_opinion_plot(DrawList& out, const Scenario& s, const Recording& rec,
+                        const OpinionPlot& plot) {
+  const float left = plot.min.x + 44, right = plot.max.x - 12;
+  const float top = plot.min.y + 8, bottom = plot.max.y - 26;
+  if (right - left < 40 || bottom - top < 20) return;
+  out.rect(plot.min, plot.max, palette::panel);
+  const double span = plot.time_span > 0.0 ? plot.time_span : std::max(rec.end_time(), 1e-3);
+  const double zl = plot.z_limit > 0.0 ? plot.z_limit : opinion_limit(rec);
+  const auto px = [&](double t) { return static_cast<float>(left + (right - left) * t / span); };
+  const auto py = [&](double z) {
+    return static_cast<float>(0.5 * (top + bottom) - 0.5 * (bottom - top) * z / zl);
+  };
+
+  // Axes, grid and ticks.
+  const double zstep = nice_step(2 * zl, 4);
+  for (double z = -zl; z <= zl + 1e-9; z += zstep) {
+    const float y = py(z);
+    out.line({left, y}, {right, y}, 1.0f, std::abs(z) < 1e-9 ? palette::muted : palette::grid);
+    out.text({left - 6, y + 4}, format_tick(z, zstep), 12, palette::muted, Align::right);
+  }
+  const double tstep = nice_step(span, 8);
+  for (double t = 0.0; t <= span + 1e-9; t += tstep) {
+    const float x = px(t);
+    out.line({x, bottom}, {x, bottom + 4}, 1.0f, palette::muted);
+    out.text({x, bottom + 16}, format_tick(t, tstep), 12, palette::muted, Align::center);
+  }
+  out.line({left, bottom}, {right, bottom}, 1.0f, palette::muted);
+  out.line({left, top}, {left, bottom}, 1.0f, palette::muted);
+  out.text({right, bottom + 16}, "t (s)", 12, palette::muted, Align::right);
+  out.text({plot.min.x + 4, top + 8}, "z", 14, palette::ink);
+
+  // One polyline per aircraft, at most ~2 points per pixel column.
+  const std::size_t n = std::min(rec.aircraft, plot.max_series);
+  const std::size_t last = std::min(plot.upto_frame, rec.frames() ? rec.frames() - 1 : 0);
+  const double columns = std::max(1.0, static_cast<double>(right - left));
+  const std::size_t stride = std::max<std::size_t>(
+      1, static_cast<std::size_t>(static_cast<double>(last + 1) / (2.0 * columns)));
+  for (std::size_t i = 0; i < n && rec.frames() > 0; ++i) {
+    const Rgba c = series_colour(i);
+    Point prev{px(rec.time[0]), py(std::clamp<double>(rec.opinion[rec.at(0, i)], -zl, zl))};
+    for (std::size_t k = std::min(stride, last); last > 0; k = std::min(k + stride, last)) {
+      const Point p{px(rec.time[k]), py(std::clamp<double>(rec.opinion[rec.at(k, i)], -zl, zl))};
+      out.line(prev, p, 2.0f, c);
+      prev = p;
+      if (k == last) break;
+    }
+    if (n <= 8 && i < s.aircraft.size())  // name at the line's end
+      out.text({prev.x + 4, prev.y - 4}, s.aircraft[i].name, 12, c);
+  }
+  if (plot.time_marker && rec.frames() > 0) {
+    const float x = px(rec.time[last]);
+    out.line({x, top}, {x, bottom}, 1.0f, with_alpha(palette::ink, 90));
+  }
+  if (rec.aircraft > n) {
+    char buf[64];
+    std::snprintf(buf, sizeof buf, "first %zu of %zu aircraft", n, rec.aircraft);
+    out.text({right, top + 10}, buf, 12, palette::muted, Align::right);
+  }
+}
+
+}  // namespace sidestep::render

@@ -1,0 +1,164 @@
+#include "renderer.h"
+
+#include <cstddef>
+
+#include "painters.h"
+
+namespace sidestep::render {
+
+namespace {
+
+constexpr const char* kVertexShader = R"(#version 330 core
+layout(location = 0) in vec2 position;  // pixels, y down
+layout(location = 1) in vec2 uv;
+layout(location = 2) in vec4 colour;
+uniform vec2 framebuffer_size;
+out vec2 v_uv;
+out vec4 v_colour;
+void main() {
+  vec2 ndc = position / framebuffer_size * 2.0 - 1.0;
+  gl_Position = vec4(ndc.x, -ndc.y, 0.0, 1.0);
+  v_uv = uv;
+  v_colour = colour;
+}
+)";
+
+constexpr const char* kFragmentShader = R"(#version 330 core
+in vec2 v_uv;
+in vec4 v_colour;
+uniform sampler2D atlas;  // coverage in red; white where shapes sample it
+out vec4 frag;
+void main() { frag = vec4(v_colour.rgb, v_colour.a * texture(atlas, v_uv).r); }
+)";
+
+std::string compile(const GlApi& gl, GLenum kind, const char* source, GLuint& shader) {
+  shader = gl.CreateShader(kind);
+  gl.ShaderSource(shader, 1, &source, nullptr);
+  gl.CompileShader(shader);
+  GLint ok = 0;
+  gl.GetShaderiv(shader, GL_COMPILE_STATUS, &ok);
+  if (ok) return "";
+  char log[1024] = {};
+  gl.GetShaderInfoLog(shader, sizeof log, nullptr, log);
+  return std::string("shader compilation failed: ") + log;
+}
+
+}  // namespace
+
+std::unique_ptr<Renderer> Renderer::create(GetProcAddress get_proc,
+                                           std::span<const unsigned char> font_ttf,
+                                           std::string& error) {
+  std::unique_ptr<Renderer> r(new Renderer());
+  error = r->init(get_proc, font_ttf);
+  if (!error.empty()) return nullptr;
+  return r;
+}
+
+std::string Renderer::init(GetProcAddress get_proc, std::span<const unsigned char> font_ttf) {
+  if (std::string err = load_gl(get_proc, gl_); !err.empty()) return err;
+  std::string err;
+  font_ = std::make_unique<FontAtlas>(FontAtlas::bake(font_ttf, err));
+  if (!err.empty()) return err;
+  list_ = std::make_unique<DrawList>(*font_);
+
+  GLuint vs = 0, fs = 0;
+  if (err = compile(gl_, GL_VERTEX_SHADER, kVertexShader, vs); !err.empty()) return err;
+  if (err = compile(gl_, GL_FRAGMENT_SHADER, kFragmentShader, fs); !err.empty()) return err;
+  program_ = gl_.CreateProgram();
+  gl_.AttachShader(program_, vs);
+  gl_.AttachShader(program_, fs);
+  gl_.LinkProgram(program_);
+  gl_.DeleteShader(vs);
+  gl_.DeleteShader(fs);
+  GLint ok = 0;
+  gl_.GetProgramiv(program_, GL_LINK_STATUS, &ok);
+  if (!ok) {
+    char log[1024] = {};
+    gl_.GetProgramInfoLog(program_, sizeof log, nullptr, log);
+    return std::string("shader link failed: ") + log;
+  }
+  size_uniform_ = gl_.GetUniformLocation(program_, "framebuffer_size");
+
+  GLuint vao = 0, vbo = 0, tex = 0;
+  gl_.GenVertexArrays(1, &vao);
+  gl_.GenBuffers(1, &vbo);
+  vao_ = vao, vbo_ = vbo;
+  gl_.BindVertexArray(vao_);
+  gl_.BindBuffer(GL_ARRAY_BUFFER, vbo_);
+  const auto stride = static_cast<GLsizei>(sizeof(Vertex));
+  gl_.VertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, stride,
+                          reinterpret_cast<void*>(offsetof(Vertex, x)));
+  gl_.VertexAttribPointer(1, 2, GL_FLOAT, GL_FALSE, stride,
+                          reinterpret_cast<void*>(offsetof(Vertex, u)));
+  gl_.VertexAttribPointer(2, 4, GL_UNSIGNED_BYTE, GL_TRUE, stride,
+                          reinterpret_cast<void*>(offsetof(Vertex, colour)));
+  for (GLuint a = 0; a < 3; ++a) gl_.EnableVertexAttribArray(a);
+  gl_.BindVertexArray(0);
+
+  gl_.GenTextures(1, &tex);
+  texture_ = tex;
+  gl_.BindTexture(GL_TEXTURE_2D, texture_);
+  gl_.PixelStorei(GL_UNPACK_ALIGNMENT, 1);
+  gl_.TexImage2D(GL_TEXTURE_2D, 0, GL_R8, font_->width(), font_->height(), 0, GL_RED,
+                 GL_UNSIGNED_BYTE, font_->pixels().data());
+  gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+  gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+  gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+  gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+  if (gl_.GetError() != GL_NO_ERROR) return "OpenGL error while creating the renderer";
+  return "";
+}
+
+Renderer::~Renderer() {
+  if (!gl_.DeleteProgram) return;  // never initialised
+  const GLuint vao = vao_, vbo = vbo_, tex = texture_;
+  if (program_) gl_.DeleteProgram(program_);
+  if (vbo) gl_.DeleteBuffers(1, &vbo);
+  if (vao) gl_.DeleteVertexArrays(1, &vao);
+  if (tex) gl_.DeleteTextures(1, &tex);
+}
+
+void Renderer::begin_frame(int width, int height) {
+  fb_width_ = width, fb_height_ = height;
+  gl_.Viewport(0, 0, width, height);
+  gl_.Disable(GL_SCISSOR_TEST);
+  const Rgba bg = palette::background;
+  gl_.ClearColor(bg.r / 255.0f, bg.g / 255.0f, bg.b / 255.0f, 1.0f);
+  gl_.Clear(GL_COLOR_BUFFER_BIT);
+}
+
+void Renderer::submit(const DrawList& list) {
+  if (list.vertices().empty()) return;
+  gl_.Viewport(0, 0, fb_width_, fb_height_);
+  gl_.Disable(GL_DEPTH_TEST);
+  gl_.Disable(GL_CULL_FACE);
+  gl_.Enable(GL_BLEND);
+  gl_.BlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+  gl_.UseProgram(program_);
+  gl_.Uniform2f(size_uniform_, static_cast<float>(fb_width_), static_cast<float>(fb_height_));
+  gl_.ActiveTexture(GL_TEXTURE0);
+  gl_.BindTexture(GL_TEXTURE_2D, texture_);
+  gl_.BindVertexArray(vao_);
+  gl_.BindBuffer(GL_ARRAY_BUFFER, vbo_);
+  const auto& v = list.vertices();
+  gl_.BufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(v.size() * sizeof(Vertex)), v.data(),
+                 GL_STREAM_DRAW);
+  gl_.DrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(v.size()));
+  gl_.BindVertexArray(0);
+}
+
+void Renderer::draw(const FrameInput& in, const Viewport& vp, const Camera& cam) {
+  list_->clear();
+  paint_frame(*list_, in, vp, cam);
+  submit(*list_);
+  list_->clear();
+}
+
+void Renderer::draw_figure(const FigureInput& in, const Viewport& vp) {
+  list_->clear();
+  paint_figure(*list_, in, vp);
+  submit(*list_);
+  list_->clear();
+}
+
+}  // namespace sidestep::render

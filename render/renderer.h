@@ -1,0 +1,100 @@
+#pragma once
+// The renderer: draws a recorded run (or a live one, recorded as it goes) into the
+// GL context that is current. It never creates a context: the entry point does
+// (OSMesa offscreen in `sidestep render`, a GLFW window in the editor), then creates
+// a Renderer and calls begin_frame / draw / draw_figure each frame.
+//
+//   auto r = Renderer::create(get_proc, read_default_font(err), err);
+//   r->begin_frame(width, height);
+//   Viewport vp{0, 0, width, height};
+//   Camera cam = fit_run(scenario, recording, scene_viewport(vp, in.options));
+//   r->draw(in, vp, cam);
+#include <memory>
+#include <span>
+#include <string>
+
+#include "camera.h"
+#include "core/params.h"
+#include "core/recording.h"
+#include "draw_list.h"
+#include "font_atlas.h"
+#include "gl_api.h"
+#include "palette.h"
+
+namespace sidestep::render {
+
+struct DrawOptions {
+  bool trails = true;         // the path flown so far, coloured by mode
+  bool markers = true;        // start circles and target squares
+  bool headings = true;       // desired, opinion-guided and safe heading arrows
+  bool safety_radius = true;  // a faint circle of radius r around each aircraft
+  bool pair_lines = true;     // dashed line between aircraft whose opinions are active
+  bool labels = true;         // aircraft names (few aircraft only)
+  bool legend = true;
+  bool header = true;         // label, note and clock above the scene
+  bool opinion_plot = true;   // strip below the scene: each aircraft's z over time
+  int selected = -1;          // aircraft whose filter arcs are drawn; -1: none
+  double plot_time_span = 0.0;  // s, x axis of the opinion plot; 0: the run's end
+  double plot_z_limit = 0.0;    // y axis of the opinion plot is +-this; 0: from the run
+};
+
+// One frame to draw: a run at a time, optionally with a faint ghost run beside it.
+struct FrameInput {
+  const Scenario* scenario = nullptr;
+  const Recording* run = nullptr;
+  double time = 0.0;                 // s; the frame drawn is run->frame_at(time)
+  const Recording* ghost = nullptr;  // e.g. the filter-only run behind the live one
+  std::string label;                 // header, e.g. "with opinions"
+  std::string note;                  // second header line, e.g. flight times
+  DrawOptions options;
+};
+
+// The paper-style figure: trajectories of a whole run, opinions over time below.
+struct FigureInput {
+  const Scenario* scenario = nullptr;
+  const Recording* run = nullptr;
+  std::string title;
+  int arrows = 6;  // opinion-guided heading arrows drawn along each path
+};
+
+class Renderer {
+ public:
+  // Needs a current GL 3.3-core context. Returns null with `error` set on failure.
+  static std::unique_ptr<Renderer> create(GetProcAddress get_proc,
+                                          std::span<const unsigned char> font_ttf,
+                                          std::string& error);
+  ~Renderer();
+  Renderer(const Renderer&) = delete;
+  Renderer& operator=(const Renderer&) = delete;
+
+  // Sets the size of the bound framebuffer and clears it to the background.
+  void begin_frame(int framebuffer_width, int framebuffer_height);
+  // Draws the frame into vp (pixels, origin at the framebuffer's top left).
+  void draw(const FrameInput& in, const Viewport& vp, const Camera& cam);
+  void draw_figure(const FigureInput& in, const Viewport& vp);
+  // Anything else (editor overlays): shapes in framebuffer pixels, drawn at once.
+  DrawList& scratch() { return *list_; }
+  void submit(const DrawList& list);
+
+  const GlApi& gl() const { return gl_; }
+  const FontAtlas& font() const { return *font_; }
+
+ private:
+  Renderer() = default;
+  std::string init(GetProcAddress get_proc, std::span<const unsigned char> font_ttf);
+  GlApi gl_;
+  std::unique_ptr<FontAtlas> font_;
+  std::unique_ptr<DrawList> list_;
+  unsigned program_ = 0, vao_ = 0, vbo_ = 0, texture_ = 0;
+  int size_uniform_ = -1;
+  int fb_width_ = 0, fb_height_ = 0;
+};
+
+// The part of vp where the world is drawn: below the header, above the opinion plot.
+Viewport scene_viewport(const Viewport& vp, const DrawOptions& options);
+// The starts, targets and every recorded position of the run (if any).
+Bounds run_bounds(const Scenario& s, const Recording* run);
+// The camera that shows the starts, targets and every recorded position in vp.
+Camera fit_run(const Scenario& s, const Recording* run, const Viewport& scene_vp);
+
+}  // namespace sidestep::render

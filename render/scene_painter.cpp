@@ -1,0 +1,240 @@
+// One frame of a run: grid, markers, trails, safety radii, pair lines, the selected
+// aircraft's filter arcs, heading arrows, glyphs, labels, legend, header and plot.
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "core/angles.h"
+#include "legend.h"
+#include "opinion_plot.h"
+#include "painters.h"
+
+namespace sidestep::render {
+
+namespace {
+
+constexpr int kHeaderHeight = 48;       // px
+constexpr int kLegendColumn = 200;      // px, used when the viewport is wide
+constexpr std::size_t kTrailBudget = 150000;  // segments per frame over all aircraft
+constexpr std::size_t kFewAircraft = 30;      // labels, arrows and radii up to this many
+
+bool wide(const Viewport& vp) { return vp.width > vp.height * 5 / 4 + kLegendColumn / 2; }
+
+int plot_height(const Viewport& vp) { return std::max(110, vp.height * 22 / 100); }
+
+// Pixel size of an aircraft glyph: the safety radius on screen, kept readable.
+float glyph_size(const Scenario& s, const Camera& cam) {
+  const float from_radius = static_cast<float>(s.model.radius * cam.pixels_per_metre * 0.9);
+  const float least = s.aircraft.size() > 2000 ? 5.0f : 8.0f;
+  return std::clamp(from_radius, least, 18.0f);
+}
+
+void paint_grid(DrawList& out, const Viewport& vp, const Camera& cam) {
+  const double step = nice_step(std::max(vp.width, vp.height) / cam.pixels_per_metre, 10);
+  double x0 = 0, y0 = 0, x1 = 0, y1 = 0;
+  to_world(cam, vp, {static_cast<float>(vp.x), static_cast<float>(vp.y + vp.height)}, x0, y0);
+  to_world(cam, vp, {static_cast<float>(vp.x + vp.width), static_cast<float>(vp.y)}, x1, y1);
+  const float top = static_cast<float>(vp.y), bottom = static_cast<float>(vp.y + vp.height);
+  const float left = static_cast<float>(vp.x), right = static_cast<float>(vp.x + vp.width);
+  for (double x = std::ceil(x0 / step) * step; x <= x1; x += step) {
+    const float px = to_pixel(cam, vp, x, 0).x;
+    out.line({px, top}, {px, bottom}, 1.0f, palette::grid);
+  }
+  for (double y = std::ceil(y0 / step) * step; y <= y1; y += step) {
+    const float py = to_pixel(cam, vp, 0, y).y;
+    out.line({left, py}, {right, py}, 1.0f, palette::grid);
+  }
+  char buf[48];
+  std::snprintf(buf, sizeof buf, "grid %g m", step);
+  out.text({right - 8, bottom - 8}, buf, 12, palette::muted, Align::right);
+}
+
+void paint_markers(DrawList& out, const Scenario& s, const Viewport& vp, const Camera& cam) {
+  const std::size_t n = s.aircraft.size();
+  const bool few = n <= kFewAircraft;
+  const float size = few ? 6.0f : 3.0f;
+  for (std::size_t i = 0; i < n; ++i) {
+    const Rgba c = few ? series_colour(i) : with_alpha(palette::muted, 150);
+    const AircraftDef& a = s.aircraft[i];
+    const Point p0 = to_pixel(cam, vp, a.start[0], a.start[1]);
+    const Point p1 = to_pixel(cam, vp, a.target[0], a.target[1]);
+    if (few) out.circle(p0, size, 2.0f, c);
+    out.rect_outline({p1.x - size, p1.y - size}, {p1.x + size, p1.y + size}, few ? 2.0f : 1.0f, c);
+  }
+}
+
+// The path flown up to `frame`, each segment in the colour of its mode.
+void paint_trails(DrawList& out, const Recording& rec, std::size_t frame, const Viewport& vp,
+                  const Camera& cam, std::uint8_t alpha, bool grey, float width) {
+  const std::size_t n = rec.aircraft;
+  if (n == 0 || frame == 0) return;
+  const std::size_t stride = std::max<std::size_t>(1, frame * n / kTrailBudget + 1);
+  for (std::size_t i = 0; i < n; ++i) {
+    Point prev = to_pixel(cam, vp, rec.x[rec.at(0, i)], rec.y[rec.at(0, i)]);
+    for (std::size_t k = std::min(stride, frame);; k = std::min(k + stride, frame)) {
+      const std::size_t a = rec.at(k, i);
+      const Point p = to_pixel(cam, vp, rec.x[a], rec.y[a]);
+      const Mode m = rec.mode[rec.at(k - std::min(k, stride), i)];
+      if (m != Mode::arrived || k == std::min(stride, frame))
+        out.line(prev, p, width, with_alpha(grey ? palette::ghost : mode_colour(m), alpha));
+      prev = p;
+      if (k == frame) break;
+    }
+  }
+}
+
+void paint_pair_lines(DrawList& out, const Recording& rec, std::size_t frame,
+                      const Viewport& vp, const Camera& cam) {
+  for (int q = rec.pair_begin[frame]; q < rec.pair_begin[frame + 1]; ++q) {
+    const RecordedPair& p = rec.pairs[static_cast<std::size_t>(q)];
+    if (!p.opinion_active) continue;
+    const std::size_t a = rec.at(frame, static_cast<std::size_t>(p.i));
+    const std::size_t b = rec.at(frame, static_cast<std::size_t>(p.j));
+    out.dashed_line(to_pixel(cam, vp, rec.x[a], rec.y[a]), to_pixel(cam, vp, rec.x[b], rec.y[b]),
+                    1.5f, 6.0f, 5.0f, with_alpha(palette::pair_line, 200));
+  }
+}
+
+// The paper's filter figure around one aircraft: the safe headings in green, each
+// unsafe arc split at the bearing into the half the filter leaves to the left
+// (counter-clockwise, yellow) and the half it leaves to the right (red).
+void paint_filter_arcs(DrawList& out, const Recording& rec, std::size_t frame, int selected,
+                       Point c, float glyph) {
+  const float r0 = 2.2f * glyph + 10.0f, r1 = r0 + 7.0f;
+  out.annular_sector(c, r0, r1, 0.0f, 6.2831853f, with_alpha(palette::safe_arc, 150));
+  for (int q = rec.pair_begin[frame]; q < rec.pair_begin[frame + 1]; ++q) {
+    const RecordedPair& p = rec.pairs[static_cast<std::size_t>(q)];
+    if (p.i != selected && p.j != selected) continue;
+    const UnsafeArc& arc = p.i == selected ? p.arc_i : p.arc_j;
+    if (arc.half_width <= 0.0) continue;
+    const float b = static_cast<float>(arc.bearing), w = static_cast<float>(arc.half_width);
+    out.annular_sector(c, r0 - 1.0f, r1 + 1.0f, b, b + w, palette::unsafe_plus);
+    out.annular_sector(c, r0 - 1.0f, r1 + 1.0f, b - w, b, palette::unsafe_minus);
+  }
+}
+
+void paint_headings(DrawList& out, const Recording& rec, std::size_t frame, std::size_t i,
+                    Point c, float glyph) {
+  const std::size_t a = rec.at(frame, i);
+  if (rec.mode[a] == Mode::arrived) return;
+  const float len = 2.2f * glyph + 8.0f;
+  const double desired = rec.desired[a], nominal = rec.nominal[a], safe = rec.safe[a];
+  constexpr double kSame = 0.02;  // rad: arrows closer than this would overlap
+  out.arrow(c, desired, len, 1.5f, palette::desired, true);
+  if (std::abs(wrap(nominal - desired)) > kSame)
+    out.arrow(c, nominal, len, 2.0f, palette::nominal);
+  if (std::abs(wrap(safe - nominal)) > kSame) out.arrow(c, safe, len, 2.0f, palette::safe);
+}
+
+void paint_glyphs(DrawList& out, const Recording& rec, std::size_t frame, const Viewport& vp,
+                  const Camera& cam, float glyph, bool ghost) {
+  const Rgba outline = ghost ? with_alpha(palette::background, 0) : palette::background;
+  for (std::size_t i = 0; i < rec.aircraft; ++i) {
+    const std::size_t a = rec.at(frame, i);
+    const Point p = to_pixel(cam, vp, rec.x[a], rec.y[a]);
+    const Rgba fill = ghost ? with_alpha(palette::ghost, 140) : mode_colour(rec.mode[a]);
+    out.aircraft(p, rec.heading[a], glyph, fill, outline);
+  }
+}
+
+void paint_header(DrawList& out, const FrameInput& in, const Viewport& vp, double time) {
+  const float x0 = static_cast<float>(vp.x + 12), x1 = static_cast<float>(vp.x + vp.width - 12);
+  const float y = static_cast<float>(vp.y);
+  if (!in.label.empty()) out.text({x0, y + 22}, in.label, 18, palette::ink);
+  if (!in.note.empty()) out.text({x0, y + 41}, in.note, 14, palette::muted);
+  char clock[32];
+  std::snprintf(clock, sizeof clock, "t = %.1f s", time);
+  out.text({x1, y + 22}, clock, 18, palette::ink, Align::right);
+}
+
+}  // namespace
+
+Viewport scene_viewport(const Viewport& vp, const DrawOptions& o) {
+  Viewport v = vp;
+  if (o.header) v.y += kHeaderHeight, v.height -= kHeaderHeight;
+  if (o.opinion_plot) v.height -= plot_height(vp);
+  if (o.legend && wide(vp)) v.x += kLegendColumn, v.width -= kLegendColumn;
+  v.width = std::max(v.width, 1), v.height = std::max(v.height, 1);
+  return v;
+}
+
+Bounds run_bounds(const Scenario& s, const Recording* run) {
+  Bounds b;
+  for (const AircraftDef& a : s.aircraft) b.add(a.start[0], a.start[1]), b.add(a.target[0], a.target[1]);
+  if (run)
+    for (std::size_t k = 0; k < run->x.size(); ++k) b.add(run->x[k], run->y[k]);
+  return b;
+}
+
+Camera fit_run(const Scenario& s, const Recording* run, const Viewport& scene_vp) {
+  return fit_camera(run_bounds(s, run), scene_vp, std::max(24, std::min(scene_vp.width, scene_vp.height) / 14));
+}
+
+void paint_frame(DrawList& out, const FrameInput& in, const Viewport& vp, const Camera& cam) {
+  if (!in.scenario || !in.run || in.run->frames() == 0) return;
+  const Scenario& s = *in.scenario;
+  const Recording& rec = *in.run;
+  const DrawOptions& o = in.options;
+  const std::size_t frame = rec.frame_at(in.time);
+  const std::size_t n = rec.aircraft;
+  const bool few = n <= kFewAircraft;
+  const Viewport scene = scene_viewport(vp, o);
+  const float glyph = glyph_size(s, cam);
+
+  paint_grid(out, scene, cam);
+  if (in.ghost && in.ghost->frames() > 0 && in.ghost->aircraft == n) {
+    const std::size_t gf = in.ghost->frame_at(in.time);
+    if (o.trails) paint_trails(out, *in.ghost, gf, scene, cam, 90, true, 2.0f);
+    paint_glyphs(out, *in.ghost, gf, scene, cam, glyph, true);
+  }
+  if (o.markers) paint_markers(out, s, scene, cam);
+  if (o.trails)
+    paint_trails(out, rec, frame, scene, cam, few ? 220 : 110, false, few ? 2.5f : 1.0f);
+  const float radius_px = static_cast<float>(s.model.radius * cam.pixels_per_metre);
+  if (o.safety_radius && n <= 200 && radius_px >= 5.0f)
+    for (std::size_t i = 0; i < n; ++i) {
+      const std::size_t a = rec.at(frame, i);
+      if (rec.mode[a] == Mode::arrived) continue;
+      out.circle(to_pixel(cam, scene, rec.x[a], rec.y[a]), radius_px, 1.5f,
+                 with_alpha(mode_colour(rec.mode[a]), 110));
+    }
+  if (o.pair_lines) paint_pair_lines(out, rec, frame, scene, cam);
+  const auto pixel_of = [&](std::size_t i) {
+    const std::size_t a = rec.at(frame, i);
+    return to_pixel(cam, scene, rec.x[a], rec.y[a]);
+  };
+  if (o.selected >= 0 && static_cast<std::size_t>(o.selected) < n)
+    paint_filter_arcs(out, rec, frame, o.selected, pixel_of(static_cast<std::size_t>(o.selected)), glyph);
+  if (o.headings && few)
+    for (std::size_t i = 0; i < n; ++i) paint_headings(out, rec, frame, i, pixel_of(i), glyph);
+  paint_glyphs(out, rec, frame, scene, cam, glyph, false);
+  if (o.labels && few)
+    for (std::size_t i = 0; i < n && i < s.aircraft.size(); ++i) {
+      const Point p = pixel_of(i);
+      out.text({p.x + glyph * 0.6f + 4.0f, p.y - glyph * 0.6f - 2.0f}, s.aircraft[i].name, 14,
+               series_colour(i));
+    }
+
+  if (o.header) paint_header(out, in, vp, rec.time[frame]);
+  if (o.opinion_plot) {
+    const int h = plot_height(vp);
+    OpinionPlot plot;
+    plot.min = {static_cast<float>(vp.x + 8), static_cast<float>(vp.y + vp.height - h + 6)};
+    plot.max = {static_cast<float>(vp.x + vp.width - 8), static_cast<float>(vp.y + vp.height - 6)};
+    plot.time_span = o.plot_time_span > 0.0 ? o.plot_time_span : rec.end_time();
+    plot.z_limit = o.plot_z_limit;
+    plot.upto_frame = frame;
+    paint_opinion_plot(out, s, rec, plot);
+  }
+  if (o.legend) {
+    const Point at = wide(vp) ? Point{static_cast<float>(vp.x + 10), static_cast<float>(scene.y + 10)}
+                              : Point{static_cast<float>(scene.x + 10), static_cast<float>(scene.y + 10)};
+    LegendItems items;
+    items.headings = o.headings && few;
+    items.arcs = o.selected >= 0;
+    items.ghost = in.ghost != nullptr;
+    paint_legend(out, at, items);
+  }
+}
+
+}  // namespace sidestep::render
