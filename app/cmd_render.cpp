@@ -88,6 +88,16 @@ void draw_frame(render::Renderer& r, const Job& job, double t) {
   r.begin_frame(job.width, job.height);
   const int count = static_cast<int>(job.panels.size());
   const int w = job.width / count;
+  int divider_bottom = job.height;
+  // One world scale and one plot scale for all panels, so they compare directly.
+  render::Bounds bounds;
+  double span = 0.0, zl = 0.0;
+  for (const Panel& p : job.panels) {
+    const render::Bounds b = render::run_bounds(p.scenario, &p.run.recording);
+    bounds.add(b.min_x, b.min_y), bounds.add(b.max_x, b.max_y);
+    span = std::max(span, p.run.recording.end_time());
+    zl = std::max(zl, render::opinion_limit(p.run.recording));
+  }
   if (job.figure) {
     for (int k = 0; k < count; ++k) {
       const Panel& p = job.panels[static_cast<std::size_t>(k)];
@@ -95,23 +105,21 @@ void draw_frame(render::Renderer& r, const Job& job, double t) {
       fig.scenario = &p.scenario;
       fig.run = &p.run.recording;
       fig.title = p.label;
+      fig.subtitle = p.note;
+      fig.bounds = bounds;
+      fig.time_span = span, fig.z_limit = zl;
       r.draw_figure(fig, {k * w, 0, w, job.height});
     }
   } else {
-    // One camera and one plot scale for all panels, so they compare directly.
     render::DrawOptions options;
     options.selected = job.selected;
-    render::Bounds bounds;
-    double span = 0.0, zl = 0.0;
-    for (const Panel& p : job.panels) {
-      const render::Bounds b = render::run_bounds(p.scenario, &p.run.recording);
-      bounds.add(b.min_x, b.min_y), bounds.add(b.max_x, b.max_y);
-      span = std::max(span, p.run.recording.end_time());
-      zl = std::max(zl, render::opinion_limit(p.run.recording));
-    }
     options.plot_time_span = span, options.plot_z_limit = zl;
-    const render::Viewport first{0, 0, w, job.height};
-    const render::Viewport scene = render::scene_viewport(first, options);
+    // Side by side, one legend strip under all panels; alone, the panel has its own.
+    const int legend_h = count > 1 ? r.legend_height(job.width, options) : 0;
+    const int panel_h = job.height - legend_h;
+    options.legend = count == 1;
+    const render::Viewport first{0, 0, w, panel_h};
+    const render::Viewport scene = r.scene_viewport(first, options);
     const render::Camera cam = render::fit_camera(
         bounds, scene, std::max(24, std::min(scene.width, scene.height) / 14));
     for (int k = 0; k < count; ++k) {
@@ -122,17 +130,17 @@ void draw_frame(render::Renderer& r, const Job& job, double t) {
       in.time = t;
       in.label = p.label, in.note = p.note;
       in.options = options;
-      in.options.legend = k == 0;
       // The camera is relative to each panel's scene, so one camera is one world scale.
-      const render::Viewport vp{k * w, 0, w, job.height};
-      r.draw(in, vp, cam);
+      r.draw(in, {k * w, 0, w, panel_h}, cam);
     }
+    if (legend_h > 0) r.draw_legend({0, panel_h, job.width, legend_h}, options);
+    divider_bottom = panel_h;
   }
   if (count > 1) {
     render::DrawList& d = r.scratch();
     d.clear();
     for (int k = 1; k < count; ++k)
-      d.line({static_cast<float>(k * w), 0}, {static_cast<float>(k * w), static_cast<float>(job.height)},
+      d.line({static_cast<float>(k * w), 0}, {static_cast<float>(k * w), static_cast<float>(divider_bottom)},
              2.0f, render::palette::grid);
     r.submit(d);
     d.clear();
@@ -212,7 +220,6 @@ int render_command(const Args& args) {
     for (Panel& p : job.panels) {
       p.run = record_run(p.scenario, interval);
       p.note = flight_times(p.run.summary);
-      if (job.figure) p.label += " \xE2\x80\x94 " + p.note;
     }
 
     auto context = offscreen::OsmesaContext::create(job.width, job.height, err);

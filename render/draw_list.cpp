@@ -138,9 +138,7 @@ void DrawList::aircraft(Point c, double angle, float size, Rgba fill, Rgba outli
 }
 
 float DrawList::text_width(std::string_view s, int size) const {
-  float w = 0.0f;
-  for (std::size_t i = 0; i < s.size();) w += font_.glyph(next_code_point(s, i), size).advance;
-  return w;
+  return render::text_width(font_, s, size);
 }
 
 float DrawList::text(Point at, std::string_view s, int size, Rgba colour, Align align) {

@@ -45,6 +45,7 @@ class DrawList {
   // Returns the advance width in pixels.
   float text(Point at, std::string_view utf8, int size, Rgba colour, Align align = Align::left);
   float text_width(std::string_view utf8, int size) const;
+  const FontAtlas& font() const { return font_; }
 
  private:
   void push(Point p, Rgba c);

@@ -61,13 +61,19 @@ void paint_figure(DrawList& out, const FigureInput& in, const Viewport& vp) {
   if (!in.scenario || !in.run || in.run->frames() == 0) return;
   const Scenario& s = *in.scenario;
   const Recording& rec = *in.run;
-  const int title_h = in.title.empty() ? 8 : 34;
+  const int title_h = in.title.empty() ? 8 : in.subtitle.empty() ? 34 : 52;
   const int plot_h = std::max(120, vp.height * 30 / 100);
-  Viewport scene{vp.x, vp.y + title_h, vp.width, vp.height - title_h - plot_h};
-  const Camera cam = fit_run(s, &rec, scene);
-  if (!in.title.empty())
-    out.text({static_cast<float>(vp.x + vp.width / 2), static_cast<float>(vp.y + 24)}, in.title,
-             18, palette::ink, Align::center);
+  LegendItems items;
+  items.headings = false, items.safety_radius = false;
+  const int legend_h = in.legend ? static_cast<int>(std::ceil(legend_height(out.font(), static_cast<float>(vp.width), items))) : 0;
+  Viewport scene{vp.x, vp.y + title_h, vp.width, vp.height - title_h - plot_h - legend_h};
+  const Camera cam = in.bounds.empty
+                         ? fit_run(s, &rec, scene)
+                         : fit_camera(in.bounds, scene, std::max(24, std::min(scene.width, scene.height) / 14));
+  const float cx = static_cast<float>(vp.x + vp.width / 2);
+  if (!in.title.empty()) out.text({cx, static_cast<float>(vp.y + 24)}, in.title, 18, palette::ink, Align::center);
+  if (!in.subtitle.empty())
+    out.text({cx, static_cast<float>(vp.y + 44)}, in.subtitle, 14, palette::muted, Align::center);
 
   FrameInput frame;
   frame.scenario = &s;
@@ -79,19 +85,22 @@ void paint_figure(DrawList& out, const FigureInput& in, const Viewport& vp) {
   frame.options.headings = false;
   frame.options.safety_radius = false;
   frame.options.pair_lines = false;
+  frame.options.aircraft = false;
   paint_pair_lines_over_time(out, rec, scene, cam);
   paint_frame(out, frame, scene, cam);
   paint_nominal_arrows(out, rec, scene, cam, in.arrows);
 
-  LegendItems items;
-  items.headings = false;
-  paint_legend(out, {static_cast<float>(scene.x + 10), static_cast<float>(scene.y + 6)}, items);
+  if (in.legend)
+    paint_legend(out, {static_cast<float>(vp.x), static_cast<float>(scene.y + scene.height)},
+                 static_cast<float>(vp.width), items);
 
   OpinionPlot plot;
   plot.min = {static_cast<float>(vp.x + 8), static_cast<float>(vp.y + vp.height - plot_h + 4)};
   plot.max = {static_cast<float>(vp.x + vp.width - 8), static_cast<float>(vp.y + vp.height - 4)};
   plot.upto_frame = rec.frames() - 1;
   plot.time_marker = false;
+  plot.time_span = in.time_span;
+  plot.z_limit = in.z_limit;
   paint_opinion_plot(out, s, rec, plot);
 }
 

@@ -94,6 +94,12 @@ FontAtlas FontAtlas::bake(std::span<const unsigned char> ttf, std::string& error
   return f;
 }
 
+float text_width(const FontAtlas& font, std::string_view s, int size) {
+  float w = 0.0f;
+  for (std::size_t i = 0; i < s.size();) w += font.glyph(next_code_point(s, i), size).advance;
+  return w;
+}
+
 static int nearest_size_index(int size) {
   int best = 0;
   for (int k = 0; k < static_cast<int>(std::size(FontAtlas::kSizes)); ++k)

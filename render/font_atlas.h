@@ -42,6 +42,9 @@ class FontAtlas {
   std::vector<float> ascent_;
 };
 
+// The advance width of a string at a size, pixels.
+float text_width(const FontAtlas& font, std::string_view utf8, int size);
+
 // Decode one UTF-8 code point from s at i, advancing i (U+FFFD on bad input).
 char32_t next_code_point(std::string_view s, std::size_t& i);
 

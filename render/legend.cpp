@@ -1,70 +1,98 @@
 #include "legend.h"
 
 #include <algorithm>
+#include <vector>
 
 #include "core/simulation.h"
 
 namespace sidestep::render {
 
 namespace {
-constexpr float kRow = 19.0f, kPad = 8.0f, kSwatch = 26.0f;
-constexpr int kText = 14;
-}  // namespace
 
-Point paint_legend(DrawList& out, Point at, const LegendItems& it) {
-  // Measure first: rows and the widest label.
-  struct Row {
-    int kind;
-    const char* text;
-    Rgba colour;
-  };
-  std::vector<Row> rows;
+constexpr float kRow = 20.0f, kPad = 6.0f, kSwatch = 24.0f, kGap = 18.0f;
+constexpr int kText = 14;
+
+enum class Swatch { glyph, start, target, dashed, circle, arrow_dashed, arrow, band };
+
+struct Entry {
+  Swatch swatch;
+  const char* text;
+  Rgba colour;
+};
+
+std::vector<Entry> entries(const LegendItems& it) {
+  std::vector<Entry> e;
   if (it.modes) {
-    rows.push_back({0, "cruising", palette::cruising});
-    rows.push_back({0, "avoiding", palette::avoiding});
-    rows.push_back({0, "blocking", palette::blocking});
-    rows.push_back({0, "arrived", palette::arrived});
+    e.push_back({Swatch::glyph, "cruising", palette::cruising});
+    e.push_back({Swatch::glyph, "avoiding", palette::avoiding});
+    e.push_back({Swatch::glyph, "blocking", palette::blocking});
+    e.push_back({Swatch::glyph, "arrived", palette::arrived});
   }
-  if (it.ghost) rows.push_back({0, "other run", with_alpha(palette::ghost, 140)});
+  if (it.ghost) e.push_back({Swatch::glyph, "other run", with_alpha(palette::ghost, 140)});
   if (it.markers) {
-    rows.push_back({1, "start", palette::ink});
-    rows.push_back({2, "target", palette::ink});
+    e.push_back({Swatch::start, "start", palette::ink});
+    e.push_back({Swatch::target, "target", palette::ink});
   }
-  if (it.pair_line) rows.push_back({3, "opinions active", palette::pair_line});
+  if (it.safety_radius) e.push_back({Swatch::circle, "r/2 (never overlap)", palette::muted});
+  if (it.pair_line) e.push_back({Swatch::dashed, "opinions active", palette::pair_line});
   if (it.headings) {
-    rows.push_back({4, "desired \xCE\xB8*", palette::desired});
-    rows.push_back({5, "opinion-guided \xCE\xB8n", palette::nominal});
-    rows.push_back({5, "safe \xCE\xB8s", palette::safe});
+    e.push_back({Swatch::arrow_dashed, "desired \xCE\xB8*", palette::desired});
+    e.push_back({Swatch::arrow, "opinion-guided \xCE\xB8n", palette::nominal});
+    e.push_back({Swatch::arrow, "safe \xCE\xB8s", palette::safe});
   }
   if (it.arcs) {
-    rows.push_back({6, "safe headings", with_alpha(palette::safe_arc, 150)});
-    rows.push_back({6, "unsafe: filter turns left", palette::unsafe_plus});
-    rows.push_back({6, "unsafe: filter turns right", palette::unsafe_minus});
+    e.push_back({Swatch::band, "safe headings", with_alpha(palette::safe_arc, 170)});
+    e.push_back({Swatch::band, "unsafe, filter turns left", palette::unsafe_plus});
+    e.push_back({Swatch::band, "unsafe, filter turns right", palette::unsafe_minus});
   }
-  float text_w = 0.0f;
-  for (const Row& r : rows) text_w = std::max(text_w, out.text_width(r.text, kText));
-  const Point size{2 * kPad + kSwatch + 6 + text_w, 2 * kPad + kRow * static_cast<float>(rows.size()) - 4};
-  out.rect(at, {at.x + size.x, at.y + size.y}, palette::panel);
-  out.rect_outline(at, {at.x + size.x, at.y + size.y}, 1.0f, palette::grid);
+  return e;
+}
 
-  for (std::size_t k = 0; k < rows.size(); ++k) {
-    const Row& r = rows[k];
-    const float cy = at.y + kPad + kRow * (static_cast<float>(k) + 0.5f) - 2;
-    const Point c{at.x + kPad + 0.5f * kSwatch, cy};
-    const Point l{at.x + kPad, cy}, e{at.x + kPad + kSwatch, cy};
-    switch (r.kind) {
-      case 0: out.aircraft(c, 0.0, 14.0f, r.colour, palette::background); break;
-      case 1: out.circle(c, 5.0f, 2.0f, r.colour); break;
-      case 2: out.rect_outline({c.x - 5, c.y - 5}, {c.x + 5, c.y + 5}, 2.0f, r.colour); break;
-      case 3: out.dashed_line(l, e, 1.5f, 6.0f, 4.0f, r.colour); break;
-      case 4: out.arrow(l, 0.0, kSwatch, 1.5f, r.colour, true); break;
-      case 5: out.arrow(l, 0.0, kSwatch, 2.0f, r.colour); break;
-      case 6: out.rect({l.x, cy - 3.5f}, {e.x, cy + 3.5f}, r.colour); break;
-      default: break;
-    }
-    out.text({at.x + kPad + kSwatch + 6, cy + 5}, r.text, kText, palette::ink);
+float entry_width(const FontAtlas& font, const Entry& e) {
+  return kSwatch + 5.0f + text_width(font, e.text, kText);
+}
+
+// Calls place(entry, x, row) for each entry, wrapping at width; returns the rows.
+template <class Place>
+int layout(const FontAtlas& font, const std::vector<Entry>& es, float width, Place place) {
+  float x = kPad;
+  int row = 0;
+  for (const Entry& e : es) {
+    const float w = entry_width(font, e);
+    if (x > kPad && x + w > width - kPad) x = kPad, ++row;
+    place(e, x, row);
+    x += w + kGap;
   }
-  return size;
+  return es.empty() ? 0 : row + 1;
+}
+
+void swatch(DrawList& out, const Entry& e, Point l) {
+  const Point c{l.x + 0.5f * kSwatch, l.y}, r{l.x + kSwatch, l.y};
+  switch (e.swatch) {
+    case Swatch::glyph: out.aircraft(c, 0.0, 14.0f, e.colour, palette::background); break;
+    case Swatch::start: out.circle(c, 5.0f, 2.0f, e.colour); break;
+    case Swatch::target: out.rect_outline({c.x - 5, c.y - 5}, {c.x + 5, c.y + 5}, 2.0f, e.colour); break;
+    case Swatch::circle: out.circle(c, 7.0f, 1.5f, e.colour); break;
+    case Swatch::dashed: out.dashed_line(l, r, 1.5f, 6.0f, 4.0f, e.colour); break;
+    case Swatch::arrow_dashed: out.arrow(l, 0.0, kSwatch, 1.5f, e.colour, true); break;
+    case Swatch::arrow: out.arrow(l, 0.0, kSwatch, 2.0f, e.colour); break;
+    case Swatch::band: out.rect({l.x, l.y - 3.0f}, {r.x, l.y + 3.0f}, e.colour); break;
+  }
+}
+
+}  // namespace
+
+float legend_height(const FontAtlas& font, float width, const LegendItems& items) {
+  const int rows = layout(font, entries(items), width, [](const Entry&, float, int) {});
+  return rows == 0 ? 0.0f : 2 * kPad + kRow * static_cast<float>(rows) - 4;
+}
+
+void paint_legend(DrawList& out, Point min, float width, const LegendItems& items) {
+  layout(out.font(), entries(items), width, [&](const Entry& e, float x, int row) {
+    const float cy = min.y + kPad + kRow * (static_cast<float>(row) + 0.5f) - 2;
+    swatch(out, e, {min.x + x, cy});
+    out.text({min.x + x + kSwatch + 5, cy + 5}, e.text, kText, palette::ink);
+  });
 }
 
 }  // namespace sidestep::render

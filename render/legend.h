@@ -1,17 +1,26 @@
 #pragma once
-// The legend box: mode colours, markers, lines, arrows and arcs.
+// The legend: mode colours, markers, lines, arrows and arcs, laid out in rows that
+// wrap to the width given (a strip below the scene).
 #include "draw_list.h"
+#include "font_atlas.h"
 
 namespace sidestep::render {
 
 struct LegendItems {
   bool modes = true, markers = true, pair_line = true;
+  bool safety_radius = true;
   bool headings = true;  // the three heading arrows
   bool arcs = false;     // the selected aircraft's filter arcs
   bool ghost = false;
 };
 
-// Draws the legend with its top left at `at`; returns its size in pixels.
-Point paint_legend(DrawList& out, Point at, const LegendItems& items);
+struct DrawOptions;
+// The entries that go with the drawing options.
+LegendItems legend_items(const DrawOptions& options);
+
+// The strip's height in pixels for a given width.
+float legend_height(const FontAtlas& font, float width, const LegendItems& items);
+// Draws the legend into the strip from `min`, `width` pixels wide.
+void paint_legend(DrawList& out, Point min, float width, const LegendItems& items);
 
 }  // namespace sidestep::render

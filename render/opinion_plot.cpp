@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <vector>
 
 namespace sidestep::render {
 
@@ -31,7 +32,7 @@ static std::string format_tick(double v, double step) {
 void paint_opinion_plot(DrawList& out, const Scenario& s, const Recording& rec,
                         const OpinionPlot& plot) {
   const float left = plot.min.x + 44, right = plot.max.x - 12;
-  const float top = plot.min.y + 8, bottom = plot.max.y - 26;
+  const float top = plot.min.y + 18, bottom = plot.max.y - 26;
   if (right - left < 40 || bottom - top < 20) return;
   out.rect(plot.min, plot.max, palette::panel);
   const double span = plot.time_span > 0.0 ? plot.time_span : std::max(rec.end_time(), 1e-3);
@@ -43,26 +44,32 @@ void paint_opinion_plot(DrawList& out, const Scenario& s, const Recording& rec,
 
   // Axes, grid and ticks.
   const double zstep = nice_step(2 * zl, 4);
-  for (double z = -zl; z <= zl + 1e-9; z += zstep) {
+  for (double z = std::ceil(-zl / zstep - 1e-9) * zstep; z <= zl + 1e-9; z += zstep) {
     const float y = py(z);
     out.line({left, y}, {right, y}, 1.0f, std::abs(z) < 1e-9 ? palette::muted : palette::grid);
     out.text({left - 6, y + 4}, format_tick(z, zstep), 12, palette::muted, Align::right);
   }
   const double tstep = nice_step(span, 8);
+  const float label_w = out.text_width("t (s)", 12);
   for (double t = 0.0; t <= span + 1e-9; t += tstep) {
     const float x = px(t);
     out.line({x, bottom}, {x, bottom + 4}, 1.0f, palette::muted);
-    out.text({x, bottom + 16}, format_tick(t, tstep), 12, palette::muted, Align::center);
+    if (x < right - label_w - 14)  // keep clear of the axis label
+      out.text({x, bottom + 16}, format_tick(t, tstep), 12, palette::muted, Align::center);
   }
   out.line({left, bottom}, {right, bottom}, 1.0f, palette::muted);
   out.line({left, top}, {left, bottom}, 1.0f, palette::muted);
   out.text({right, bottom + 16}, "t (s)", 12, palette::muted, Align::right);
-  out.text({plot.min.x + 4, top + 8}, "z", 14, palette::ink);
+  out.text({left + 6, plot.min.y + 14}, "opinion z", 12, palette::ink);
 
   // One polyline per aircraft, at most ~2 points per pixel column.
   const std::size_t n = std::min(rec.aircraft, plot.max_series);
   const std::size_t last = std::min(plot.upto_frame, rec.frames() ? rec.frames() - 1 : 0);
   const double columns = std::max(1.0, static_cast<double>(right - left));
+  if (!s.opinion.enabled)
+    out.text({0.5f * (left + right), top + 0.25f * (bottom - top)}, "opinions off (filter only)", 14,
+             palette::muted, Align::center);
+  std::vector<Point> label_at;  // line ends, for the names
   const std::size_t stride = std::max<std::size_t>(
       1, static_cast<std::size_t>(static_cast<double>(last + 1) / (2.0 * columns)));
   for (std::size_t i = 0; i < n && rec.frames() > 0; ++i) {
@@ -74,8 +81,19 @@ void paint_opinion_plot(DrawList& out, const Scenario& s, const Recording& rec,
       prev = p;
       if (k == last) break;
     }
-    if (n <= 8 && i < s.aircraft.size())  // name at the line's end
-      out.text({prev.x + 4, prev.y - 4}, s.aircraft[i].name, 12, c);
+    label_at.push_back(prev);
+  }
+  // Names at the line ends, pushed apart vertically so they do not overlap.
+  if (n <= 8 && n <= s.aircraft.size()) {
+    std::vector<std::size_t> order(n);
+    for (std::size_t i = 0; i < n; ++i) order[i] = i;
+    std::sort(order.begin(), order.end(), [&](auto a, auto b) { return label_at[a].y < label_at[b].y; });
+    float floor_y = -1e9f;
+    for (std::size_t i : order) {
+      const float y = std::max(label_at[i].y + 4.0f, floor_y + 13.0f);
+      out.text({label_at[i].x + 4, y}, s.aircraft[i].name, 12, series_colour(i));
+      floor_y = y;
+    }
   }
   if (plot.time_marker && rec.frames() > 0) {
     const float x = px(rec.time[last]);

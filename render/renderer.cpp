@@ -1,7 +1,9 @@
 #include "renderer.h"
 
+#include <cmath>
 #include <cstddef>
 
+#include "legend.h"
 #include "painters.h"
 
 namespace sidestep::render {
@@ -150,6 +152,19 @@ void Renderer::submit(const DrawList& list) {
 void Renderer::draw(const FrameInput& in, const Viewport& vp, const Camera& cam) {
   list_->clear();
   paint_frame(*list_, in, vp, cam);
+  submit(*list_);
+  list_->clear();
+}
+
+int Renderer::legend_height(int width, const DrawOptions& options) const {
+  return static_cast<int>(std::ceil(render::legend_height(*font_, static_cast<float>(width),
+                                                          legend_items(options))));
+}
+
+void Renderer::draw_legend(const Viewport& strip, const DrawOptions& options) {
+  list_->clear();
+  paint_legend(*list_, {static_cast<float>(strip.x), static_cast<float>(strip.y)},
+               static_cast<float>(strip.width), legend_items(options));
   submit(*list_);
   list_->clear();
 }

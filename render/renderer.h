@@ -30,6 +30,7 @@ struct DrawOptions {
   bool safety_radius = true;  // a faint circle of radius r around each aircraft
   bool pair_lines = true;     // dashed line between aircraft whose opinions are active
   bool labels = true;         // aircraft names (few aircraft only)
+  bool aircraft = true;       // the aircraft glyphs (figures leave them out)
   bool legend = true;
   bool header = true;         // label, note and clock above the scene
   bool opinion_plot = true;   // strip below the scene: each aircraft's z over time
@@ -54,8 +55,15 @@ struct FigureInput {
   const Scenario* scenario = nullptr;
   const Recording* run = nullptr;
   std::string title;
-  int arrows = 6;  // opinion-guided heading arrows drawn along each path
+  std::string subtitle;     // e.g. the flight times
+  Bounds bounds;            // the world shown; empty: the run's
+  double time_span = 0.0;   // s, the opinion plot's x axis; 0: the run's end
+  double z_limit = 0.0;     // the opinion plot's y axis; 0: from the run
+  bool legend = true;
+  int arrows = 4;  // opinion-guided heading arrows drawn along each path
 };
+
+Viewport scene_viewport(const Viewport& vp, const DrawOptions& options, const FontAtlas& font);
 
 class Renderer {
  public:
@@ -76,6 +84,12 @@ class Renderer {
   DrawList& scratch() { return *list_; }
   void submit(const DrawList& list);
 
+  Viewport scene_viewport(const Viewport& vp, const DrawOptions& options) const {
+    return render::scene_viewport(vp, options, *font_);
+  }
+  // The legend alone, in a strip of the given width (e.g. under side-by-side panels).
+  int legend_height(int width, const DrawOptions& options) const;
+  void draw_legend(const Viewport& strip, const DrawOptions& options);
   const GlApi& gl() const { return gl_; }
   const FontAtlas& font() const { return *font_; }
 
@@ -90,8 +104,9 @@ class Renderer {
   int fb_width_ = 0, fb_height_ = 0;
 };
 
-// The part of vp where the world is drawn: below the header, above the opinion plot.
-Viewport scene_viewport(const Viewport& vp, const DrawOptions& options);
+// The part of vp where the world is drawn: below the header, above the legend strip
+// and the opinion plot (Renderer::scene_viewport passes the font).
+Viewport scene_viewport(const Viewport& vp, const DrawOptions& options, const FontAtlas& font);
 // The starts, targets and every recorded position of the run (if any).
 Bounds run_bounds(const Scenario& s, const Recording* run);
 // The camera that shows the starts, targets and every recorded position in vp.

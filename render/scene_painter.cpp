@@ -14,11 +14,8 @@ namespace sidestep::render {
 namespace {
 
 constexpr int kHeaderHeight = 48;       // px
-constexpr int kLegendColumn = 200;      // px, used when the viewport is wide
 constexpr std::size_t kTrailBudget = 150000;  // segments per frame over all aircraft
 constexpr std::size_t kFewAircraft = 30;      // labels, arrows and radii up to this many
-
-bool wide(const Viewport& vp) { return vp.width > vp.height * 5 / 4 + kLegendColumn / 2; }
 
 int plot_height(const Viewport& vp) { return std::max(110, vp.height * 22 / 100); }
 
@@ -100,16 +97,16 @@ void paint_pair_lines(DrawList& out, const Recording& rec, std::size_t frame,
 // (counter-clockwise, yellow) and the half it leaves to the right (red).
 void paint_filter_arcs(DrawList& out, const Recording& rec, std::size_t frame, int selected,
                        Point c, float glyph) {
-  const float r0 = 2.2f * glyph + 10.0f, r1 = r0 + 7.0f;
-  out.annular_sector(c, r0, r1, 0.0f, 6.2831853f, with_alpha(palette::safe_arc, 150));
+  const float r0 = glyph + 7.0f, r1 = r0 + 5.0f;
+  out.annular_sector(c, r0, r1, 0.0f, 6.2831853f, with_alpha(palette::safe_arc, 170));
   for (int q = rec.pair_begin[frame]; q < rec.pair_begin[frame + 1]; ++q) {
     const RecordedPair& p = rec.pairs[static_cast<std::size_t>(q)];
     if (p.i != selected && p.j != selected) continue;
     const UnsafeArc& arc = p.i == selected ? p.arc_i : p.arc_j;
     if (arc.half_width <= 0.0) continue;
     const float b = static_cast<float>(arc.bearing), w = static_cast<float>(arc.half_width);
-    out.annular_sector(c, r0 - 1.0f, r1 + 1.0f, b, b + w, palette::unsafe_plus);
-    out.annular_sector(c, r0 - 1.0f, r1 + 1.0f, b - w, b, palette::unsafe_minus);
+    out.annular_sector(c, r0 - 0.5f, r1 + 0.5f, b, b + w, with_alpha(palette::unsafe_plus, 220));
+    out.annular_sector(c, r0 - 0.5f, r1 + 0.5f, b - w, b, with_alpha(palette::unsafe_minus, 220));
   }
 }
 
@@ -149,11 +146,27 @@ void paint_header(DrawList& out, const FrameInput& in, const Viewport& vp, doubl
 
 }  // namespace
 
-Viewport scene_viewport(const Viewport& vp, const DrawOptions& o) {
+LegendItems legend_items(const DrawOptions& o) {
+  LegendItems items;
+  items.markers = o.markers;
+  items.safety_radius = o.safety_radius;
+  items.pair_line = o.pair_lines;
+  items.headings = o.headings;
+  items.arcs = o.selected >= 0;
+  return items;
+}
+
+int legend_strip_height(const Viewport& vp, const DrawOptions& o, const FontAtlas& font) {
+  LegendItems items = legend_items(o);
+  items.ghost = true;  // room for it whether or not a ghost is drawn
+  return static_cast<int>(std::ceil(legend_height(font, static_cast<float>(vp.width), items)));
+}
+
+Viewport scene_viewport(const Viewport& vp, const DrawOptions& o, const FontAtlas& font) {
   Viewport v = vp;
   if (o.header) v.y += kHeaderHeight, v.height -= kHeaderHeight;
   if (o.opinion_plot) v.height -= plot_height(vp);
-  if (o.legend && wide(vp)) v.x += kLegendColumn, v.width -= kLegendColumn;
+  if (o.legend) v.height -= legend_strip_height(vp, o, font);
   v.width = std::max(v.width, 1), v.height = std::max(v.height, 1);
   return v;
 }
@@ -178,7 +191,7 @@ void paint_frame(DrawList& out, const FrameInput& in, const Viewport& vp, const 
   const std::size_t frame = rec.frame_at(in.time);
   const std::size_t n = rec.aircraft;
   const bool few = n <= kFewAircraft;
-  const Viewport scene = scene_viewport(vp, o);
+  const Viewport scene = scene_viewport(vp, o, out.font());
   const float glyph = glyph_size(s, cam);
 
   paint_grid(out, scene, cam);
@@ -190,8 +203,9 @@ void paint_frame(DrawList& out, const FrameInput& in, const Viewport& vp, const 
   if (o.markers) paint_markers(out, s, scene, cam);
   if (o.trails)
     paint_trails(out, rec, frame, scene, cam, few ? 220 : 110, false, few ? 2.5f : 1.0f);
-  const float radius_px = static_cast<float>(s.model.radius * cam.pixels_per_metre);
-  if (o.safety_radius && n <= 200 && radius_px >= 5.0f)
+  // r/2 around each aircraft: two circles overlap exactly when the pair is unsafe.
+  const float radius_px = static_cast<float>(0.5 * s.model.radius * cam.pixels_per_metre);
+  if (o.safety_radius && n <= 200 && radius_px >= 4.0f)
     for (std::size_t i = 0; i < n; ++i) {
       const std::size_t a = rec.at(frame, i);
       if (rec.mode[a] == Mode::arrived) continue;
@@ -207,10 +221,11 @@ void paint_frame(DrawList& out, const FrameInput& in, const Viewport& vp, const 
     paint_filter_arcs(out, rec, frame, o.selected, pixel_of(static_cast<std::size_t>(o.selected)), glyph);
   if (o.headings && few)
     for (std::size_t i = 0; i < n; ++i) paint_headings(out, rec, frame, i, pixel_of(i), glyph);
-  paint_glyphs(out, rec, frame, scene, cam, glyph, false);
+  if (o.aircraft) paint_glyphs(out, rec, frame, scene, cam, glyph, false);
   if (o.labels && few)
     for (std::size_t i = 0; i < n && i < s.aircraft.size(); ++i) {
-      const Point p = pixel_of(i);
+      const AircraftDef& def = s.aircraft[i];
+      const Point p = o.aircraft ? pixel_of(i) : to_pixel(cam, scene, def.target[0], def.target[1]);
       out.text({p.x + glyph * 0.6f + 4.0f, p.y - glyph * 0.6f - 2.0f}, s.aircraft[i].name, 14,
                series_colour(i));
     }
@@ -227,13 +242,10 @@ void paint_frame(DrawList& out, const FrameInput& in, const Viewport& vp, const 
     paint_opinion_plot(out, s, rec, plot);
   }
   if (o.legend) {
-    const Point at = wide(vp) ? Point{static_cast<float>(vp.x + 10), static_cast<float>(scene.y + 10)}
-                              : Point{static_cast<float>(scene.x + 10), static_cast<float>(scene.y + 10)};
-    LegendItems items;
-    items.headings = o.headings && few;
-    items.arcs = o.selected >= 0;
+    LegendItems items = legend_items(o);
     items.ghost = in.ghost != nullptr;
-    paint_legend(out, at, items);
+    paint_legend(out, {static_cast<float>(vp.x), static_cast<float>(scene.y + scene.height)},
+                 static_cast<float>(vp.width), items);
   }
 }
 
