@@ -42,6 +42,9 @@ options:
   --select N               draw the filter arcs of aircraft N (default 0 when the
                            scenario has at most 4 aircraft; -1: none)
   --no-opinion, --seed N, --set SECTION.KEY=VALUE   as for `sidestep run`
+  --supersample            2x2 supersampled frames (default for .png; video
+                           rendering is then about 4x slower)
+  --no-supersample         no supersampling (default for video and folders)
   --quiet                  no text on stdout
   --help                   this text
 
@@ -84,8 +87,8 @@ struct Job {
 };
 
 // Draws all panels side by side at time t into the bound framebuffer.
-void draw_frame(render::Renderer& r, const Job& job, double t) {
-  r.begin_frame(job.width, job.height);
+void draw_frame(render::Renderer& r, const Job& job, double t, float pixel_ratio) {
+  r.begin_frame(job.width, job.height, pixel_ratio);
   const int count = static_cast<int>(job.panels.size());
   const int w = job.width / count;
   int divider_bottom = job.height;
@@ -151,7 +154,8 @@ void draw_frame(render::Renderer& r, const Job& job, double t) {
 
 int render_command(const Args& args) {
   try {
-    std::vector<std::string> flags = {"--compare", "--figure", "--quiet", "--help"};
+    std::vector<std::string> flags = {"--compare", "--figure", "--quiet", "--help",
+                                      "--supersample", "--no-supersample"};
     std::vector<std::string> valued = {"--out", "--width", "--height", "--fps", "--speed",
                                        "--time", "--hold", "--select"};
     flags.insert(flags.end(), kScenarioFlags.begin(), kScenarioFlags.end());
@@ -237,7 +241,11 @@ int render_command(const Args& args) {
       std::fprintf(stderr, "sidestep render: %s\n", err.c_str());
       return 2;
     }
-    render::FrameTarget target(renderer->gl(), job.width, job.height);
+    // Stills are supersampled 2x2; video frames are not (4x the fill on llvmpipe, and
+    // the H.264 encoder smooths edges anyway), see docs/rendering.md.
+    const int scale = opt.has("--supersample") ? 2 : opt.has("--no-supersample") ? 1
+                      : kind == OutputKind::png ? 2 : 1;
+    render::FrameTarget target(renderer->gl(), job.width, job.height, scale);
     if (!target.error().empty()) {
       std::fprintf(stderr, "sidestep render: %s\n", target.error().c_str());
       return 2;
@@ -249,14 +257,14 @@ int render_command(const Args& args) {
     render::Image image{job.width, job.height, {}};
     long frames = 1;
     if (kind == OutputKind::png) {
-      draw_frame(*renderer, job, opt.number("--time", 0.0).value_or(end));
+      draw_frame(*renderer, job, opt.number("--time", 0.0).value_or(end), target.scale());
       target.read_rgba(image.rgba);
       err = output->write(image);
     } else {
       frames = std::max(1L, std::lround((end / speed + hold) * fps));
       ProgressBar bar("rendering", frames);
       for (long k = 0; k < frames && err.empty(); ++k) {
-        draw_frame(*renderer, job, std::min(end, static_cast<double>(k) / fps * speed));
+        draw_frame(*renderer, job, std::min(end, static_cast<double>(k) / fps * speed), target.scale());
         target.read_rgba(image.rgba);
         err = output->write(image);
         bar.update(k + 1);

@@ -5,8 +5,8 @@
 
 namespace sidestep::render {
 
-FrameTarget::FrameTarget(const GlApi& gl, int width, int height, int samples)
-    : gl_(gl), width_(width), height_(height) {
+FrameTarget::FrameTarget(const GlApi& gl, int width, int height, int scale, int samples)
+    : gl_(gl), width_(width), height_(height), scale_(std::clamp(scale, 1, 2)) {
   GLint max_samples = 0;
   gl_.GetIntegerv(GL_MAX_SAMPLES, &max_samples);
   samples = std::clamp(samples, 0, static_cast<int>(max_samples));
@@ -17,7 +17,8 @@ FrameTarget::FrameTarget(const GlApi& gl, int width, int height, int samples)
   msaa_colour_ = ids[0], resolve_colour_ = ids[1];
 
   gl_.BindRenderbuffer(GL_RENDERBUFFER, msaa_colour_);
-  gl_.RenderbufferStorageMultisample(GL_RENDERBUFFER, samples, GL_RGBA8, width, height);
+  gl_.RenderbufferStorageMultisample(GL_RENDERBUFFER, samples, GL_RGBA8, width * scale_,
+                                     height * scale_);
   gl_.BindFramebuffer(GL_FRAMEBUFFER, msaa_fbo_);
   gl_.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, msaa_colour_);
   if (gl_.CheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
@@ -47,8 +48,9 @@ void FrameTarget::bind() { gl_.BindFramebuffer(GL_FRAMEBUFFER, msaa_fbo_); }
 void FrameTarget::read_rgba(std::vector<std::uint8_t>& out) {
   gl_.BindFramebuffer(GL_READ_FRAMEBUFFER, msaa_fbo_);
   gl_.BindFramebuffer(GL_DRAW_FRAMEBUFFER, resolve_fbo_);
-  gl_.BlitFramebuffer(0, 0, width_, height_, 0, 0, width_, height_, GL_COLOR_BUFFER_BIT,
-                      GL_NEAREST);
+  // Halving with linear filtering averages each 2x2 block (a box filter).
+  gl_.BlitFramebuffer(0, 0, width_ * scale_, height_ * scale_, 0, 0, width_, height_,
+                      GL_COLOR_BUFFER_BIT, scale_ > 1 ? GL_LINEAR : GL_NEAREST);
   gl_.BindFramebuffer(GL_READ_FRAMEBUFFER, resolve_fbo_);
   const std::size_t row = static_cast<std::size_t>(width_) * 4;
   rows_.resize(row * static_cast<std::size_t>(height_));

@@ -1,6 +1,8 @@
 #pragma once
-// An offscreen framebuffer to draw into (4x multisampled) and read back as RGBA8,
-// top row first. It lives in whatever context is current; it creates no context.
+// An offscreen framebuffer to draw into and read back as RGBA8, top row first.
+// Antialiasing by supersampling: drawn at `scale` times the size (pass scale() to
+// Renderer::begin_frame as the pixel ratio) and filtered down on read (on llvmpipe
+// this is several times faster than 4x MSAA). It creates no context.
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -12,7 +14,8 @@ namespace sidestep::render {
 class FrameTarget {
  public:
   // Needs a current context; check error() after constructing.
-  FrameTarget(const GlApi& gl, int width, int height, int samples = 4);
+  // scale 1 or 2 (2x2 supersampling); samples > 0 adds multisampling as well.
+  FrameTarget(const GlApi& gl, int width, int height, int scale = 2, int samples = 0);
   ~FrameTarget();
   FrameTarget(const FrameTarget&) = delete;
   FrameTarget& operator=(const FrameTarget&) = delete;
@@ -20,13 +23,14 @@ class FrameTarget {
   const std::string& error() const { return error_; }
   int width() const { return width_; }
   int height() const { return height_; }
+  float scale() const { return static_cast<float>(scale_); }
   void bind();  // draw into it
   // Resolves the samples and reads the pixels: width * height * 4 bytes, rows top first.
   void read_rgba(std::vector<std::uint8_t>& out);
 
  private:
   const GlApi& gl_;
-  int width_, height_;
+  int width_, height_, scale_;
   unsigned msaa_fbo_ = 0, msaa_colour_ = 0, resolve_fbo_ = 0, resolve_colour_ = 0;
   std::vector<std::uint8_t> rows_;
   std::string error_;

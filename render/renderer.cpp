@@ -120,9 +120,9 @@ Renderer::~Renderer() {
   if (tex) gl_.DeleteTextures(1, &tex);
 }
 
-void Renderer::begin_frame(int width, int height) {
-  fb_width_ = width, fb_height_ = height;
-  gl_.Viewport(0, 0, width, height);
+void Renderer::begin_frame(int width, int height, float pixel_ratio) {
+  fb_width_ = width, fb_height_ = height, pixel_ratio_ = pixel_ratio > 0.0f ? pixel_ratio : 1.0f;
+  gl_.Viewport(0, 0, physical(width), physical(height));
   gl_.Disable(GL_SCISSOR_TEST);
   const Rgba bg = palette::background;
   gl_.ClearColor(bg.r / 255.0f, bg.g / 255.0f, bg.b / 255.0f, 1.0f);
@@ -131,7 +131,7 @@ void Renderer::begin_frame(int width, int height) {
 
 void Renderer::submit(const DrawList& list) {
   if (list.vertices().empty()) return;
-  gl_.Viewport(0, 0, fb_width_, fb_height_);
+  gl_.Viewport(0, 0, physical(fb_width_), physical(fb_height_));
   gl_.Disable(GL_DEPTH_TEST);
   gl_.Disable(GL_CULL_FACE);
   gl_.Enable(GL_BLEND);

@@ -9,6 +9,7 @@
 //   Viewport vp{0, 0, width, height};
 //   Camera cam = fit_run(scenario, recording, scene_viewport(vp, in.options));
 //   r->draw(in, vp, cam);
+#include <cmath>
 #include <memory>
 #include <span>
 #include <string>
@@ -75,8 +76,10 @@ class Renderer {
   Renderer(const Renderer&) = delete;
   Renderer& operator=(const Renderer&) = delete;
 
-  // Sets the size of the bound framebuffer and clears it to the background.
-  void begin_frame(int framebuffer_width, int framebuffer_height);
+  // Sets the size of the bound framebuffer and clears it to the background. Width and
+  // height are in drawing pixels; pixel_ratio framebuffer pixels make one (HiDPI
+  // windows, supersampled offscreen targets).
+  void begin_frame(int framebuffer_width, int framebuffer_height, float pixel_ratio = 1.0f);
   // Draws the frame into vp (pixels, origin at the framebuffer's top left).
   void draw(const FrameInput& in, const Viewport& vp, const Camera& cam);
   void draw_figure(const FigureInput& in, const Viewport& vp);
@@ -96,12 +99,14 @@ class Renderer {
  private:
   Renderer() = default;
   std::string init(GetProcAddress get_proc, std::span<const unsigned char> font_ttf);
+  int physical(int pixels) const { return static_cast<int>(std::lround(pixels * pixel_ratio_)); }
   GlApi gl_;
   std::unique_ptr<FontAtlas> font_;
   std::unique_ptr<DrawList> list_;
   unsigned program_ = 0, vao_ = 0, vbo_ = 0, texture_ = 0;
   int size_uniform_ = -1;
   int fb_width_ = 0, fb_height_ = 0;
+  float pixel_ratio_ = 1.0f;
 };
 
 // The part of vp where the world is drawn: below the header, above the legend strip
