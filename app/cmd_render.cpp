@@ -123,8 +123,7 @@ void draw_frame(render::Renderer& r, const Job& job, double t, float pixel_ratio
     options.legend = count == 1;
     const render::Viewport first{0, 0, w, panel_h};
     const render::Viewport scene = r.scene_viewport(first, options);
-    const render::Camera cam = render::fit_camera(
-        bounds, scene, std::max(24, std::min(scene.width, scene.height) / 14));
+    const render::Camera cam = render::fit_camera(bounds, scene, render::fit_margin(scene));
     for (int k = 0; k < count; ++k) {
       const Panel& p = job.panels[static_cast<std::size_t>(k)];
       render::FrameInput in;

@@ -37,6 +37,10 @@ Camera fit_camera(const Bounds& b, const Viewport& vp, int margin_px) {
   return c;
 }
 
+int fit_margin(const Viewport& vp) {
+  return std::clamp(std::min(vp.width, vp.height) / 14, 4, 40);
+}
+
 void zoom_about(Camera& c, const Viewport& vp, Point pixel, double factor) {
   double wx = 0, wy = 0;
   to_world(c, vp, pixel, wx, wy);

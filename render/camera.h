@@ -32,6 +32,9 @@ void to_world(const Camera& c, const Viewport& vp, Point pixel, double& x, doubl
 // The camera that shows b inside vp with margin_px pixels free on every side.
 Camera fit_camera(const Bounds& b, const Viewport& vp, int margin_px);
 
+// A margin that suits the viewport: about 7% of its smaller side, 4 to 40 pixels.
+int fit_margin(const Viewport& vp);
+
 // Zoom by factor keeping the world point under `pixel` fixed (mouse-wheel zoom).
 void zoom_about(Camera& c, const Viewport& vp, Point pixel, double factor);
 // Move the view by a drag of (dx, dy) pixels.

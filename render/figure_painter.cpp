@@ -62,14 +62,14 @@ void paint_figure(DrawList& out, const FigureInput& in, const Viewport& vp) {
   const Scenario& s = *in.scenario;
   const Recording& rec = *in.run;
   const int title_h = in.title.empty() ? 8 : in.subtitle.empty() ? 34 : 52;
-  const int plot_h = std::max(120, vp.height * 30 / 100);
+  const int plot_h = std::clamp(vp.height * 30 / 100, 80, 320);
   LegendItems items;
   items.headings = false, items.safety_radius = false;
   const int legend_h = in.legend ? static_cast<int>(std::ceil(legend_height(out.font(), static_cast<float>(vp.width), items))) : 0;
   Viewport scene{vp.x, vp.y + title_h, vp.width, vp.height - title_h - plot_h - legend_h};
   const Camera cam = in.bounds.empty
                          ? fit_run(s, &rec, scene)
-                         : fit_camera(in.bounds, scene, std::max(24, std::min(scene.width, scene.height) / 14));
+                         : fit_camera(in.bounds, scene, fit_margin(scene));
   const float cx = static_cast<float>(vp.x + vp.width / 2);
   if (!in.title.empty()) out.text({cx, static_cast<float>(vp.y + 24)}, in.title, 18, palette::ink, Align::center);
   if (!in.subtitle.empty())

@@ -33,7 +33,7 @@ void paint_opinion_plot(DrawList& out, const Scenario& s, const Recording& rec,
                         const OpinionPlot& plot) {
   const float left = plot.min.x + 44, right = plot.max.x - 12;
   const float top = plot.min.y + 18, bottom = plot.max.y - 26;
-  if (right - left < 40 || bottom - top < 20) return;
+  if (right - left < 40 || bottom - top < 10) return;
   out.rect(plot.min, plot.max, palette::panel);
   const double span = plot.time_span > 0.0 ? plot.time_span : std::max(rec.end_time(), 1e-3);
   const double zl = plot.z_limit > 0.0 ? plot.z_limit : opinion_limit(rec);
@@ -43,7 +43,7 @@ void paint_opinion_plot(DrawList& out, const Scenario& s, const Recording& rec,
   };
 
   // Axes, grid and ticks.
-  const double zstep = nice_step(2 * zl, 4);
+  const double zstep = nice_step(2 * zl, std::max(1, static_cast<int>((bottom - top) / 28)));
   for (double z = std::ceil(-zl / zstep - 1e-9) * zstep; z <= zl + 1e-9; z += zstep) {
     const float y = py(z);
     out.line({left, y}, {right, y}, 1.0f, std::abs(z) < 1e-9 ? palette::muted : palette::grid);

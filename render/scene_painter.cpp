@@ -17,7 +17,7 @@ constexpr int kHeaderHeight = 48;       // px
 constexpr std::size_t kTrailBudget = 150000;  // segments per frame over all aircraft
 constexpr std::size_t kFewAircraft = 30;      // labels, arrows and radii up to this many
 
-int plot_height(const Viewport& vp) { return std::max(110, vp.height * 22 / 100); }
+int plot_height(const Viewport& vp) { return std::clamp(vp.height * 22 / 100, 90, 200); }
 
 // Pixel size of an aircraft glyph: the safety radius on screen, kept readable.
 float glyph_size(const Scenario& s, const Camera& cam) {
@@ -180,7 +180,7 @@ Bounds run_bounds(const Scenario& s, const Recording* run) {
 }
 
 Camera fit_run(const Scenario& s, const Recording* run, const Viewport& scene_vp) {
-  return fit_camera(run_bounds(s, run), scene_vp, std::max(24, std::min(scene_vp.width, scene_vp.height) / 14));
+  return fit_camera(run_bounds(s, run), scene_vp, fit_margin(scene_vp));
 }
 
 void paint_frame(DrawList& out, const FrameInput& in, const Viewport& vp, const Camera& cam) {

@@ -1,9 +1,14 @@
 add_executable(sidestep_tests
   test_filter.cpp
+  test_recording.cpp
+  test_render_cli.cpp
+  test_render_frame.cpp
 )
-target_link_libraries(sidestep_tests PRIVATE sidestep_core sidestep_warnings GTest::gtest_main)
+target_link_libraries(sidestep_tests PRIVATE sidestep_core sidestep_render sidestep_offscreen
+                      sidestep_warnings GTest::gtest_main nlohmann_json::nlohmann_json)
 target_compile_definitions(sidestep_tests PRIVATE
   SIDESTEP_SCENARIOS="${PROJECT_SOURCE_DIR}/scenarios"
+  SIDESTEP_GOLDEN="${CMAKE_CURRENT_SOURCE_DIR}/golden"
   SIDESTEP_BIN="${CMAKE_BINARY_DIR}/bin")
 include(GoogleTest)
 gtest_discover_tests(sidestep_tests DISCOVERY_TIMEOUT 60)
