@@ -57,16 +57,37 @@ struct Panel {
   std::string label, note;
 };
 
+// The header's second line: each flight time (or a summary of many), and the
+// longest time an aircraft spent blocking.
 std::string flight_times(const Summary& s) {
+  char buf[160];
   std::string out;
-  for (const AircraftSummary& a : s.aircraft) {
-    char buf[96];
-    if (a.flight_time)
-      std::snprintf(buf, sizeof buf, "%s %s %.1f s", out.empty() ? "flight time" : " \xC2\xB7",
-                    a.name.c_str(), *a.flight_time);
-    else
-      std::snprintf(buf, sizeof buf, "%s %s not arrived", out.empty() ? "flight time" : " \xC2\xB7",
-                    a.name.c_str());
+  double blocking = 0.0;
+  for (const AircraftSummary& a : s.aircraft) blocking = std::max(blocking, a.time_blocking);
+  if (s.aircraft.size() <= 4) {
+    for (const AircraftSummary& a : s.aircraft) {
+      const char* sep = out.empty() ? "flight time" : " \xC2\xB7";
+      if (a.flight_time)
+        std::snprintf(buf, sizeof buf, "%s %s %.1f s", sep, a.name.c_str(), *a.flight_time);
+      else
+        std::snprintf(buf, sizeof buf, "%s %s did not arrive", sep, a.name.c_str());
+      out += buf;
+    }
+  } else {
+    std::size_t arrived = 0;
+    double total = 0.0, longest = 0.0;
+    for (const AircraftSummary& a : s.aircraft)
+      if (a.flight_time) ++arrived, total += *a.flight_time, longest = std::max(longest, *a.flight_time);
+    std::snprintf(buf, sizeof buf, "arrived %zu of %zu", arrived, s.aircraft.size());
+    out = buf;
+    if (arrived > 0) {
+      std::snprintf(buf, sizeof buf, " \xC2\xB7 flight time mean %.1f s, longest %.1f s",
+                    total / static_cast<double>(arrived), longest);
+      out += buf;
+    }
+  }
+  if (blocking >= 0.05) {
+    std::snprintf(buf, sizeof buf, " \xC2\xB7 blocking up to %.1f s", blocking);
     out += buf;
   }
   return out;

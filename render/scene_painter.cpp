@@ -23,7 +23,7 @@ int plot_height(const Viewport& vp) { return std::clamp(vp.height * 22 / 100, 90
 float glyph_size(const Scenario& s, const Camera& cam) {
   const float from_radius = static_cast<float>(s.model.radius * cam.pixels_per_metre * 0.9);
   const float least = s.aircraft.size() > 2000 ? 5.0f : 8.0f;
-  return std::clamp(from_radius, least, 18.0f);
+  return std::clamp(from_radius, least, 22.0f);
 }
 
 void paint_grid(DrawList& out, const Viewport& vp, const Camera& cam) {
@@ -242,8 +242,10 @@ void paint_frame(DrawList& out, const FrameInput& in, const Viewport& vp, const 
     paint_opinion_plot(out, s, rec, plot);
   }
   if (o.legend) {
-    LegendItems items = legend_items(o);
+    LegendItems items = legend_items(o);  // only what this frame draws
     items.ghost = in.ghost != nullptr;
+    items.headings = o.headings && few;
+    items.safety_radius = o.safety_radius && n <= 200 && radius_px >= 4.0f;
     paint_legend(out, {static_cast<float>(vp.x), static_cast<float>(scene.y + scene.height)},
                  static_cast<float>(vp.width), items);
   }
