@@ -38,13 +38,58 @@ void DrawList::push(float x, float y, float u, float v, Rgba c) {
 
 void DrawList::push(Point p, Rgba c) { push(p.x, p.y, white_u_, white_v_, c); }
 
-void DrawList::triangle(Point a, Point b, Point c, Rgba colour) {
+void DrawList::raw_triangle(Point a, Point b, Point c, Rgba colour) {
   push(a, colour), push(b, colour), push(c, colour);
 }
 
+void DrawList::triangle(Point a, Point b, Point c, Rgba colour) {
+  const Point pts[3] = {a, b, c};
+  polygon(pts, 3, colour);
+}
+
+void DrawList::polygon(const Point* p, int n, Rgba colour) {
+  if (n < 3) return;
+  if (!antialias_) {
+    for (int k = 1; k + 1 < n; ++k) raw_triangle(p[0], p[k], p[k + 1], colour);
+    return;
+  }
+  // Outward vertex normals (ImGui's AddConvexPolyFilled): the fill shrinks by half a
+  // pixel, the fringe grows by half a pixel and fades out.
+  float area = 0.0f;
+  for (int k = 0; k < n; ++k) {
+    const Point a = p[k], b = p[(k + 1) % n];
+    area += a.x * b.y - b.x * a.y;
+  }
+  const float side = area > 0.0f ? 1.0f : -1.0f;
+  constexpr int kMax = 16;
+  if (n > kMax) return;
+  Point edge_normal[kMax], inner[kMax], outer[kMax];
+  for (int k = 0; k < n; ++k) {
+    const Point a = p[k], b = p[(k + 1) % n];
+    const float dx = b.x - a.x, dy = b.y - a.y;
+    const float len = std::max(std::sqrt(dx * dx + dy * dy), 1e-6f);
+    edge_normal[k] = {side * dy / len, -side * dx / len};
+  }
+  for (int k = 0; k < n; ++k) {
+    const Point n0 = edge_normal[(k + n - 1) % n], n1 = edge_normal[k];
+    float mx = 0.5f * (n0.x + n1.x), my = 0.5f * (n0.y + n1.y);
+    const float d2 = std::max(mx * mx + my * my, 0.2f);  // limit the miter at sharp tips
+    mx /= d2, my /= d2;
+    inner[k] = {p[k].x - 0.5f * mx, p[k].y - 0.5f * my};
+    outer[k] = {p[k].x + 0.5f * mx, p[k].y + 0.5f * my};
+  }
+  const Rgba clear = with_alpha(colour, 0);
+  for (int k = 1; k + 1 < n; ++k) raw_triangle(inner[0], inner[k], inner[k + 1], colour);
+  for (int k = 0; k < n; ++k) {
+    const int m = (k + 1) % n;
+    push(inner[k], colour), push(inner[m], colour), push(outer[m], clear);
+    push(inner[k], colour), push(outer[m], clear), push(outer[k], clear);
+  }
+}
+
 void DrawList::rect(Point lo, Point hi, Rgba colour) {
-  triangle(lo, {hi.x, lo.y}, hi, colour);
-  triangle(lo, hi, {lo.x, hi.y}, colour);
+  raw_triangle(lo, {hi.x, lo.y}, hi, colour);
+  raw_triangle(lo, hi, {lo.x, hi.y}, colour);
 }
 
 void DrawList::rect_outline(Point lo, Point hi, float w, Rgba colour) {
@@ -58,11 +103,24 @@ void DrawList::line(Point a, Point b, float width, Rgba colour) {
   const float dx = b.x - a.x, dy = b.y - a.y;
   const float len = std::sqrt(dx * dx + dy * dy);
   if (len <= 1e-6f) return;
-  const float nx = -dy / len * 0.5f * width, ny = dx / len * 0.5f * width;
-  const Point p0{a.x + nx, a.y + ny}, p1{b.x + nx, b.y + ny}, p2{b.x - nx, b.y - ny},
-      p3{a.x - nx, a.y - ny};
-  triangle(p0, p1, p2, colour);
-  triangle(p0, p2, p3, colour);
+  const float ux = -dy / len, uy = dx / len;  // unit normal
+  const auto quad = [&](float h0, float h1, Rgba c0, Rgba c1) {
+    const Point a0{a.x + ux * h0, a.y + uy * h0}, b0{b.x + ux * h0, b.y + uy * h0};
+    const Point a1{a.x + ux * h1, a.y + uy * h1}, b1{b.x + ux * h1, b.y + uy * h1};
+    push(a0, c0), push(b0, c0), push(b1, c1);
+    push(a0, c0), push(b1, c1), push(a1, c1);
+  };
+  if (!antialias_) {
+    quad(-0.5f * width, 0.5f * width, colour, colour);
+    return;
+  }
+  if (width < 1.0f)  // thinner than a pixel: a 1 px line, fainter
+    colour.a = static_cast<std::uint8_t>(colour.a * std::max(width, 0.0f)), width = 1.0f;
+  const float core = 0.5f * width - 0.5f, edge = 0.5f * width + 0.5f;
+  const Rgba clear = with_alpha(colour, 0);
+  if (core > 0.0f) quad(-core, core, colour, colour);
+  quad(core, edge, colour, clear);
+  quad(-core, -edge, colour, clear);
 }
 
 void DrawList::dashed_line(Point a, Point b, float width, float dash, float gap, Rgba colour) {
@@ -75,13 +133,15 @@ void DrawList::dashed_line(Point a, Point b, float width, float dash, float gap,
 }
 
 void DrawList::disc(Point c, float radius, Rgba colour) {
+  const float core = antialias_ ? std::max(0.0f, radius - 0.5f) : radius;
   const int n = circle_segments(radius);
   for (int k = 0; k < n; ++k) {
     const float a0 = kTau * static_cast<float>(k) / static_cast<float>(n);
     const float a1 = kTau * static_cast<float>(k + 1) / static_cast<float>(n);
-    triangle(c, {c.x + radius * std::cos(a0), c.y + radius * std::sin(a0)},
-             {c.x + radius * std::cos(a1), c.y + radius * std::sin(a1)}, colour);
+    raw_triangle(c, {c.x + core * std::cos(a0), c.y + core * std::sin(a0)},
+                 {c.x + core * std::cos(a1), c.y + core * std::sin(a1)}, colour);
   }
+  if (antialias_) band(c, core, radius + 0.5f, 0.0f, kTau, colour, with_alpha(colour, 0));
 }
 
 void DrawList::circle(Point c, float radius, float width, Rgba colour) {
@@ -89,9 +149,9 @@ void DrawList::circle(Point c, float radius, float width, Rgba colour) {
                  colour);
 }
 
-void DrawList::annular_sector(Point c, float r0, float r1, float a0, float a1, Rgba colour) {
+void DrawList::band(Point c, float r0, float r1, float a0, float a1, Rgba inner, Rgba outer) {
   const float span = a1 - a0;
-  if (span <= 0.0f) return;
+  if (span <= 0.0f || r1 <= r0) return;
   const int n = std::max(2, static_cast<int>(circle_segments(r1) * span / kTau) + 1);
   for (int k = 0; k < n; ++k) {
     const float t0 = a0 + span * static_cast<float>(k) / static_cast<float>(n);
@@ -99,9 +159,25 @@ void DrawList::annular_sector(Point c, float r0, float r1, float a0, float a1, R
     const Point d0 = direction(t0), d1 = direction(t1);
     const Point i0 = along(c, d0, r0), o0 = along(c, d0, r1), i1 = along(c, d1, r0),
                 o1 = along(c, d1, r1);
-    triangle(i0, o0, o1, colour);
-    triangle(i0, o1, i1, colour);
+    push(i0, inner), push(o0, outer), push(o1, outer);
+    push(i0, inner), push(o1, outer), push(i1, inner);
   }
+}
+
+void DrawList::annular_sector(Point c, float r0, float r1, float a0, float a1, Rgba colour) {
+  if (!antialias_) {
+    band(c, r0, r1, a0, a1, colour, colour);
+    return;
+  }
+  if (r1 - r0 < 1.0f) {  // thinner than a pixel: fainter, one pixel wide
+    const float mid = 0.5f * (r0 + r1);
+    colour.a = static_cast<std::uint8_t>(colour.a * std::max(r1 - r0, 0.0f));
+    r0 = mid - 0.5f, r1 = mid + 0.5f;
+  }
+  const Rgba clear = with_alpha(colour, 0);
+  band(c, std::max(0.0f, r0 - 0.5f), r0 + 0.5f, a0, a1, clear, colour);
+  band(c, r0 + 0.5f, r1 - 0.5f, a0, a1, colour, colour);
+  band(c, r1 - 0.5f, r1 + 0.5f, a0, a1, colour, clear);
 }
 
 void DrawList::arrow(Point from, double angle, float length, float width, Rgba colour,
@@ -131,10 +207,11 @@ void DrawList::aircraft(Point c, double angle, float size, Rgba fill, Rgba outli
   const Point left_o = along(along(c, d, -0.8f * s - o), n, 0.8f * s + 1.3f * o);
   const Point right_o = along(along(c, d, -0.8f * s - o), n, -0.8f * s - 1.3f * o);
   const Point notch_o = along(c, d, -0.35f * s - o);
-  triangle(nose_o, left_o, notch_o, outline);
-  triangle(nose_o, notch_o, right_o, outline);
-  triangle(nose, left, notch, fill);
-  triangle(nose, notch, right, fill);
+  // Star-shaped from the notch: filled as a fan from it.
+  const Point outline_pts[4] = {notch_o, right_o, nose_o, left_o};
+  const Point fill_pts[4] = {notch, right, nose, left};
+  if (outline.a > 0) polygon(outline_pts, 4, outline);
+  polygon(fill_pts, 4, fill);
 }
 
 float DrawList::text_width(std::string_view s, int size) const {

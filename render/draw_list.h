@@ -1,6 +1,8 @@
 #pragma once
 // Triangles in framebuffer pixels, built on the CPU and drawn in one call (the way
 // Dear ImGui's ImDrawList works). Lines are thin quads: core profile has no wide lines.
+// Edges are antialiased like ImGui's: a 1 px fringe fading to transparent (cheap on
+// llvmpipe, unlike multisampling).
 #include <cstdint>
 #include <string_view>
 #include <vector>
@@ -25,9 +27,14 @@ class DrawList {
   explicit DrawList(const FontAtlas& font);
 
   void clear() { vertices_.clear(); }
+  // Fringe antialiasing on (default) or off (e.g. thousands of thin trails).
+  void set_antialias(bool on) { antialias_ = on; }
+  bool antialias() const { return antialias_; }
   const std::vector<Vertex>& vertices() const { return vertices_; }
 
   void triangle(Point a, Point b, Point c, Rgba colour);
+  // A polygon that is star-shaped from its first point (filled as a fan from it).
+  void polygon(const Point* points, int count, Rgba colour);
   void rect(Point min, Point max, Rgba colour);
   void rect_outline(Point min, Point max, float width, Rgba colour);
   void line(Point a, Point b, float width, Rgba colour);
@@ -49,10 +56,14 @@ class DrawList {
 
  private:
   void push(Point p, Rgba c);
+  void raw_triangle(Point a, Point b, Point c, Rgba colour);
+  // A band between radii r0 and r1 over a0..a1, colours at the inner and outer edge.
+  void band(Point c, float r0, float r1, float a0, float a1, Rgba inner, Rgba outer);
   void push(float x, float y, float u, float v, Rgba c);
   const FontAtlas& font_;
   std::vector<Vertex> vertices_;
   float white_u_, white_v_;
+  bool antialias_ = true;
 };
 
 }  // namespace sidestep::render

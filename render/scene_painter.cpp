@@ -201,8 +201,12 @@ void paint_frame(DrawList& out, const FrameInput& in, const Viewport& vp, const 
     paint_glyphs(out, *in.ghost, gf, scene, cam, glyph, true);
   }
   if (o.markers) paint_markers(out, s, scene, cam);
-  if (o.trails)
+  if (o.trails) {
+    const bool aa = out.antialias();
+    out.set_antialias(aa && few);  // thousands of 1 px trails: the fringe triples the cost
     paint_trails(out, rec, frame, scene, cam, few ? 220 : 110, false, few ? 2.5f : 1.0f);
+    out.set_antialias(aa);
+  }
   // r/2 around each aircraft: two circles overlap exactly when the pair is unsafe.
   const float radius_px = static_cast<float>(0.5 * s.model.radius * cam.pixels_per_metre);
   if (o.safety_radius && n <= 200 && radius_px >= 4.0f)
