@@ -16,13 +16,14 @@ namespace {
 constexpr int kHeaderHeight = 48;       // px
 constexpr std::size_t kTrailBudget = 150000;  // segments per frame over all aircraft
 constexpr std::size_t kFewAircraft = 30;      // labels, arrows and radii up to this many
+constexpr std::size_t kCrowd = 2000;          // beyond: plain 5 px glyphs, no markers
 
 int plot_height(const Viewport& vp) { return std::clamp(vp.height * 22 / 100, 90, 200); }
 
 // Pixel size of an aircraft glyph: the safety radius on screen, kept readable.
 float glyph_size(const Scenario& s, const Camera& cam) {
   const float from_radius = static_cast<float>(s.model.radius * cam.pixels_per_metre * 0.9);
-  const float least = s.aircraft.size() > 2000 ? 5.0f : 8.0f;
+  const float least = s.aircraft.size() > kCrowd ? 5.0f : 8.0f;
   return std::clamp(from_radius, least, 22.0f);
 }
 
@@ -125,13 +126,17 @@ void paint_headings(DrawList& out, const Recording& rec, std::size_t frame, std:
 
 void paint_glyphs(DrawList& out, const Recording& rec, std::size_t frame, const Viewport& vp,
                   const Camera& cam, float glyph, bool ghost) {
-  const Rgba outline = ghost ? with_alpha(palette::background, 0) : palette::background;
+  const bool crowd = rec.aircraft > kCrowd;  // outlines and fringes would be most of the cost
+  const Rgba outline = ghost || crowd ? with_alpha(palette::background, 0) : palette::background;
+  const bool aa = out.antialias();
+  out.set_antialias(aa && !crowd);
   for (std::size_t i = 0; i < rec.aircraft; ++i) {
     const std::size_t a = rec.at(frame, i);
     const Point p = to_pixel(cam, vp, rec.x[a], rec.y[a]);
     const Rgba fill = ghost ? with_alpha(palette::ghost, 140) : mode_colour(rec.mode[a]);
     out.aircraft(p, rec.heading[a], glyph, fill, outline);
   }
+  out.set_antialias(aa);
 }
 
 void paint_header(DrawList& out, const FrameInput& in, const Viewport& vp, double time) {
@@ -200,7 +205,7 @@ void paint_frame(DrawList& out, const FrameInput& in, const Viewport& vp, const 
     if (o.trails) paint_trails(out, *in.ghost, gf, scene, cam, 90, true, 2.0f);
     paint_glyphs(out, *in.ghost, gf, scene, cam, glyph, true);
   }
-  if (o.markers) paint_markers(out, s, scene, cam);
+  if (o.markers && n <= kCrowd) paint_markers(out, s, scene, cam);
   if (o.trails) {
     const bool aa = out.antialias();
     out.set_antialias(aa && few);  // thousands of 1 px trails: the fringe triples the cost
@@ -249,6 +254,7 @@ void paint_frame(DrawList& out, const FrameInput& in, const Viewport& vp, const 
     LegendItems items = legend_items(o);  // only what this frame draws
     items.ghost = in.ghost != nullptr;
     items.headings = o.headings && few;
+    items.markers = o.markers && n <= kCrowd;
     items.safety_radius = o.safety_radius && n <= 200 && radius_px >= 4.0f;
     paint_legend(out, {static_cast<float>(vp.x), static_cast<float>(scene.y + scene.height)},
                  static_cast<float>(vp.width), items);

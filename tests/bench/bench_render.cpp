@@ -5,12 +5,15 @@
 #include <benchmark/benchmark.h>
 
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <stdexcept>
 
 #include "core/recording.h"
 #include "core/scenario_io.h"
 #include "offscreen/osmesa_context.h"
 #include "render/frame_target.h"
+#include "render/image_io.h"
 #include "render/renderer.h"
 
 namespace {
@@ -83,6 +86,16 @@ void render_frames(benchmark::State& bench, const Scenario& s, const Recording& 
     target.read_rgba(pixels);
     benchmark::DoNotOptimize(pixels.data());
   }
+  // SIDESTEP_BENCH_PNG=DIR: keep the last frame, to look at.
+  if (const char* dir = std::getenv("SIDESTEP_BENCH_PNG"); dir && *dir) {
+    const auto bytes = render::encode_png({kW, kH, pixels});
+    const std::string name = std::to_string(s.aircraft.size()) + "_aircraft_scale" +
+                             std::to_string(bench.range(0));
+    if (std::FILE* f = std::fopen((std::string(dir) + "/" + name + ".png").c_str(), "wb")) {
+      std::fwrite(bytes.data(), 1, bytes.size(), f);
+      std::fclose(f);
+    }
+  }
   bench.counters["fps"] = benchmark::Counter(static_cast<double>(bench.iterations()),
                                              benchmark::Counter::kIsRate);
 }
@@ -93,13 +106,19 @@ void BM_RenderBlocking(benchmark::State& bench) {
   render_frames(bench, s, run.recording);
 }
 
-void BM_Render1000(benchmark::State& bench) {
+void BM_RenderMany(benchmark::State& bench) {
   Scenario s;
-  const RecordedRun run = synthetic(s, 1000);
+  const RecordedRun run = synthetic(s, static_cast<std::size_t>(bench.range(1)));
   render_frames(bench, s, run.recording);
 }
 
 }  // namespace
 
 BENCHMARK(BM_RenderBlocking)->Arg(2)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK(BM_Render1000)->Arg(2)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_RenderMany)
+    ->Args({2, 1000})
+    ->Args({1, 1000})
+    ->Args({1, 10000})
+    ->ArgNames({"scale", "aircraft"})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
