@@ -4,6 +4,7 @@
 #include <cmath>
 #include <csignal>
 #include <cstdio>
+#include <optional>
 
 #include "commands.h"
 #include "core/recording.h"
@@ -37,6 +38,8 @@ options:
   --hold S                 seconds the last frame is held in a video (default 1)
   --compare                filter only (left) and with opinions (right), labelled,
                            with the flight times
+  --ghost                  draw the other mode's run (filter only, or with
+                           opinions under --no-opinion) faintly behind this one
   --figure                 the paper-style figure (trajectories, opinions below);
                            with --compare the two runs side by side
   --select N               draw the filter arcs of aircraft N (default 0 when the
@@ -102,6 +105,7 @@ double record_interval(const Scenario& s, double wanted) {
 
 struct Job {
   std::vector<Panel> panels;
+  std::optional<RecordedRun> ghost;  // the other mode, drawn faintly behind (--ghost)
   int width = 1280, height = 720;
   int selected = -1;
   bool figure = false;
@@ -144,6 +148,10 @@ void draw_frame(render::Renderer& r, const Job& job, double t, float pixel_ratio
     options.legend = count == 1;
     const render::Viewport first{0, 0, w, panel_h};
     const render::Viewport scene = r.scene_viewport(first, options);
+    if (job.ghost) {
+      const render::Bounds b = render::run_bounds(job.panels[0].scenario, &job.ghost->recording);
+      bounds.add(b.min_x, b.min_y), bounds.add(b.max_x, b.max_y);
+    }
     const render::Camera cam = render::fit_camera(bounds, scene, render::fit_margin(scene));
     for (int k = 0; k < count; ++k) {
       const Panel& p = job.panels[static_cast<std::size_t>(k)];
@@ -153,6 +161,7 @@ void draw_frame(render::Renderer& r, const Job& job, double t, float pixel_ratio
       in.time = t;
       in.label = p.label, in.note = p.note;
       in.options = options;
+      if (job.ghost) in.ghost = &job.ghost->recording;
       // The camera is relative to each panel's scene, so one camera is one world scale.
       r.draw(in, {k * w, 0, w, panel_h}, cam);
     }
@@ -174,7 +183,7 @@ void draw_frame(render::Renderer& r, const Job& job, double t, float pixel_ratio
 
 int render_command(const Args& args) {
   try {
-    std::vector<std::string> flags = {"--compare", "--figure", "--quiet", "--help",
+    std::vector<std::string> flags = {"--compare", "--figure", "--ghost", "--quiet", "--help",
                                       "--supersample", "--no-supersample"};
     std::vector<std::string> valued = {"--out", "--width", "--height", "--fps", "--speed",
                                        "--time", "--hold", "--select"};
@@ -203,6 +212,8 @@ int render_command(const Args& args) {
     std::string err;
     const OutputKind kind = output_kind(*out_path, err);
     if (!err.empty()) throw UsageError{err};
+    if (opt.has("--ghost") && (opt.has("--compare") || opt.has("--figure")))
+      throw UsageError{"--ghost draws one panel; it takes neither --compare nor --figure"};
     if (job.figure && kind != OutputKind::png) throw UsageError{"--figure writes a .png"};
     if (opt.has("--time") && kind != OutputKind::png)
       throw UsageError{"--time picks the moment of a .png frame"};
@@ -241,6 +252,12 @@ int render_command(const Args& args) {
       add_panel(load.scenario.opinion.enabled,
                 load.scenario.opinion.enabled ? "with opinions" : "filter only");
     }
+    if (opt.has("--ghost")) {
+      Scenario other = load.scenario;
+      other.opinion.enabled = !other.opinion.enabled;
+      job.ghost = record_run(other, interval);
+      job.panels[0].label += other.opinion.enabled ? " (grey: with opinions)" : " (grey: filter only)";
+    }
     for (Panel& p : job.panels) {
       p.run = record_run(p.scenario, interval);
       p.note = flight_times(p.run.summary);
@@ -272,7 +289,7 @@ int render_command(const Args& args) {
     }
     target.bind();
 
-    double end = 0.0;
+    double end = job.ghost ? job.ghost->recording.end_time() : 0.0;
     for (const Panel& p : job.panels) end = std::max(end, p.run.recording.end_time());
     render::Image image{job.width, job.height, {}};
     long frames = 1;
