@@ -10,6 +10,7 @@ FrameTarget::FrameTarget(const GlApi& gl, int width, int height, int scale, int 
   GLint max_samples = 0;
   gl_.GetIntegerv(GL_MAX_SAMPLES, &max_samples);
   samples = std::clamp(samples, 0, static_cast<int>(max_samples));
+  direct_ = samples == 0 && scale_ == 1;
   GLuint ids[2] = {0, 0};
   gl_.GenFramebuffers(2, ids);
   msaa_fbo_ = ids[0], resolve_fbo_ = ids[1];
@@ -46,12 +47,16 @@ FrameTarget::~FrameTarget() {
 void FrameTarget::bind() { gl_.BindFramebuffer(GL_FRAMEBUFFER, msaa_fbo_); }
 
 void FrameTarget::read_rgba(std::vector<std::uint8_t>& out) {
-  gl_.BindFramebuffer(GL_READ_FRAMEBUFFER, msaa_fbo_);
-  gl_.BindFramebuffer(GL_DRAW_FRAMEBUFFER, resolve_fbo_);
-  // Halving with linear filtering averages each 2x2 block (a box filter).
-  gl_.BlitFramebuffer(0, 0, width_ * scale_, height_ * scale_, 0, 0, width_, height_,
-                      GL_COLOR_BUFFER_BIT, scale_ > 1 ? GL_LINEAR : GL_NEAREST);
-  gl_.BindFramebuffer(GL_READ_FRAMEBUFFER, resolve_fbo_);
+  if (direct_) {
+    gl_.BindFramebuffer(GL_READ_FRAMEBUFFER, msaa_fbo_);
+  } else {
+    gl_.BindFramebuffer(GL_READ_FRAMEBUFFER, msaa_fbo_);
+    gl_.BindFramebuffer(GL_DRAW_FRAMEBUFFER, resolve_fbo_);
+    // Halving with linear filtering averages each 2x2 block (a box filter).
+    gl_.BlitFramebuffer(0, 0, width_ * scale_, height_ * scale_, 0, 0, width_, height_,
+                        GL_COLOR_BUFFER_BIT, scale_ > 1 ? GL_LINEAR : GL_NEAREST);
+    gl_.BindFramebuffer(GL_READ_FRAMEBUFFER, resolve_fbo_);
+  }
   const std::size_t row = static_cast<std::size_t>(width_) * 4;
   rows_.resize(row * static_cast<std::size_t>(height_));
   gl_.PixelStorei(GL_PACK_ALIGNMENT, 1);

@@ -31,6 +31,7 @@ class FrameTarget {
  private:
   const GlApi& gl_;
   int width_, height_, scale_;
+  bool direct_ = false;  // one sample, no supersampling: read the drawn buffer itself
   unsigned msaa_fbo_ = 0, msaa_colour_ = 0, resolve_fbo_ = 0, resolve_colour_ = 0;
   std::vector<std::uint8_t> rows_;
   std::string error_;

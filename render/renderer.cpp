@@ -56,6 +56,24 @@ std::unique_ptr<Renderer> Renderer::create(GetProcAddress get_proc,
   return r;
 }
 
+Renderer::Batch Renderer::make_batch() {
+  GLuint vao = 0, vbo = 0;
+  gl_.GenVertexArrays(1, &vao);
+  gl_.GenBuffers(1, &vbo);
+  gl_.BindVertexArray(vao);
+  gl_.BindBuffer(GL_ARRAY_BUFFER, vbo);
+  const auto stride = static_cast<GLsizei>(sizeof(Vertex));
+  gl_.VertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, stride,
+                          reinterpret_cast<void*>(offsetof(Vertex, x)));
+  gl_.VertexAttribPointer(1, 2, GL_FLOAT, GL_FALSE, stride,
+                          reinterpret_cast<void*>(offsetof(Vertex, u)));
+  gl_.VertexAttribPointer(2, 4, GL_UNSIGNED_BYTE, GL_TRUE, stride,
+                          reinterpret_cast<void*>(offsetof(Vertex, colour)));
+  for (GLuint a = 0; a < 3; ++a) gl_.EnableVertexAttribArray(a);
+  gl_.BindVertexArray(0);
+  return {vao, vbo};
+}
+
 std::string Renderer::init(GetProcAddress get_proc, std::span<const unsigned char> font_ttf) {
   if (std::string err = load_gl(get_proc, gl_); !err.empty()) return err;
   std::string err;
@@ -81,22 +99,7 @@ std::string Renderer::init(GetProcAddress get_proc, std::span<const unsigned cha
   }
   size_uniform_ = gl_.GetUniformLocation(program_, "framebuffer_size");
 
-  GLuint vao = 0, vbo = 0, tex = 0;
-  gl_.GenVertexArrays(1, &vao);
-  gl_.GenBuffers(1, &vbo);
-  vao_ = vao, vbo_ = vbo;
-  gl_.BindVertexArray(vao_);
-  gl_.BindBuffer(GL_ARRAY_BUFFER, vbo_);
-  const auto stride = static_cast<GLsizei>(sizeof(Vertex));
-  gl_.VertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, stride,
-                          reinterpret_cast<void*>(offsetof(Vertex, x)));
-  gl_.VertexAttribPointer(1, 2, GL_FLOAT, GL_FALSE, stride,
-                          reinterpret_cast<void*>(offsetof(Vertex, u)));
-  gl_.VertexAttribPointer(2, 4, GL_UNSIGNED_BYTE, GL_TRUE, stride,
-                          reinterpret_cast<void*>(offsetof(Vertex, colour)));
-  for (GLuint a = 0; a < 3; ++a) gl_.EnableVertexAttribArray(a);
-  gl_.BindVertexArray(0);
-
+  GLuint tex = 0;
   gl_.GenTextures(1, &tex);
   texture_ = tex;
   gl_.BindTexture(GL_TEXTURE_2D, texture_);
@@ -113,14 +116,18 @@ std::string Renderer::init(GetProcAddress get_proc, std::span<const unsigned cha
 
 Renderer::~Renderer() {
   if (!gl_.DeleteProgram) return;  // never initialised
-  const GLuint vao = vao_, vbo = vbo_, tex = texture_;
+  const GLuint tex = texture_;
   if (program_) gl_.DeleteProgram(program_);
-  if (vbo) gl_.DeleteBuffers(1, &vbo);
-  if (vao) gl_.DeleteVertexArrays(1, &vao);
+  for (const Batch& b : batches_) {
+    const GLuint vao = b.vao, vbo = b.vbo;
+    gl_.DeleteBuffers(1, &vbo);
+    gl_.DeleteVertexArrays(1, &vao);
+  }
   if (tex) gl_.DeleteTextures(1, &tex);
 }
 
 void Renderer::begin_frame(int width, int height, float pixel_ratio) {
+  next_batch_ = 0;
   fb_width_ = width, fb_height_ = height, pixel_ratio_ = pixel_ratio > 0.0f ? pixel_ratio : 1.0f;
   gl_.Viewport(0, 0, physical(width), physical(height));
   gl_.Disable(GL_SCISSOR_TEST);
@@ -140,8 +147,11 @@ void Renderer::submit(const DrawList& list) {
   gl_.Uniform2f(size_uniform_, static_cast<float>(fb_width_), static_cast<float>(fb_height_));
   gl_.ActiveTexture(GL_TEXTURE0);
   gl_.BindTexture(GL_TEXTURE_2D, texture_);
-  gl_.BindVertexArray(vao_);
-  gl_.BindBuffer(GL_ARRAY_BUFFER, vbo_);
+  if (next_batch_ == 32) next_batch_ = 0;  // a caller that never calls begin_frame
+  if (next_batch_ == batches_.size()) batches_.push_back(make_batch());
+  const Batch& batch = batches_[next_batch_++];
+  gl_.BindVertexArray(batch.vao);
+  gl_.BindBuffer(GL_ARRAY_BUFFER, batch.vbo);
   const auto& v = list.vertices();
   gl_.BufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(v.size() * sizeof(Vertex)), v.data(),
                  GL_STREAM_DRAW);

@@ -13,6 +13,7 @@
 #include <memory>
 #include <span>
 #include <string>
+#include <vector>
 
 #include "camera.h"
 #include "core/params.h"
@@ -103,7 +104,15 @@ class Renderer {
   GlApi gl_;
   std::unique_ptr<FontAtlas> font_;
   std::unique_ptr<DrawList> list_;
-  unsigned program_ = 0, vao_ = 0, vbo_ = 0, texture_ = 0;
+  // One vertex buffer per submit within a frame: refilling a buffer the frame already
+  // drew from makes llvmpipe finish that drawing first (a stall per panel).
+  struct Batch {
+    unsigned vao = 0, vbo = 0;
+  };
+  Batch make_batch();
+  std::vector<Batch> batches_;
+  std::size_t next_batch_ = 0;
+  unsigned program_ = 0, texture_ = 0;
   int size_uniform_ = -1;
   int fb_width_ = 0, fb_height_ = 0;
   float pixel_ratio_ = 1.0f;
