@@ -1,10 +1,12 @@
 # The model as a library: no OpenGL, no GLFW, no ImGui.
 add_library(sidestep_core STATIC
   atomic_file.cpp
+  bifurcation.cpp
   encounters.cpp
   hash.cpp
   metrics.cpp
   opinion.cpp
+  param_map.cpp
   recording.cpp
   run.cpp
   safety_filter.cpp
@@ -12,8 +14,11 @@ add_library(sidestep_core STATIC
   scenario_reader.cpp
   scenario_writer.cpp
   simulation.cpp
+  sweep.cpp
+  sweep_csv.cpp
+  sweep_spec.cpp
   symmetry.cpp
 )
 target_include_directories(sidestep_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
-target_link_libraries(sidestep_core PRIVATE sidestep_warnings PkgConfig::TOMLPP
+target_link_libraries(sidestep_core PRIVATE sidestep_warnings PkgConfig::TOMLPP Eigen3::Eigen
                       PUBLIC Threads::Threads)
