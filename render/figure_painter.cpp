@@ -65,6 +65,7 @@ void paint_figure(DrawList& out, const FigureInput& in, const Viewport& vp) {
   const int plot_h = std::clamp(vp.height * 30 / 100, 80, 320);
   LegendItems items;
   items.headings = false, items.safety_radius = false;
+  items.nominal_arrow = in.arrows > 0;
   const int legend_h = in.legend ? static_cast<int>(std::ceil(legend_height(out.font(), static_cast<float>(vp.width), items))) : 0;
   Viewport scene{vp.x, vp.y + title_h, vp.width, vp.height - title_h - plot_h - legend_h};
   const Camera cam = in.bounds.empty

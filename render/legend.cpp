@@ -40,6 +40,8 @@ std::vector<Entry> entries(const LegendItems& it) {
     e.push_back({Swatch::arrow, "opinion-guided \xCE\xB8n", palette::nominal});
     e.push_back({Swatch::arrow, "safe \xCE\xB8s", palette::safe});
   }
+  if (it.nominal_arrow && !it.headings)
+    e.push_back({Swatch::arrow, "opinion-guided heading \xCE\xB8n", palette::nominal});
   if (it.arcs) {
     e.push_back({Swatch::band, "safe headings", with_alpha(palette::safe_arc, 170)});
     e.push_back({Swatch::band, "unsafe, filter turns left", palette::unsafe_plus});

@@ -10,6 +10,7 @@ struct LegendItems {
   bool modes = true, markers = true, pair_line = true;
   bool safety_radius = true;
   bool headings = true;  // the three heading arrows
+  bool nominal_arrow = false;  // only the opinion-guided arrow (figures)
   bool arcs = false;     // the selected aircraft's filter arcs
   bool ghost = false;
 };

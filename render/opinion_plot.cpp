@@ -43,7 +43,7 @@ void paint_opinion_plot(DrawList& out, const Scenario& s, const Recording& rec,
   };
 
   // Axes, grid and ticks.
-  const double zstep = nice_step(2 * zl, std::max(1, static_cast<int>((bottom - top) / 28)));
+  const double zstep = nice_step(2 * zl, std::max(1, static_cast<int>((bottom - top) / 40)));
   for (double z = std::ceil(-zl / zstep - 1e-9) * zstep; z <= zl + 1e-9; z += zstep) {
     const float y = py(z);
     out.line({left, y}, {right, y}, 1.0f, std::abs(z) < 1e-9 ? palette::muted : palette::grid);
