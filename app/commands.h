@@ -10,6 +10,7 @@ using Args = std::vector<std::string>;
 
 int run_command(const Args& args);
 int bench_command(const Args& args);
+int render_command(const Args& args);
 int sweep_command(const Args& args);
 int merge_command(const Args& args);
 int bifurcation_command(const Args& args);

@@ -9,6 +9,7 @@ add_library(sidestep_core STATIC
   metrics.cpp
   opinion.cpp
   param_map.cpp
+  recording.cpp
   run.cpp
   safety_filter.cpp
   scenario_check.cpp

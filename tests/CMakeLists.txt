@@ -13,6 +13,9 @@ add_executable(sidestep_tests
   test_multi_filter.cpp
   test_opinion.cpp
   test_param_map.cpp
+  test_recording.cpp
+  test_render_cli.cpp
+  test_render_frame.cpp
   test_scenario_errors.cpp
   test_separation_property.cpp
   test_sweep.cpp
@@ -20,10 +23,12 @@ add_executable(sidestep_tests
   test_threads.cpp
   test_two_aircraft_equality.cpp
 )
-target_link_libraries(sidestep_tests PRIVATE sidestep_core sidestep_chart sidestep_warnings
-                      GTest::gtest_main GTest::gmock nlohmann_json::nlohmann_json)
+target_link_libraries(sidestep_tests PRIVATE sidestep_core sidestep_chart sidestep_render
+                      sidestep_offscreen sidestep_warnings GTest::gtest_main GTest::gmock
+                      nlohmann_json::nlohmann_json)
 target_compile_definitions(sidestep_tests PRIVATE
   SIDESTEP_SCENARIOS="${PROJECT_SOURCE_DIR}/scenarios"
+  SIDESTEP_GOLDEN="${CMAKE_CURRENT_SOURCE_DIR}/golden"
   SIDESTEP_BIN="${CMAKE_BINARY_DIR}/bin")
 add_dependencies(sidestep_tests sidestep)
 include(GoogleTest)
