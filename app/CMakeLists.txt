@@ -8,3 +8,4 @@ add_executable(sidestep
 )
 target_compile_definitions(sidestep PRIVATE SIDESTEP_VERSION="${PROJECT_VERSION}")
 target_link_libraries(sidestep PRIVATE sidestep_core sidestep_warnings nlohmann_json::nlohmann_json)
+add_subdirectory(editor)

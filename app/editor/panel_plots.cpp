@@ -1,0 +1,185 @@
+// Opinion and attention of each aircraft over time (u* as a dashed line) and a mode
+// timeline per aircraft, drawn with ImGui's draw list (ImPlot is not in Debian 12).
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <vector>
+
+#include "core/opinion.h"
+#include "imgui.h"
+#include "panels.h"
+
+namespace sidestep::editor {
+
+namespace {
+
+constexpr std::size_t kMaxSeries = 8;  // more aircraft: only the selected one is plotted
+
+ImU32 series_colour(std::size_t i) {
+  static constexpr ImU32 kColours[] = {IM_COL32(31, 119, 180, 255), IM_COL32(214, 39, 40, 255),
+                                       IM_COL32(44, 160, 44, 255),  IM_COL32(148, 103, 189, 255),
+                                       IM_COL32(255, 127, 14, 255), IM_COL32(23, 190, 207, 255),
+                                       IM_COL32(140, 86, 75, 255),  IM_COL32(227, 119, 194, 255)};
+  return kColours[i % (sizeof kColours / sizeof kColours[0])];
+}
+
+ImU32 mode_colour(Mode m) {
+  switch (m) {
+    case Mode::cruising: return IM_COL32(60, 130, 230, 255);
+    case Mode::avoiding: return IM_COL32(240, 150, 30, 255);
+    case Mode::blocking: return IM_COL32(220, 40, 40, 255);
+    case Mode::arrived: return IM_COL32(60, 170, 80, 255);
+  }
+  return IM_COL32(128, 128, 128, 255);
+}
+
+std::vector<std::size_t> plotted_aircraft(const EditorState& e) {
+  std::vector<std::size_t> ids;
+  const std::size_t n = static_cast<std::size_t>(e.run.history.aircraft);
+  if (n <= kMaxSeries) {
+    for (std::size_t i = 0; i < n; ++i) ids.push_back(i);
+  } else if (e.selected >= 0 && static_cast<std::size_t>(e.selected) < n) {
+    ids.push_back(static_cast<std::size_t>(e.selected));
+  }
+  return ids;
+}
+
+struct PlotFrame {
+  ImVec2 lo, hi;           // px, the plotting area
+  double t_end = 1.0;      // s, right edge
+  double y_min = -1, y_max = 1;
+  float x(double t) const { return lo.x + static_cast<float>(t / t_end) * (hi.x - lo.x); }
+  float y(double v) const {
+    return hi.y - static_cast<float>((v - y_min) / (y_max - y_min)) * (hi.y - lo.y);
+  }
+};
+
+PlotFrame begin_plot(const char* title, float width, float height, double t_end, double y_min,
+                     double y_max) {
+  ImGui::BeginGroup();
+  ImGui::TextUnformatted(title);
+  const ImVec2 p = ImGui::GetCursorScreenPos();
+  ImGui::Dummy(ImVec2(width, height));
+  ImGui::EndGroup();
+  PlotFrame f{{p.x + 36, p.y + 2}, {p.x + width - 4, p.y + height - 14}, t_end, y_min, y_max};
+  ImDrawList* dl = ImGui::GetWindowDrawList();
+  dl->AddRectFilled(f.lo, f.hi, IM_COL32(255, 255, 255, 255));
+  dl->AddRect(f.lo, f.hi, IM_COL32(150, 150, 150, 255));
+  char text[32];
+  std::snprintf(text, sizeof text, "%.2g", y_max);
+  dl->AddText({p.x, f.lo.y - 2}, IM_COL32(200, 200, 200, 255), text);
+  std::snprintf(text, sizeof text, "%.2g", y_min);
+  dl->AddText({p.x, f.hi.y - 12}, IM_COL32(200, 200, 200, 255), text);
+  std::snprintf(text, sizeof text, "%.0f s", t_end);
+  dl->AddText({f.hi.x - 40, f.hi.y}, IM_COL32(200, 200, 200, 255), text);
+  dl->AddText({f.lo.x, f.hi.y}, IM_COL32(200, 200, 200, 255), "0");
+  return f;
+}
+
+// One line per plotted aircraft, at most one point per pixel column.
+void plot_series(const PlotFrame& f, const RunHistory& h, const std::vector<float>& values,
+                 const std::vector<std::size_t>& ids, std::size_t upto) {
+  ImDrawList* dl = ImGui::GetWindowDrawList();
+  dl->PushClipRect(f.lo, f.hi, true);
+  const std::size_t n = static_cast<std::size_t>(h.aircraft);
+  const std::size_t stride =
+      std::max<std::size_t>(1, static_cast<std::size_t>((upto + 1) / std::max(1.0f, f.hi.x - f.lo.x)));
+  std::vector<ImVec2> line;
+  for (std::size_t c = 0; c < ids.size(); ++c) {
+    line.clear();
+    for (std::size_t k = 0; k <= upto; k += stride)
+      line.push_back({f.x(h.time[k]), f.y(values[k * n + ids[c]])});
+    line.push_back({f.x(h.time[upto]), f.y(values[upto * n + ids[c]])});
+    dl->AddPolyline(line.data(), static_cast<int>(line.size()), series_colour(ids.size() == 1 && n > kMaxSeries ? 0 : ids[c]), 0, 1.5f);
+  }
+  dl->PopClipRect();
+}
+
+void cursor(const PlotFrame& f, double t) {
+  ImGui::GetWindowDrawList()->AddLine({f.x(t), f.lo.y}, {f.x(t), f.hi.y}, IM_COL32(0, 0, 0, 120));
+}
+
+void dashed_hline(const PlotFrame& f, double v, ImU32 colour) {
+  ImDrawList* dl = ImGui::GetWindowDrawList();
+  const float y = f.y(v);
+  for (float x = f.lo.x; x < f.hi.x; x += 8) dl->AddLine({x, y}, {std::min(x + 4, f.hi.x), y}, colour, 1.5f);
+}
+
+}  // namespace
+
+void draw_plots(EditorState& e) {
+  const RunHistory& h = e.run.history;
+  if (h.samples() == 0 || h.aircraft != static_cast<int>(e.doc.scenario.aircraft.size())) {
+    ImGui::TextDisabled("no run to plot");
+    return;
+  }
+  const std::vector<std::size_t> ids = plotted_aircraft(e);
+  if (ids.empty()) {
+    ImGui::TextDisabled("%d aircraft: select one to plot its opinion, attention and modes",
+                        h.aircraft);
+    return;
+  }
+  const std::size_t upto = h.samples() - 1, shown = shown_sample(e.run);
+  const std::size_t n = static_cast<std::size_t>(h.aircraft);
+  const double t_end = std::max(1.0, h.time[upto]), t_shown = h.time[shown];
+  double z_max = 1.0, u_max = 0.0;
+  for (std::size_t k = 0; k <= upto; ++k) {
+    for (std::size_t i : ids) {
+      z_max = std::max(z_max, static_cast<double>(std::abs(h.opinion[k * n + i])));
+      u_max = std::max(u_max, static_cast<double>(h.attention[k * n + i]));
+    }
+  }
+  const double u_star = critical_attention(e.run.scenario.opinion);
+  u_max = std::max(u_max, u_star) * 1.15;
+
+  const float avail = ImGui::GetContentRegionAvail().x;
+  const float w = (avail - 2 * ImGui::GetStyle().ItemSpacing.x) / 3.0f;
+  const float height = std::max(60.0f, ImGui::GetContentRegionAvail().y - ImGui::GetTextLineHeightWithSpacing() - 4);
+
+  PlotFrame z = begin_plot("opinion z", w, height, t_end, -z_max, z_max);
+  dashed_hline(z, 0.0, IM_COL32(160, 160, 160, 255));
+  plot_series(z, h, h.opinion, ids, upto);
+  cursor(z, t_shown);
+  ImGui::SameLine();
+
+  PlotFrame u = begin_plot("attention u (dashed: u*)", w, height, t_end, 0.0, u_max);
+  dashed_hline(u, u_star, IM_COL32(90, 90, 90, 255));
+  plot_series(u, h, h.attention, ids, upto);
+  cursor(u, t_shown);
+  ImGui::SameLine();
+
+  // Modes: one bar per aircraft, coloured cruising / avoiding / blocking / arrived.
+  PlotFrame m = begin_plot("modes", w, height, t_end, 0.0, 1.0);
+  ImDrawList* dl = ImGui::GetWindowDrawList();
+  const float row = (m.hi.y - m.lo.y) / static_cast<float>(ids.size());
+  const std::size_t columns = static_cast<std::size_t>(std::max(1.0f, m.hi.x - m.lo.x));
+  for (std::size_t c = 0; c < ids.size(); ++c) {
+    const float y0 = m.lo.y + row * static_cast<float>(c) + 1, y1 = y0 + row - 2;
+    for (std::size_t px = 0; px < columns; ++px) {
+      const double t0 = t_end * static_cast<double>(px) / static_cast<double>(columns);
+      if (t0 > h.time[upto]) break;
+      // The sample at this column's time (history times are evenly spaced).
+      const std::size_t k = std::min(
+          upto, static_cast<std::size_t>(t0 / std::max(1e-9, h.time[upto]) * static_cast<double>(upto)));
+      const float x0 = m.lo.x + static_cast<float>(px);
+      dl->AddRectFilled({x0, y0}, {x0 + 1, y1}, mode_colour(h.mode[k * n + ids[c]]));
+    }
+    const std::string& name = e.doc.scenario.aircraft[ids[c]].name;
+    if (row >= 12) dl->AddText({m.lo.x + 3, y0}, IM_COL32(255, 255, 255, 255), name.c_str());
+  }
+  cursor(m, t_shown);
+
+  // Legend: which colour is which aircraft and which mode.
+  for (std::size_t c = 0; c < ids.size() && c < kMaxSeries; ++c) {
+    ImGui::TextColored(ImGui::ColorConvertU32ToFloat4(series_colour(n > kMaxSeries ? 0 : ids[c])),
+                       "%s", e.doc.scenario.aircraft[ids[c]].name.c_str());
+    ImGui::SameLine();
+  }
+  ImGui::TextDisabled("  modes:");
+  for (Mode md : {Mode::cruising, Mode::avoiding, Mode::blocking, Mode::arrived}) {
+    ImGui::SameLine();
+    ImGui::TextColored(ImGui::ColorConvertU32ToFloat4(mode_colour(md)), "%s", mode_name(md));
+  }
+}
+
+}  // namespace sidestep::editor
