@@ -23,7 +23,8 @@ add_executable(sidestep-editor
   editing.cpp
   live_run.cpp
   main.cpp
-  map_draw_imgui.cpp
+  live_recording.cpp
+  map_draw.cpp
   map_input.cpp
   panel_aircraft.cpp
   panel_params.cpp
@@ -37,4 +38,4 @@ add_executable(sidestep-editor
 )
 target_include_directories(sidestep-editor PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_compile_definitions(sidestep-editor PRIVATE SIDESTEP_VERSION="${PROJECT_VERSION}")
-target_link_libraries(sidestep-editor PRIVATE sidestep_core sidestep_warnings imgui_backends)
+target_link_libraries(sidestep-editor PRIVATE sidestep_core sidestep_render sidestep_warnings imgui_backends)

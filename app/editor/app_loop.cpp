@@ -6,9 +6,11 @@
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
+#include <memory>
 #include <numeric>
 #include <vector>
 
+#define GLFW_INCLUDE_NONE  // GL comes from render/gl_api.h
 #include <GLFW/glfw3.h>
 
 #include "core/scenario_io.h"
@@ -20,6 +22,7 @@
 #include "map_draw.h"
 #include "map_input.h"
 #include "panels.h"
+#include "render/renderer.h"
 #include "screenshot.h"
 #include "shortcuts.h"
 
@@ -232,6 +235,23 @@ int run_app(const AppConfig& c) {
   ImGui::StyleColorsDark();
   ImGui_ImplGlfw_InitForOpenGL(window, true);
   ImGui_ImplOpenGL3_Init("#version 330 core");
+  ImGuiStyle& style = ImGui::GetStyle();
+  style.Colors[ImGuiCol_WindowBg].w = 1.0f;  // opaque panels: the map never shows through
+
+  // The map is drawn by the project's renderer, loaded through GLFW's GL loader.
+  std::string error;
+  const std::vector<unsigned char> font = render::read_default_font(error);
+  std::unique_ptr<render::Renderer> renderer;
+  if (error.empty()) renderer = render::Renderer::create(glfwGetProcAddress, font, error);
+  if (!renderer) {
+    std::fprintf(stderr, "sidestep-editor: the renderer could not start: %s\n", error.c_str());
+    ImGui_ImplOpenGL3_Shutdown();
+    ImGui_ImplGlfw_Shutdown();
+    ImGui::DestroyContext();
+    glfwDestroyWindow(window);
+    glfwTerminate();
+    return 2;
+  }
 
   e.run.generation = ~0ull;
   bool help = false;
@@ -282,14 +302,12 @@ int run_app(const AppConfig& c) {
     handle_shortcuts(e);
     commit_when_idle(e, io.MouseDown[0] || io.MouseDown[1] || io.MouseDown[2], ImGui::IsAnyItemActive());
     clamp_selection(e);
-    draw_map(e);
+    draw_map_overlays(e);
 
     ImGui::Render();
     int fb_w = 0, fb_h = 0;
     glfwGetFramebufferSize(window, &fb_w, &fb_h);
-    glViewport(0, 0, fb_w, fb_h);
-    glClearColor(0.12f, 0.12f, 0.13f, 1.0f);
-    glClear(GL_COLOR_BUFFER_BIT);
+    draw_map(e, *renderer, fb_w, fb_h);
     ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
 
     ++e.frame;
@@ -298,7 +316,7 @@ int run_app(const AppConfig& c) {
                             (c.has_script && c.frames <= 0 && e.frame > static_cast<long long>(c.script.frames.size()));
     if (last_frame && !c.screenshot_path.empty()) screenshot = c.screenshot_path;
     if (!screenshot.empty()) {
-      if (std::string error = save_screenshot(screenshot, fb_w, fb_h); !error.empty()) {
+      if (std::string error = save_screenshot(renderer->gl(), screenshot, fb_w, fb_h); !error.empty()) {
         std::fprintf(stderr, "sidestep-editor: %s\n", error.c_str());
         exit_code = 2;
       }
@@ -318,6 +336,7 @@ int run_app(const AppConfig& c) {
   }
   if (c.stats) stats.print(e.doc.scenario.aircraft.size());
 
+  renderer.reset();  // its GL objects go while the context is still current
   ImGui_ImplOpenGL3_Shutdown();
   ImGui_ImplGlfw_Shutdown();
   ImGui::DestroyContext();

@@ -6,12 +6,13 @@
 
 #include "core/run.h"
 #include "core/scenario_io.h"
+#include "live_recording.h"
 
 namespace sidestep::editor {
 
 namespace {
 
-// Keep the history within about this many aircraft-samples (~35 bytes each).
+// Keep the history within about this many aircraft-frames (~70 bytes each, both runs).
 constexpr double kMaxEntries = 2.0e6;
 
 bool same_geometry(const Scenario& a, const Scenario& b) {
@@ -25,47 +26,25 @@ bool same_geometry(const Scenario& a, const Scenario& b) {
   return true;
 }
 
-void record(LiveRun& r, bool with_commands) {
+// The newest frame: the current states, commands not decided yet.
+void append_provisional(LiveRun& r) {
   RunHistory& h = r.history;
-  const std::size_t n = r.state.x.size();
-  h.time.push_back(r.state.time);
+  const std::size_t n = h.aircraft();
+  append_frame(h.live, r.state, nullptr);
+  append_frame(h.ghost, r.ghost, nullptr);
+  for (std::size_t i = 0; i < n; ++i)
+    h.attention.push_back(h.step.empty() ? 0.0f : h.attention[h.attention.size() - n]);
   h.step.push_back(r.state.step);
-  for (std::size_t i = 0; i < n; ++i) {
-    h.x.push_back(static_cast<float>(r.state.x[i]));
-    h.y.push_back(static_cast<float>(r.state.y[i]));
-    h.heading.push_back(static_cast<float>(r.state.heading[i]));
-    const Commands& c = r.work.commands;
-    const bool known = with_commands && c.mode.size() == n;
-    h.opinion.push_back(known ? static_cast<float>(c.opinion[i]) : 0.0f);
-    h.attention.push_back(known ? static_cast<float>(c.attention[i]) : 0.0f);
-    h.mode.push_back(known ? c.mode[i] : (r.state.arrived[i] ? Mode::arrived : Mode::cruising));
-    const Commands& g = r.ghost_work.commands;
-    h.ghost_x.push_back(static_cast<float>(r.ghost.x[i]));
-    h.ghost_y.push_back(static_cast<float>(r.ghost.y[i]));
-    h.ghost_heading.push_back(static_cast<float>(r.ghost.heading[i]));
-    h.ghost_mode.push_back(with_commands && g.mode.size() == n ? g.mode[i] : Mode::cruising);
-  }
-  if ((h.samples() - 1) % r.samples_per_keyframe == 0)
-    r.keyframes.push_back({h.samples() - 1, r.state, r.ghost});
 }
 
-template <class T>
-void keep_first(std::vector<T>& v, std::size_t count) {
-  if (v.size() > count) v.resize(count);
-}
-
-// Drop the samples after `last`, keeping the arrays consistent.
-void truncate_after(LiveRun& r, std::size_t last) {
+// Keep the first `frames` frames (and the keyframes among them).
+void keep(LiveRun& r, std::size_t frames) {
   RunHistory& h = r.history;
-  const std::size_t samples = last + 1, n = static_cast<std::size_t>(h.aircraft);
-  keep_first(h.time, samples);
-  keep_first(h.step, samples);
-  for (auto* v : {&h.x, &h.y, &h.heading, &h.opinion, &h.attention, &h.ghost_x, &h.ghost_y,
-                  &h.ghost_heading})
-    keep_first(*v, samples * n);
-  keep_first(h.mode, samples * n);
-  keep_first(h.ghost_mode, samples * n);
-  while (!r.keyframes.empty() && r.keyframes.back().sample > last) r.keyframes.pop_back();
+  keep_frames(h.live, frames);
+  keep_frames(h.ghost, frames);
+  h.attention.resize(std::min(h.attention.size(), frames * h.aircraft()));
+  h.step.resize(std::min(h.step.size(), frames));
+  while (!r.keyframes.empty() && r.keyframes.back().sample >= frames) r.keyframes.pop_back();
 }
 
 void raw_step(LiveRun& r) {
@@ -73,7 +52,7 @@ void raw_step(LiveRun& r) {
   step(r.ghost_scenario, r.ghost, r.ghost_work);
 }
 
-// Make the state the one of the sample shown, so that stepping continues from there.
+// Make the state the one of the frame shown, so that stepping continues from there.
 void resume_from_view(LiveRun& r) {
   if (r.view < 0) return;
   const std::size_t target = static_cast<std::size_t>(r.view);
@@ -85,7 +64,8 @@ void resume_from_view(LiveRun& r) {
   r.state = key->live;
   r.ghost = key->ghost;
   while (r.state.step < r.history.step[target]) raw_step(r);
-  truncate_after(r, target);
+  keep(r, target);
+  append_provisional(r);
 }
 
 }  // namespace
@@ -110,26 +90,28 @@ void restart(LiveRun& r) {
   r.ghost_work = StepWork{};
   r.ghost_scenario = r.scenario;
   r.ghost_scenario.opinion.enabled = false;
+  const std::size_t n = r.scenario.aircraft.size();
   if (!r.problem.empty()) {
     r.state = State{};
     r.ghost = State{};
     r.playing = false;
+    r.history.live = preview_recording(r.scenario);
+    r.history.ghost.aircraft = n;
     return;
   }
   r.state = initial_state(r.scenario);
   r.ghost = initial_state(r.ghost_scenario);
-  const double n = static_cast<double>(r.scenario.aircraft.size());
   const double steps = static_cast<double>(std::max<std::int64_t>(1, max_steps(r.scenario)));
-  r.history.aircraft = static_cast<int>(r.scenario.aircraft.size());
-  r.history.steps_per_sample = static_cast<int>(std::max(1.0, std::ceil(n * steps / kMaxEntries)));
-  r.samples_per_keyframe =
-      static_cast<std::size_t>(std::max(1.0, std::round(1.0 / (r.scenario.sim.dt *
-                                                               r.history.steps_per_sample))));
-  record(r, false);
+  r.history.live.aircraft = r.history.ghost.aircraft = n;
+  r.history.steps_per_sample =
+      static_cast<int>(std::max(1.0, std::ceil(static_cast<double>(n) * steps / kMaxEntries)));
+  r.samples_per_keyframe = static_cast<std::size_t>(
+      std::max(1.0, std::round(1.0 / (r.scenario.sim.dt * r.history.steps_per_sample))));
+  append_provisional(r);
 }
 
 void sync_scenario(LiveRun& r, const Scenario& s) {
-  const bool can_continue = r.problem.empty() && !r.history.time.empty() &&
+  const bool can_continue = r.problem.empty() && r.history.samples() > 0 &&
                             same_geometry(r.scenario, s) && validate_scenario(s).empty();
   r.scenario = s;
   if (!can_continue) {
@@ -144,8 +126,18 @@ void sync_scenario(LiveRun& r, const Scenario& s) {
 void step_once(LiveRun& r) {
   resume_from_view(r);
   if (finished(r)) return;
-  for (int k = 0; k < r.history.steps_per_sample && !finished(r); ++k) raw_step(r);
-  record(r, true);
+  RunHistory& h = r.history;
+  const std::size_t frame = h.samples() - 1;  // the provisional frame, decided now
+  keep(r, frame);
+  if (frame % r.samples_per_keyframe == 0) r.keyframes.push_back({frame, r.state, r.ghost});
+  const State live_before = r.state, ghost_before = r.ghost;
+  raw_step(r);
+  append_frame(h.live, live_before, &r.work);
+  append_frame(h.ghost, ghost_before, &r.ghost_work);
+  for (double u : r.work.commands.attention) h.attention.push_back(static_cast<float>(u));
+  h.step.push_back(live_before.step);
+  for (int k = 1; k < h.steps_per_sample && !finished(r); ++k) raw_step(r);
+  append_provisional(r);
 }
 
 void set_playing(LiveRun& r, bool playing) {

@@ -12,23 +12,22 @@
 #include <vector>
 
 #include "core/params.h"
+#include "core/recording.h"
 #include "core/simulation.h"
 #include "core/state.h"
 
 namespace sidestep::editor {
 
-// Recorded samples, [sample * aircraft + i], for the live and the ghost run.
+// The recorded history: frame k holds the state before a step and the commands
+// decided from it; the newest frame is the current state, provisional until the
+// next step. One frame every steps_per_sample steps.
 struct RunHistory {
-  int aircraft = 0;
+  Recording live, ghost;              // the ghost: the same scenario, opinions off
+  std::vector<float> attention;       // 1/s, live run, [frame * aircraft + i]
+  std::vector<std::int64_t> step;     // step number of each frame
   int steps_per_sample = 1;
-  std::vector<double> time;          // s
-  std::vector<std::int64_t> step;
-  std::vector<float> x, y, heading;  // m, m, rad
-  std::vector<float> opinion, attention;  // z steering the aircraft, 1/s
-  std::vector<Mode> mode;
-  std::vector<float> ghost_x, ghost_y, ghost_heading;
-  std::vector<Mode> ghost_mode;
-  std::size_t samples() const { return time.size(); }
+  std::size_t samples() const { return live.frames(); }
+  std::size_t aircraft() const { return live.aircraft; }
 };
 
 // Full states every few samples, so that playing from a scrubbed moment is exact.

@@ -31,9 +31,9 @@ MapHit hit_test(const EditorState& e, ScreenPoint p) {
     consider(id, DragKind::target, list[i].target, bonus);
     consider(id, DragKind::start, list[i].start, bonus);
     const RunHistory& h = e.run.history;
-    if (h.aircraft == static_cast<int>(list.size()) && h.samples() > 0) {
-      const std::size_t k = shown_sample(e.run) * list.size() + i;
-      consider(id, DragKind::none, {h.x[k], h.y[k]}, bonus);
+    if (h.aircraft() == list.size() && h.samples() > 0) {
+      const std::size_t k = h.live.at(shown_sample(e.run), i);
+      consider(id, DragKind::none, {h.live.x[k], h.live.y[k]}, bonus);
     }
   }
   return best;

@@ -8,6 +8,7 @@
 #include "core/opinion.h"
 #include "imgui.h"
 #include "panels.h"
+#include "render/palette.h"
 
 namespace sidestep::editor {
 
@@ -15,27 +16,14 @@ namespace {
 
 constexpr std::size_t kMaxSeries = 8;  // more aircraft: only the selected one is plotted
 
-ImU32 series_colour(std::size_t i) {
-  static constexpr ImU32 kColours[] = {IM_COL32(31, 119, 180, 255), IM_COL32(214, 39, 40, 255),
-                                       IM_COL32(44, 160, 44, 255),  IM_COL32(148, 103, 189, 255),
-                                       IM_COL32(255, 127, 14, 255), IM_COL32(23, 190, 207, 255),
-                                       IM_COL32(140, 86, 75, 255),  IM_COL32(227, 119, 194, 255)};
-  return kColours[i % (sizeof kColours / sizeof kColours[0])];
-}
-
-ImU32 mode_colour(Mode m) {
-  switch (m) {
-    case Mode::cruising: return IM_COL32(60, 130, 230, 255);
-    case Mode::avoiding: return IM_COL32(240, 150, 30, 255);
-    case Mode::blocking: return IM_COL32(220, 40, 40, 255);
-    case Mode::arrived: return IM_COL32(60, 170, 80, 255);
-  }
-  return IM_COL32(128, 128, 128, 255);
-}
+// The map's colours (render/palette.h), so that a line matches its aircraft's label.
+ImU32 im_colour(render::Rgba c) { return IM_COL32(c.r, c.g, c.b, c.a); }
+ImU32 series_colour(std::size_t i) { return im_colour(render::series_colour(i)); }
+ImU32 mode_colour(Mode m) { return im_colour(render::mode_colour(m)); }
 
 std::vector<std::size_t> plotted_aircraft(const EditorState& e) {
   std::vector<std::size_t> ids;
-  const std::size_t n = static_cast<std::size_t>(e.run.history.aircraft);
+  const std::size_t n = e.run.history.aircraft();
   if (n <= kMaxSeries) {
     for (std::size_t i = 0; i < n; ++i) ids.push_back(i);
   } else if (e.selected >= 0 && static_cast<std::size_t>(e.selected) < n) {
@@ -81,15 +69,15 @@ void plot_series(const PlotFrame& f, const RunHistory& h, const std::vector<floa
                  const std::vector<std::size_t>& ids, std::size_t upto) {
   ImDrawList* dl = ImGui::GetWindowDrawList();
   dl->PushClipRect(f.lo, f.hi, true);
-  const std::size_t n = static_cast<std::size_t>(h.aircraft);
+  const std::size_t n = h.aircraft();
   const std::size_t stride =
       std::max<std::size_t>(1, static_cast<std::size_t>((upto + 1) / std::max(1.0f, f.hi.x - f.lo.x)));
   std::vector<ImVec2> line;
   for (std::size_t c = 0; c < ids.size(); ++c) {
     line.clear();
     for (std::size_t k = 0; k <= upto; k += stride)
-      line.push_back({f.x(h.time[k]), f.y(values[k * n + ids[c]])});
-    line.push_back({f.x(h.time[upto]), f.y(values[upto * n + ids[c]])});
+      line.push_back({f.x(h.live.time[k]), f.y(values[k * n + ids[c]])});
+    line.push_back({f.x(h.live.time[upto]), f.y(values[upto * n + ids[c]])});
     dl->AddPolyline(line.data(), static_cast<int>(line.size()), series_colour(ids.size() == 1 && n > kMaxSeries ? 0 : ids[c]), 0, 1.5f);
   }
   dl->PopClipRect();
@@ -109,23 +97,23 @@ void dashed_hline(const PlotFrame& f, double v, ImU32 colour) {
 
 void draw_plots(EditorState& e) {
   const RunHistory& h = e.run.history;
-  if (h.samples() == 0 || h.aircraft != static_cast<int>(e.doc.scenario.aircraft.size())) {
+  if (h.samples() == 0 || h.aircraft() != e.doc.scenario.aircraft.size()) {
     ImGui::TextDisabled("no run to plot");
     return;
   }
   const std::vector<std::size_t> ids = plotted_aircraft(e);
   if (ids.empty()) {
-    ImGui::TextDisabled("%d aircraft: select one to plot its opinion, attention and modes",
-                        h.aircraft);
+    ImGui::TextDisabled("%zu aircraft: select one to plot its opinion, attention and modes",
+                        h.aircraft());
     return;
   }
   const std::size_t upto = h.samples() - 1, shown = shown_sample(e.run);
-  const std::size_t n = static_cast<std::size_t>(h.aircraft);
-  const double t_end = std::max(1.0, h.time[upto]), t_shown = h.time[shown];
+  const std::size_t n = h.aircraft();
+  const double t_end = std::max(1.0, h.live.time[upto]), t_shown = h.live.time[shown];
   double z_max = 1.0, u_max = 0.0;
   for (std::size_t k = 0; k <= upto; ++k) {
     for (std::size_t i : ids) {
-      z_max = std::max(z_max, static_cast<double>(std::abs(h.opinion[k * n + i])));
+      z_max = std::max(z_max, static_cast<double>(std::abs(h.live.opinion[k * n + i])));
       u_max = std::max(u_max, static_cast<double>(h.attention[k * n + i]));
     }
   }
@@ -138,7 +126,7 @@ void draw_plots(EditorState& e) {
 
   PlotFrame z = begin_plot("opinion z", w, height, t_end, -z_max, z_max);
   dashed_hline(z, 0.0, IM_COL32(160, 160, 160, 255));
-  plot_series(z, h, h.opinion, ids, upto);
+  plot_series(z, h, h.live.opinion, ids, upto);
   cursor(z, t_shown);
   ImGui::SameLine();
 
@@ -157,12 +145,12 @@ void draw_plots(EditorState& e) {
     const float y0 = m.lo.y + row * static_cast<float>(c) + 1, y1 = y0 + row - 2;
     for (std::size_t px = 0; px < columns; ++px) {
       const double t0 = t_end * static_cast<double>(px) / static_cast<double>(columns);
-      if (t0 > h.time[upto]) break;
+      if (t0 > h.live.time[upto]) break;
       // The sample at this column's time (history times are evenly spaced).
       const std::size_t k = std::min(
-          upto, static_cast<std::size_t>(t0 / std::max(1e-9, h.time[upto]) * static_cast<double>(upto)));
+          upto, static_cast<std::size_t>(t0 / std::max(1e-9, h.live.time[upto]) * static_cast<double>(upto)));
       const float x0 = m.lo.x + static_cast<float>(px);
-      dl->AddRectFilled({x0, y0}, {x0 + 1, y1}, mode_colour(h.mode[k * n + ids[c]]));
+      dl->AddRectFilled({x0, y0}, {x0 + 1, y1}, mode_colour(h.live.mode[k * n + ids[c]]));
     }
     const std::string& name = e.doc.scenario.aircraft[ids[c]].name;
     if (row >= 12) dl->AddText({m.lo.x + 3, y0}, IM_COL32(255, 255, 255, 255), name.c_str());

@@ -47,7 +47,7 @@ void draw_run_controls(EditorState& e) {
   ImGui::SameLine();
   const std::size_t shown = shown_sample(r);
   const RunHistory& h = r.history;
-  const double t = h.samples() ? h.time[shown] : 0.0;
+  const double t = h.samples() ? h.live.time[shown] : 0.0;
   ImGui::Text("t = %.2f s", t);
   if (finished(r)) {
     ImGui::SameLine();
