@@ -73,6 +73,7 @@ TEST(Editor, ScriptedEditsAreSavedAndTheScreenshotShowsMapAndPanels) {
                                     "key a                      # add an aircraft\n"
                                     "click world 0 -12          # its start\n"
                                     "click world 0 12           # its target\n"
+                                    "key escape                 # stop adding\n"
                                     "expect aircraft 3\n"
                                     "drag world 10 10 -> 12 8   # A1's target\n"
                                     "set opinion.other_weight 2.5\n"

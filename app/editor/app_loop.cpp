@@ -46,10 +46,8 @@ std::string sidestep_binary() {
 // Where the panels and the map go for a window of this size.
 void lay_out(EditorState& e, ImVec2 display, float menu_height) {
   const float bottom = kRunBarHeight + (e.options.show_plots ? kPlotsHeight : 0.0f);
-  e.view.left = kLeftPanelWidth;
-  e.view.top = menu_height;
-  e.view.width = std::max(1.0f, display.x - kLeftPanelWidth);
-  e.view.height = std::max(1.0f, display.y - menu_height - bottom);
+  set_map_area(e, kLeftPanelWidth, menu_height, std::max(1.0f, display.x - kLeftPanelWidth),
+               std::max(1.0f, display.y - menu_height - bottom));
 }
 
 void panel_window(const char* name, ImVec2 pos, ImVec2 size) {
@@ -80,7 +78,7 @@ void draw_help(bool& open) {
 void draw_ui(EditorState& e, bool& help) {
   draw_menu_bar(e);
   const ImGuiIO& io = ImGui::GetIO();
-  const float top = e.view.top;
+  const float top = e.view.area_top;
   panel_window("Scenario", ImVec2(0, top), ImVec2(kLeftPanelWidth, io.DisplaySize.y - top));
   draw_tools(e);
   ImGui::Separator();
@@ -90,9 +88,9 @@ void draw_ui(EditorState& e, bool& help) {
   ImGui::TextDisabled("F1: keys and mouse");
   ImGui::End();
 
-  const float bottom_top = e.view.top + e.view.height;
+  const float bottom_top = e.view.area_top + e.view.area_height;
   panel_window("Run", ImVec2(kLeftPanelWidth, bottom_top),
-               ImVec2(e.view.width, io.DisplaySize.y - bottom_top));
+               ImVec2(e.view.area_width, io.DisplaySize.y - bottom_top));
   draw_run_controls(e);
   if (e.options.show_plots) draw_plots(e);
   ImGui::End();
@@ -189,17 +187,27 @@ void load_initial(EditorState& e, const AppConfig& c, int& exit_code) {
   }
 }
 
+// Wall time per frame and in its parts (ms), for --stats.
 struct FrameStats {
-  std::vector<double> ms;
+  std::vector<double> frame, simulate, map, swap;
+  static double mean(const std::vector<double>& v) {
+    return v.size() <= 10 ? 0.0 : std::accumulate(v.begin() + 10, v.end(), 0.0) / static_cast<double>(v.size() - 10);
+  }
   void print(std::size_t aircraft) const {
-    if (ms.size() <= 10) return;
-    std::vector<double> v(ms.begin() + 10, ms.end());  // skip the warm-up frames
+    if (frame.size() <= 10) return;
+    std::vector<double> v(frame.begin() + 10, frame.end());  // skip the warm-up frames
     std::sort(v.begin(), v.end());
-    const double mean = std::accumulate(v.begin(), v.end(), 0.0) / static_cast<double>(v.size());
-    std::printf("frames %zu, aircraft %zu: mean %.2f ms (%.1f fps), median %.2f ms, p95 %.2f ms\n",
-                v.size(), aircraft, mean, 1000.0 / mean, v[v.size() / 2], v[v.size() * 95 / 100]);
+    const double m = mean(frame);
+    std::printf("frames %zu, aircraft %zu: mean %.2f ms (%.1f fps), median %.2f ms, p95 %.2f ms; "
+                "per frame: simulate %.2f ms, map %.2f ms, swap %.2f ms\n",
+                v.size(), aircraft, m, 1000.0 / m, v[v.size() / 2], v[v.size() * 95 / 100],
+                mean(simulate), mean(map), mean(swap));
   }
 };
+
+double ms_since(std::chrono::steady_clock::time_point t) {
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t).count();
+}
 
 }  // namespace
 
@@ -289,7 +297,9 @@ int run_app(const AppConfig& c) {
       e.run.generation = e.doc.generation;
       if (c.play && e.frame == 0) set_playing(e.run, true);
     }
+    auto t0 = std::chrono::steady_clock::now();
     advance(e.run, io.DeltaTime, kStepBudget);
+    stats.simulate.push_back(ms_since(t0));
     std::string video_message;
     bool video_error = false;
     if (take_video_result(e.video, video_message, video_error)) {
@@ -307,7 +317,9 @@ int run_app(const AppConfig& c) {
     ImGui::Render();
     int fb_w = 0, fb_h = 0;
     glfwGetFramebufferSize(window, &fb_w, &fb_h);
+    t0 = std::chrono::steady_clock::now();
     draw_map(e, *renderer, fb_w, fb_h);
+    stats.map.push_back(ms_since(t0));
     ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
 
     ++e.frame;
@@ -321,13 +333,15 @@ int run_app(const AppConfig& c) {
         exit_code = 2;
       }
     }
+    t0 = std::chrono::steady_clock::now();
     glfwSwapBuffers(window);
+    stats.swap.push_back(ms_since(t0));
     if (last_frame) e.quit = true;
 
     const auto now = std::chrono::steady_clock::now();
     const double ms = std::chrono::duration<double, std::milli>(now - last).count();
     last = now;
-    stats.ms.push_back(ms);
+    stats.frame.push_back(ms);
     e.frame_ms = e.frame_ms == 0.0 ? ms : 0.95 * e.frame_ms + 0.05 * ms;
     const std::string want = "sidestep-editor - " +
                              (e.doc.path.empty() ? std::string("new scenario") : e.doc.path) +

@@ -18,7 +18,8 @@ Vec2 to_world(const MapView& v, ScreenPoint p) {
 }
 
 bool contains(const MapView& v, ScreenPoint p) {
-  return p.x >= v.left && p.x < v.left + v.width && p.y >= v.top && p.y < v.top + v.height;
+  return p.x >= v.area_left && p.x < v.area_left + v.area_width && p.y >= v.area_top &&
+         p.y < v.area_top + v.area_height;
 }
 
 void fit(MapView& v, const Scenario& s) {

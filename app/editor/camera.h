@@ -12,11 +12,14 @@ struct ScreenPoint {
 struct MapView {
   Vec2 center{0.0, 0.0};          // m, world point at the middle of the map
   double pixels_per_metre = 20.0;
-  float left = 0.0f, top = 0.0f, width = 1.0f, height = 1.0f;  // px, the map's screen rect
+  float left = 0.0f, top = 0.0f, width = 1.0f, height = 1.0f;  // px, where the world maps to
+  // px, the whole map area (the renderer may keep a legend column beside the scene)
+  float area_left = 0.0f, area_top = 0.0f, area_width = 1.0f, area_height = 1.0f;
 };
 
 ScreenPoint to_screen(const MapView& v, Vec2 world);
 Vec2 to_world(const MapView& v, ScreenPoint p);
+// Inside the map area (where mouse input belongs to the map).
 bool contains(const MapView& v, ScreenPoint p);
 // Frame every start and target with a margin.
 void fit(MapView& v, const Scenario& s);

@@ -183,6 +183,7 @@ void draw_menu_bar(EditorState& e) {
     if (ImGui::MenuItem("Fit scenario", "F")) e.options.fit_requested = true;
     ImGui::MenuItem("Ghost run (filter only)", "G", &e.options.show_ghost);
     ImGui::MenuItem("Plots", nullptr, &e.options.show_plots);
+    ImGui::MenuItem("Legend", nullptr, &e.options.show_legend);
     ImGui::MenuItem("Snap to grid", nullptr, &e.map.snap);
     ImGui::EndMenu();
   }

@@ -39,7 +39,7 @@ void add_aircraft(EditorState& e, Vec2 start, Vec2 target) {
   e.selected = static_cast<int>(e.doc.scenario.aircraft.size()) - 1;
   note_change(e.doc);
   commit_edit(e.doc);
-  e.status = "added " + a.name;
+  e.status = "added " + a.name + " (Esc: stop adding)";
 }
 
 void delete_selected(EditorState& e) {

@@ -44,6 +44,7 @@ struct Dialogs {
 struct ViewOptions {
   bool show_ghost = true;
   bool show_plots = true;
+  bool show_legend = true;
   bool fit_requested = true;
 };
 

@@ -21,9 +21,30 @@ render::Camera camera_of(const MapView& v) {
   return {v.center[0], v.center[1], v.pixels_per_metre};
 }
 
-render::Viewport viewport_of(const MapView& v) {
-  return {static_cast<int>(std::lround(v.left)), static_cast<int>(std::lround(v.top)),
-          static_cast<int>(std::lround(v.width)), static_cast<int>(std::lround(v.height))};
+namespace {
+
+render::Viewport area_of(const MapView& v) {
+  return {static_cast<int>(std::lround(v.area_left)), static_cast<int>(std::lround(v.area_top)),
+          static_cast<int>(std::lround(v.area_width)), static_cast<int>(std::lround(v.area_height))};
+}
+
+}  // namespace
+
+render::DrawOptions map_draw_options(const EditorState& e) {
+  render::DrawOptions o;
+  o.header = false;        // the clock is in the run panel
+  o.opinion_plot = false;  // the plots panel shows opinions and more
+  o.selected = e.selected;
+  o.legend = e.options.show_legend;
+  return o;
+}
+
+void set_map_area(EditorState& e, float left, float top, float width, float height) {
+  MapView& v = e.view;
+  v.area_left = left, v.area_top = top, v.area_width = width, v.area_height = height;
+  const render::Viewport scene = render::scene_viewport(area_of(v), map_draw_options(e));
+  v.left = static_cast<float>(scene.x), v.top = static_cast<float>(scene.y);
+  v.width = static_cast<float>(scene.width), v.height = static_cast<float>(scene.height);
 }
 
 void draw_map(const EditorState& e, render::Renderer& r, int fb_w, int fb_h) {
@@ -35,16 +56,15 @@ void draw_map(const EditorState& e, render::Renderer& r, int fb_w, int fb_h) {
   in.run = &h.live;
   in.time = h.live.time[shown_sample(e.run)];
   in.ghost = e.options.show_ghost && h.ghost.frames() > 0 ? &h.ghost : nullptr;
-  in.options.header = false;        // the clock is in the run panel
-  in.options.opinion_plot = false;  // the plots panel shows opinions and more
-  in.options.selected = e.selected;
-  r.draw(in, viewport_of(e.view), camera_of(e.view));
+  in.options = map_draw_options(e);
+  r.draw(in, area_of(e.view), camera_of(e.view));
 }
 
 void draw_map_overlays(const EditorState& e) {
   ImDrawList* dl = ImGui::GetBackgroundDrawList();
   const MapView& v = e.view;
-  dl->PushClipRect({v.left, v.top}, {v.left + v.width, v.top + v.height}, false);
+  dl->PushClipRect({v.area_left, v.area_top},
+                   {v.area_left + v.area_width, v.area_top + v.area_height}, false);
   const auto& list = e.doc.scenario.aircraft;
   const ImU32 ink = im_colour(render::palette::ink);
 
@@ -71,10 +91,11 @@ void draw_map_overlays(const EditorState& e) {
   }
   // Adding: the start clicked so far and a rubber band to the cursor; a hint.
   if (e.map.tool == Tool::add_aircraft) {
-    const char* hint = e.map.pending_start ? "Add aircraft: click its target (Esc cancels)"
-                                           : "Add aircraft: click its start (Esc cancels)";
+    const char* hint = e.map.pending_start
+                           ? "Adding aircraft: click its target  (Esc: stop adding)"
+                           : "Adding aircraft: click its start  (Esc: stop adding)";
     const ImVec2 size = ImGui::CalcTextSize(hint);
-    const ImVec2 at(v.left + (v.width - size.x) / 2, v.top + 10);
+    const ImVec2 at(v.left + (v.width - size.x) / 2, v.area_top + 10);
     dl->AddRectFilled({at.x - 8, at.y - 4}, {at.x + size.x + 8, at.y + size.y + 4},
                       IM_COL32(34, 34, 38, 220), 4.0f);
     dl->AddText(at, IM_COL32(255, 255, 255, 255), hint);

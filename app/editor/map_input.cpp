@@ -75,9 +75,8 @@ void handle_map_mouse(EditorState& e) {
       m.pending_start = w;
       e.status = "now click the target of the new aircraft (Esc cancels)";
     } else if (*m.pending_start != w) {
-      add_aircraft(e, *m.pending_start, w);
+      add_aircraft(e, *m.pending_start, w);  // and stay in the tool to add more
       m.pending_start.reset();
-      m.tool = Tool::select;
     }
     return;
   }

@@ -17,7 +17,7 @@ void draw_tools(EditorState& e) {
                    "drag empty space or right-drag to pan; wheel zooms");
   ImGui::SameLine();
   if (ImGui::RadioButton("Add aircraft (A)", adding)) m.tool = Tool::add_aircraft;
-  tooltip_for_last("click the start, then the target");
+  tooltip_for_last("click the start, then the target; repeat for more; Esc stops");
   ImGui::Checkbox("snap to grid", &m.snap);
   ImGui::SameLine();
   ImGui::SetNextItemWidth(90);

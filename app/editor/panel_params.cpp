@@ -29,7 +29,7 @@ void draw_params_panel(EditorState& e) {
                 "E10: how strongly the opinion turns the nominal heading");
     edit_number(d, "estimate tau", o.estimate_tau, 0.005, 0.0, 100.0, "%.3f s",
                 "low-pass time constant of the opinion estimate E11; 0: raw");
-    ImGui::TextDisabled("critical attention u* = d / (a + |gamma|) = %.3f 1/s",
+    ImGui::TextDisabled("critical attention u* = d/(a+|gamma|) = %.3f 1/s",
                         critical_attention(o));
   }
   if (ImGui::CollapsingHeader("Model", ImGuiTreeNodeFlags_DefaultOpen)) {

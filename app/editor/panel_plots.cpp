@@ -43,7 +43,7 @@ struct PlotFrame {
 };
 
 PlotFrame begin_plot(const char* title, float width, float height, double t_end, double y_min,
-                     double y_max) {
+                     double y_max, bool y_labels = true) {
   ImGui::BeginGroup();
   ImGui::TextUnformatted(title);
   const ImVec2 p = ImGui::GetCursorScreenPos();
@@ -54,10 +54,12 @@ PlotFrame begin_plot(const char* title, float width, float height, double t_end,
   dl->AddRectFilled(f.lo, f.hi, IM_COL32(255, 255, 255, 255));
   dl->AddRect(f.lo, f.hi, IM_COL32(150, 150, 150, 255));
   char text[32];
-  std::snprintf(text, sizeof text, "%.2g", y_max);
-  dl->AddText({p.x, f.lo.y - 2}, IM_COL32(200, 200, 200, 255), text);
-  std::snprintf(text, sizeof text, "%.2g", y_min);
-  dl->AddText({p.x, f.hi.y - 12}, IM_COL32(200, 200, 200, 255), text);
+  if (y_labels) {
+    std::snprintf(text, sizeof text, "%.2g", y_max);
+    dl->AddText({p.x, f.lo.y - 2}, IM_COL32(200, 200, 200, 255), text);
+    std::snprintf(text, sizeof text, "%.2g", y_min);
+    dl->AddText({p.x, f.hi.y - 12}, IM_COL32(200, 200, 200, 255), text);
+  }
   std::snprintf(text, sizeof text, "%.0f s", t_end);
   dl->AddText({f.hi.x - 40, f.hi.y}, IM_COL32(200, 200, 200, 255), text);
   dl->AddText({f.lo.x, f.hi.y}, IM_COL32(200, 200, 200, 255), "0");
@@ -97,7 +99,8 @@ void dashed_hline(const PlotFrame& f, double v, ImU32 colour) {
 
 void draw_plots(EditorState& e) {
   const RunHistory& h = e.run.history;
-  if (h.samples() == 0 || h.aircraft() != e.doc.scenario.aircraft.size()) {
+  if (!e.run.problem.empty() || h.samples() == 0 || h.aircraft() != e.doc.scenario.aircraft.size() ||
+      h.attention.size() != h.live.opinion.size()) {
     ImGui::TextDisabled("no run to plot");
     return;
   }
@@ -118,11 +121,15 @@ void draw_plots(EditorState& e) {
     }
   }
   const double u_star = critical_attention(e.run.scenario.opinion);
-  u_max = std::max(u_max, u_star) * 1.15;
+  // Attention peaks at k1 / k2 (20 1/s by default) but what matters is u against u*:
+  // show up to 4 u*, clipping the peaks.
+  u_max = std::min(std::max(u_max, u_star) * 1.15, 4.0 * u_star);
 
   const float avail = ImGui::GetContentRegionAvail().x;
   const float w = (avail - 2 * ImGui::GetStyle().ItemSpacing.x) / 3.0f;
-  const float height = std::max(60.0f, ImGui::GetContentRegionAvail().y - ImGui::GetTextLineHeightWithSpacing() - 4);
+  // Room for the title line above each plot and the legend line below them.
+  const float height = std::max(
+      60.0f, ImGui::GetContentRegionAvail().y - 2 * ImGui::GetTextLineHeightWithSpacing() - 6);
 
   PlotFrame z = begin_plot("opinion z", w, height, t_end, -z_max, z_max);
   dashed_hline(z, 0.0, IM_COL32(160, 160, 160, 255));
@@ -130,14 +137,14 @@ void draw_plots(EditorState& e) {
   cursor(z, t_shown);
   ImGui::SameLine();
 
-  PlotFrame u = begin_plot("attention u (dashed: u*)", w, height, t_end, 0.0, u_max);
+  PlotFrame u = begin_plot("attention u (dashed: u*, clipped at 4u*)", w, height, t_end, 0.0, u_max);
   dashed_hline(u, u_star, IM_COL32(90, 90, 90, 255));
   plot_series(u, h, h.attention, ids, upto);
   cursor(u, t_shown);
   ImGui::SameLine();
 
   // Modes: one bar per aircraft, coloured cruising / avoiding / blocking / arrived.
-  PlotFrame m = begin_plot("modes", w, height, t_end, 0.0, 1.0);
+  PlotFrame m = begin_plot("modes", w, height, t_end, 0.0, 1.0, false);
   ImDrawList* dl = ImGui::GetWindowDrawList();
   const float row = (m.hi.y - m.lo.y) / static_cast<float>(ids.size());
   const std::size_t columns = static_cast<std::size_t>(std::max(1.0f, m.hi.x - m.lo.x));

@@ -38,6 +38,7 @@ void handle_shortcuts(EditorState& e) {
     e.map.tool = Tool::select;
     e.map.pending_start.reset();
     e.selected = -1;
+    e.status.clear();
   }
 }
 
