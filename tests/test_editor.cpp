@@ -141,6 +141,33 @@ TEST(Editor, AFailedOpenShowsTheErrorAndKeepsTheScenario) {
   EXPECT_EQ(load.scenario.name, "symmetric crossing");
 }
 
+TEST(Editor, UndoAndRedoStepThroughWholeGesturesAndNewAsksFirst) {
+  if (!have_xvfb()) GTEST_SKIP() << "xvfb-run is not installed";
+  TempDir dir;
+  const fs::path undone = dir.path / "undone.toml", redone = dir.path / "redone.toml";
+  const fs::path script = dir.write("undo.script",
+                                    "set opinion.other_weight 3\n"
+                                    "drag world 10 10 -> 14 6   # one gesture, many frames\n"
+                                    "key ctrl+z                 # undoes the whole drag\n"
+                                    "save " + undone.string() + "\n"
+                                    "key ctrl+y\n"
+                                    "save " + redone.string() + "\n"
+                                    "set opinion.other_weight 5\n"
+                                    "key ctrl+n                 # unsaved changes: asks\n"
+                                    "expect prompt\n"
+                                    "key escape                 # cancel: nothing lost\n"
+                                    "expect aircraft 2\n"
+                                    "expect dirty\n");
+  ASSERT_EQ(exit_code(under_xvfb(kScenarios + "/symmetric.toml --script " + script.string())), 0);
+  const sidestep::ScenarioLoad a = sidestep::load_scenario_file(undone.string());
+  const sidestep::ScenarioLoad b = sidestep::load_scenario_file(redone.string());
+  ASSERT_TRUE(a.ok() && b.ok()) << a.error << b.error;
+  EXPECT_EQ(a.scenario.opinion.other_weight, 3.0);
+  EXPECT_EQ(a.scenario.aircraft[0].target, (sidestep::Vec2{10.0, 10.0}));
+  EXPECT_NEAR(b.scenario.aircraft[0].target[0], 14.0, 0.1);
+  EXPECT_NEAR(b.scenario.aircraft[0].target[1], 6.0, 0.1);
+}
+
 TEST(Editor, AFailedScriptExpectationExitsOne) {
   if (!have_xvfb()) GTEST_SKIP() << "xvfb-run is not installed";
   TempDir dir;

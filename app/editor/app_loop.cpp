@@ -142,6 +142,10 @@ bool run_action(EditorState& e, const ScriptAction& a, std::string& screenshot) 
     save(e, arg);
   } else if (a.verb == "screenshot") {
     screenshot = arg;
+  } else if (a.verb == "export") {
+    if (std::string error = start_video_export(e.video, e.sidestep_binary, e.doc.scenario, arg, true);
+        !error.empty())
+      set_error(e, error);
   } else if (a.verb == "quit") {
     e.quit = true;
   } else if (a.verb == "expect") {
@@ -158,6 +162,9 @@ bool run_action(EditorState& e, const ScriptAction& a, std::string& screenshot) 
     } else if (what == "aircraft") {
       ok = std::to_string(e.doc.scenario.aircraft.size()) == rest;
       seen = std::to_string(e.doc.scenario.aircraft.size()) + " aircraft";
+    } else if (what == "prompt") {
+      ok = e.dialogs.ask_unsaved;
+      seen = "no unsaved-changes prompt";
     } else if (what == "dirty" || what == "clean") {
       ok = is_dirty(e.doc) == (what == "dirty");
       seen = is_dirty(e.doc) ? "unsaved changes" : "no unsaved changes";
@@ -349,6 +356,13 @@ int run_app(const AppConfig& c) {
     if (want != title) glfwSetWindowTitle(window, (title = want).c_str());
   }
   if (c.stats) stats.print(e.doc.scenario.aircraft.size());
+  if (e.video.worker.joinable()) e.video.worker.join();  // an export finishes before we leave
+  std::string video_message;
+  bool video_error = false;
+  if (take_video_result(e.video, video_message, video_error) && video_error) {
+    std::fprintf(stderr, "sidestep-editor: %s\n", video_message.c_str());
+    if (c.headless) exit_code = 2;
+  }
 
   renderer.reset();  // its GL objects go while the context is still current
   ImGui_ImplOpenGL3_Shutdown();

@@ -139,9 +139,10 @@ void parse_line(std::vector<std::string> w, const std::string& where, Script& s)
     need(w, 2, "wait FRAMES");
     f.resize(f.size() + static_cast<std::size_t>(count(w[1])));
   } else if (verb == "set" || verb == "open" || verb == "screenshot" || verb == "save" ||
-             verb == "expect" || verb == "quit") {
+             verb == "expect" || verb == "quit" || verb == "export") {
     if (verb == "set") need(w, 3, "set SECTION.KEY VALUE");
-    if (verb == "open" || verb == "screenshot") need(w, 2, (verb + " PATH").c_str());
+    if (verb == "open" || verb == "screenshot" || verb == "export")
+      need(w, 2, (verb + " PATH").c_str());
     if (verb == "expect") need(w, 2, "expect error TEXT | no-error | aircraft N | dirty | clean");
     ScriptFrame frame;
     frame.actions.push_back({verb, {w.begin() + 1, w.end()}, where});

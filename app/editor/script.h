@@ -13,7 +13,10 @@
 //   set SECTION.KEY VALUE          change a scenario value (as `sidestep run --set`)
 //   open PATH | save [PATH]        file actions (save without PATH: the current file)
 //   screenshot PATH                save the window as PNG after this frame
-//   expect error TEXT | expect no-error | expect aircraft N | expect dirty | expect clean
+//   export PATH                    export to video (as File > Export, with --compare);
+//                                  the editor waits for it before it exits
+//   expect error TEXT | no-error | aircraft N | dirty | clean | prompt (unsaved changes)
+//                                  a failed expectation: message on stderr, exit 1
 //   quit                           leave at once (no prompt)
 #include <string>
 #include <string_view>
@@ -32,7 +35,7 @@ struct ScriptPointer {
 
 // A non-input command, run at the start of its frame.
 struct ScriptAction {
-  std::string verb;               // set, open, save, screenshot, expect, quit
+  std::string verb;               // set, open, save, screenshot, export, expect, quit
   std::vector<std::string> args;
   std::string where;              // "FILE:LINE", for messages
 };
