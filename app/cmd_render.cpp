@@ -42,6 +42,9 @@ options:
   --select N               draw the filter arcs of aircraft N (default 0 when the
                            scenario has at most 4 aircraft; -1: none)
   --no-opinion, --seed N, --set SECTION.KEY=VALUE   as for `sidestep run`
+  --supersample            2x2 supersampled frames (default for .png; video
+                           rendering is then about 4x slower)
+  --no-supersample         no supersampling (default for video and folders)
   --quiet                  no text on stdout
   --help                   this text
 
@@ -54,16 +57,37 @@ struct Panel {
   std::string label, note;
 };
 
+// The header's second line: each flight time (or a summary of many), and the
+// longest time an aircraft spent blocking.
 std::string flight_times(const Summary& s) {
+  char buf[160];
   std::string out;
-  for (const AircraftSummary& a : s.aircraft) {
-    char buf[96];
-    if (a.flight_time)
-      std::snprintf(buf, sizeof buf, "%s %s %.1f s", out.empty() ? "flight time" : " \xC2\xB7",
-                    a.name.c_str(), *a.flight_time);
-    else
-      std::snprintf(buf, sizeof buf, "%s %s not arrived", out.empty() ? "flight time" : " \xC2\xB7",
-                    a.name.c_str());
+  double blocking = 0.0;
+  for (const AircraftSummary& a : s.aircraft) blocking = std::max(blocking, a.time_blocking);
+  if (s.aircraft.size() <= 4) {
+    for (const AircraftSummary& a : s.aircraft) {
+      const char* sep = out.empty() ? "flight time" : " \xC2\xB7";
+      if (a.flight_time)
+        std::snprintf(buf, sizeof buf, "%s %s %.1f s", sep, a.name.c_str(), *a.flight_time);
+      else
+        std::snprintf(buf, sizeof buf, "%s %s did not arrive", sep, a.name.c_str());
+      out += buf;
+    }
+  } else {
+    std::size_t arrived = 0;
+    double total = 0.0, longest = 0.0;
+    for (const AircraftSummary& a : s.aircraft)
+      if (a.flight_time) ++arrived, total += *a.flight_time, longest = std::max(longest, *a.flight_time);
+    std::snprintf(buf, sizeof buf, "arrived %zu of %zu", arrived, s.aircraft.size());
+    out = buf;
+    if (arrived > 0) {
+      std::snprintf(buf, sizeof buf, " \xC2\xB7 flight time mean %.1f s, longest %.1f s",
+                    total / static_cast<double>(arrived), longest);
+      out += buf;
+    }
+  }
+  if (blocking >= 0.05) {
+    std::snprintf(buf, sizeof buf, " \xC2\xB7 blocking up to %.1f s", blocking);
     out += buf;
   }
   return out;
@@ -84,10 +108,20 @@ struct Job {
 };
 
 // Draws all panels side by side at time t into the bound framebuffer.
-void draw_frame(render::Renderer& r, const Job& job, double t) {
-  r.begin_frame(job.width, job.height);
+void draw_frame(render::Renderer& r, const Job& job, double t, float pixel_ratio) {
+  r.begin_frame(job.width, job.height, pixel_ratio);
   const int count = static_cast<int>(job.panels.size());
   const int w = job.width / count;
+  int divider_bottom = job.height;
+  // One world scale and one plot scale for all panels, so they compare directly.
+  render::Bounds bounds;
+  double span = 0.0, zl = 0.0;
+  for (const Panel& p : job.panels) {
+    const render::Bounds b = render::run_bounds(p.scenario, &p.run.recording);
+    bounds.add(b.min_x, b.min_y), bounds.add(b.max_x, b.max_y);
+    span = std::max(span, p.run.recording.end_time());
+    zl = std::max(zl, render::opinion_limit(p.run.recording));
+  }
   if (job.figure) {
     for (int k = 0; k < count; ++k) {
       const Panel& p = job.panels[static_cast<std::size_t>(k)];
@@ -95,25 +129,22 @@ void draw_frame(render::Renderer& r, const Job& job, double t) {
       fig.scenario = &p.scenario;
       fig.run = &p.run.recording;
       fig.title = p.label;
+      fig.subtitle = p.note;
+      fig.bounds = bounds;
+      fig.time_span = span, fig.z_limit = zl;
       r.draw_figure(fig, {k * w, 0, w, job.height});
     }
   } else {
-    // One camera and one plot scale for all panels, so they compare directly.
     render::DrawOptions options;
     options.selected = job.selected;
-    render::Bounds bounds;
-    double span = 0.0, zl = 0.0;
-    for (const Panel& p : job.panels) {
-      const render::Bounds b = render::run_bounds(p.scenario, &p.run.recording);
-      bounds.add(b.min_x, b.min_y), bounds.add(b.max_x, b.max_y);
-      span = std::max(span, p.run.recording.end_time());
-      zl = std::max(zl, render::opinion_limit(p.run.recording));
-    }
     options.plot_time_span = span, options.plot_z_limit = zl;
-    const render::Viewport first{0, 0, w, job.height};
-    const render::Viewport scene = render::scene_viewport(first, options);
-    const render::Camera cam = render::fit_camera(
-        bounds, scene, std::max(24, std::min(scene.width, scene.height) / 14));
+    // Side by side, one legend strip under all panels; alone, the panel has its own.
+    const int legend_h = count > 1 ? r.legend_height(job.width, options) : 0;
+    const int panel_h = job.height - legend_h;
+    options.legend = count == 1;
+    const render::Viewport first{0, 0, w, panel_h};
+    const render::Viewport scene = r.scene_viewport(first, options);
+    const render::Camera cam = render::fit_camera(bounds, scene, render::fit_margin(scene));
     for (int k = 0; k < count; ++k) {
       const Panel& p = job.panels[static_cast<std::size_t>(k)];
       render::FrameInput in;
@@ -122,17 +153,17 @@ void draw_frame(render::Renderer& r, const Job& job, double t) {
       in.time = t;
       in.label = p.label, in.note = p.note;
       in.options = options;
-      in.options.legend = k == 0;
       // The camera is relative to each panel's scene, so one camera is one world scale.
-      const render::Viewport vp{k * w, 0, w, job.height};
-      r.draw(in, vp, cam);
+      r.draw(in, {k * w, 0, w, panel_h}, cam);
     }
+    if (legend_h > 0) r.draw_legend({0, panel_h, job.width, legend_h}, options);
+    divider_bottom = panel_h;
   }
   if (count > 1) {
     render::DrawList& d = r.scratch();
     d.clear();
     for (int k = 1; k < count; ++k)
-      d.line({static_cast<float>(k * w), 0}, {static_cast<float>(k * w), static_cast<float>(job.height)},
+      d.line({static_cast<float>(k * w), 0}, {static_cast<float>(k * w), static_cast<float>(divider_bottom)},
              2.0f, render::palette::grid);
     r.submit(d);
     d.clear();
@@ -143,7 +174,8 @@ void draw_frame(render::Renderer& r, const Job& job, double t) {
 
 int render_command(const Args& args) {
   try {
-    std::vector<std::string> flags = {"--compare", "--figure", "--quiet", "--help"};
+    std::vector<std::string> flags = {"--compare", "--figure", "--quiet", "--help",
+                                      "--supersample", "--no-supersample"};
     std::vector<std::string> valued = {"--out", "--width", "--height", "--fps", "--speed",
                                        "--time", "--hold", "--select"};
     flags.insert(flags.end(), kScenarioFlags.begin(), kScenarioFlags.end());
@@ -212,7 +244,6 @@ int render_command(const Args& args) {
     for (Panel& p : job.panels) {
       p.run = record_run(p.scenario, interval);
       p.note = flight_times(p.run.summary);
-      if (job.figure) p.label += " \xE2\x80\x94 " + p.note;
     }
 
     auto context = offscreen::OsmesaContext::create(job.width, job.height, err);
@@ -230,7 +261,11 @@ int render_command(const Args& args) {
       std::fprintf(stderr, "sidestep render: %s\n", err.c_str());
       return 2;
     }
-    render::FrameTarget target(renderer->gl(), job.width, job.height);
+    // Stills are supersampled 2x2; video frames are not (4x the fill on llvmpipe, and
+    // the H.264 encoder smooths edges anyway), see docs/rendering.md.
+    const int scale = opt.has("--supersample") ? 2 : opt.has("--no-supersample") ? 1
+                      : kind == OutputKind::png ? 2 : 1;
+    render::FrameTarget target(renderer->gl(), job.width, job.height, scale);
     if (!target.error().empty()) {
       std::fprintf(stderr, "sidestep render: %s\n", target.error().c_str());
       return 2;
@@ -242,14 +277,14 @@ int render_command(const Args& args) {
     render::Image image{job.width, job.height, {}};
     long frames = 1;
     if (kind == OutputKind::png) {
-      draw_frame(*renderer, job, opt.number("--time", 0.0).value_or(end));
+      draw_frame(*renderer, job, opt.number("--time", 0.0).value_or(end), target.scale());
       target.read_rgba(image.rgba);
       err = output->write(image);
     } else {
       frames = std::max(1L, std::lround((end / speed + hold) * fps));
       ProgressBar bar("rendering", frames);
       for (long k = 0; k < frames && err.empty(); ++k) {
-        draw_frame(*renderer, job, std::min(end, static_cast<double>(k) / fps * speed));
+        draw_frame(*renderer, job, std::min(end, static_cast<double>(k) / fps * speed), target.scale());
         target.read_rgba(image.rgba);
         err = output->write(image);
         bar.update(k + 1);

@@ -9,6 +9,7 @@
 //   Viewport vp{0, 0, width, height};
 //   Camera cam = fit_run(scenario, recording, scene_viewport(vp, in.options));
 //   r->draw(in, vp, cam);
+#include <cmath>
 #include <memory>
 #include <span>
 #include <string>
@@ -30,6 +31,7 @@ struct DrawOptions {
   bool safety_radius = true;  // a faint circle of radius r around each aircraft
   bool pair_lines = true;     // dashed line between aircraft whose opinions are active
   bool labels = true;         // aircraft names (few aircraft only)
+  bool aircraft = true;       // the aircraft glyphs (figures leave them out)
   bool legend = true;
   bool header = true;         // label, note and clock above the scene
   bool opinion_plot = true;   // strip below the scene: each aircraft's z over time
@@ -54,8 +56,15 @@ struct FigureInput {
   const Scenario* scenario = nullptr;
   const Recording* run = nullptr;
   std::string title;
-  int arrows = 6;  // opinion-guided heading arrows drawn along each path
+  std::string subtitle;     // e.g. the flight times
+  Bounds bounds;            // the world shown; empty: the run's
+  double time_span = 0.0;   // s, the opinion plot's x axis; 0: the run's end
+  double z_limit = 0.0;     // the opinion plot's y axis; 0: from the run
+  bool legend = true;
+  int arrows = 4;  // opinion-guided heading arrows drawn along each path
 };
+
+Viewport scene_viewport(const Viewport& vp, const DrawOptions& options, const FontAtlas& font);
 
 class Renderer {
  public:
@@ -67,8 +76,10 @@ class Renderer {
   Renderer(const Renderer&) = delete;
   Renderer& operator=(const Renderer&) = delete;
 
-  // Sets the size of the bound framebuffer and clears it to the background.
-  void begin_frame(int framebuffer_width, int framebuffer_height);
+  // Sets the size of the bound framebuffer and clears it to the background. Width and
+  // height are in drawing pixels; pixel_ratio framebuffer pixels make one (HiDPI
+  // windows, supersampled offscreen targets).
+  void begin_frame(int framebuffer_width, int framebuffer_height, float pixel_ratio = 1.0f);
   // Draws the frame into vp (pixels, origin at the framebuffer's top left).
   void draw(const FrameInput& in, const Viewport& vp, const Camera& cam);
   void draw_figure(const FigureInput& in, const Viewport& vp);
@@ -76,22 +87,31 @@ class Renderer {
   DrawList& scratch() { return *list_; }
   void submit(const DrawList& list);
 
+  Viewport scene_viewport(const Viewport& vp, const DrawOptions& options) const {
+    return render::scene_viewport(vp, options, *font_);
+  }
+  // The legend alone, in a strip of the given width (e.g. under side-by-side panels).
+  int legend_height(int width, const DrawOptions& options) const;
+  void draw_legend(const Viewport& strip, const DrawOptions& options);
   const GlApi& gl() const { return gl_; }
   const FontAtlas& font() const { return *font_; }
 
  private:
   Renderer() = default;
   std::string init(GetProcAddress get_proc, std::span<const unsigned char> font_ttf);
+  int physical(int pixels) const { return static_cast<int>(std::lround(pixels * pixel_ratio_)); }
   GlApi gl_;
   std::unique_ptr<FontAtlas> font_;
   std::unique_ptr<DrawList> list_;
   unsigned program_ = 0, vao_ = 0, vbo_ = 0, texture_ = 0;
   int size_uniform_ = -1;
   int fb_width_ = 0, fb_height_ = 0;
+  float pixel_ratio_ = 1.0f;
 };
 
-// The part of vp where the world is drawn: below the header, above the opinion plot.
-Viewport scene_viewport(const Viewport& vp, const DrawOptions& options);
+// The part of vp where the world is drawn: below the header, above the legend strip
+// and the opinion plot (Renderer::scene_viewport passes the font).
+Viewport scene_viewport(const Viewport& vp, const DrawOptions& options, const FontAtlas& font);
 // The starts, targets and every recorded position of the run (if any).
 Bounds run_bounds(const Scenario& s, const Recording* run);
 // The camera that shows the starts, targets and every recorded position in vp.
