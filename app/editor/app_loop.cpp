@@ -44,9 +44,9 @@ std::string sidestep_binary() {
 }
 
 // Where the panels and the map go for a window of this size.
-void lay_out(EditorState& e, ImVec2 display, float menu_height) {
+void lay_out(EditorState& e, const render::FontAtlas& font, ImVec2 display, float menu_height) {
   const float bottom = kRunBarHeight + (e.options.show_plots ? kPlotsHeight : 0.0f);
-  set_map_area(e, kLeftPanelWidth, menu_height, std::max(1.0f, display.x - kLeftPanelWidth),
+  set_map_area(e, font, kLeftPanelWidth, menu_height, std::max(1.0f, display.x - kLeftPanelWidth),
                std::max(1.0f, display.y - menu_height - bottom));
 }
 
@@ -289,7 +289,7 @@ int run_app(const AppConfig& c) {
     ImGui::NewFrame();
     if (ImGui::IsKeyPressed(GLFW_KEY_F1, false)) help = !help;
 
-    lay_out(e, io.DisplaySize, ImGui::GetFrameHeight());
+    lay_out(e, renderer->font(), io.DisplaySize, ImGui::GetFrameHeight());
     if (e.options.fit_requested) {
       fit(e.view, e.doc.scenario);
       e.options.fit_requested = false;

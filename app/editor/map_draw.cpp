@@ -39,10 +39,11 @@ render::DrawOptions map_draw_options(const EditorState& e) {
   return o;
 }
 
-void set_map_area(EditorState& e, float left, float top, float width, float height) {
+void set_map_area(EditorState& e, const render::FontAtlas& font, float left, float top,
+                  float width, float height) {
   MapView& v = e.view;
   v.area_left = left, v.area_top = top, v.area_width = width, v.area_height = height;
-  const render::Viewport scene = render::scene_viewport(area_of(v), map_draw_options(e));
+  const render::Viewport scene = render::scene_viewport(area_of(v), map_draw_options(e), font);
   v.left = static_cast<float>(scene.x), v.top = static_cast<float>(scene.y);
   v.width = static_cast<float>(scene.width), v.height = static_cast<float>(scene.height);
 }

@@ -11,7 +11,8 @@ render::Camera camera_of(const MapView& v);
 // The renderer's options for the map, and the map area given the window layout: the
 // world maps to the renderer's scene viewport inside it.
 render::DrawOptions map_draw_options(const EditorState& e);
-void set_map_area(EditorState& e, float left, float top, float width, float height);
+void set_map_area(EditorState& e, const render::FontAtlas& font, float left, float top,
+                  float width, float height);
 
 // GL: call after ImGui::Render and before ImGui's draw data is rendered on top.
 void draw_map(const EditorState& e, render::Renderer& r, int framebuffer_width,
