@@ -177,10 +177,17 @@ bool run_action(EditorState& e, const ScriptAction& a, std::string& screenshot) 
   return true;
 }
 
+void load_file(EditorState& e, const AppConfig& c, int& exit_code);
+
 void load_initial(EditorState& e, const AppConfig& c, int& exit_code) {
   e.doc = new_document(default_scenario(), "");
   e.doc.scenario.name = "new scenario";
   if (c.scenario_path.empty()) return;
+  load_file(e, c, exit_code);
+  adapt_to_scenario(e);
+}
+
+void load_file(EditorState& e, const AppConfig& c, int& exit_code) {
   std::error_code ec;
   if (!std::filesystem::exists(c.scenario_path, ec)) {
     e.doc.path = c.scenario_path;
@@ -315,6 +322,10 @@ int run_app(const AppConfig& c) {
     }
 
     draw_ui(e, help);
+    if (e.options.show_ghost && !e.run.ghost_on) {  // turned on for a crowd: from t = 0
+      e.run.ghost_on = true;
+      restart(e.run);
+    }
     handle_map_mouse(e);
     handle_shortcuts(e);
     commit_when_idle(e, io.MouseDown[0] || io.MouseDown[1] || io.MouseDown[2], ImGui::IsAnyItemActive());

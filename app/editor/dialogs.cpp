@@ -184,6 +184,7 @@ void draw_menu_bar(EditorState& e) {
     ImGui::MenuItem("Ghost run (filter only)", "G", &e.options.show_ghost);
     ImGui::MenuItem("Plots", nullptr, &e.options.show_plots);
     ImGui::MenuItem("Legend", nullptr, &e.options.show_legend);
+    ImGui::MenuItem("Trails", nullptr, &e.options.show_trails);
     ImGui::MenuItem("Snap to grid", nullptr, &e.map.snap);
     ImGui::EndMenu();
   }

@@ -30,6 +30,17 @@ void set_error(EditorState& e, std::string message) {
   e.dialogs.error_opened = false;
 }
 
+void adapt_to_scenario(EditorState& e) {
+  const bool crowd = e.doc.scenario.aircraft.size() > kCrowd;
+  e.options.fit_requested = true;
+  e.options.show_ghost = !crowd;
+  e.options.show_trails = !crowd;
+  if (e.run.ghost_on != !crowd) {
+    e.run.ghost_on = !crowd;
+    restart(e.run);  // the history must hold the ghost from t = 0, or not at all
+  }
+}
+
 void add_aircraft(EditorState& e, Vec2 start, Vec2 target) {
   AircraftDef a;
   a.name = unique_name(e.doc.scenario);
@@ -134,7 +145,7 @@ void perform_pending(EditorState& e) {
       e.doc = new_document(std::move(s), "");
       e.doc.generation = generation;
       e.selected = -1;
-      e.options.fit_requested = true;
+      adapt_to_scenario(e);
       e.status = "new scenario: press A (or the Add button) and click a start, then a target";
       break;
     }
@@ -144,7 +155,7 @@ void perform_pending(EditorState& e) {
                          "\n\nThe current scenario is unchanged.");
       } else {
         e.selected = -1;
-        e.options.fit_requested = true;
+        adapt_to_scenario(e);
         e.status = "opened " + e.doc.path;
       }
       break;

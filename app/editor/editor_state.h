@@ -45,6 +45,7 @@ struct ViewOptions {
   bool show_ghost = true;
   bool show_plots = true;
   bool show_legend = true;
+  bool show_trails = true;
   bool fit_requested = true;
 };
 
@@ -65,5 +66,9 @@ struct EditorState {
 };
 
 void set_error(EditorState& e, std::string message);
+// After opening a scenario: fit the view; crowds get no ghost run and no trails.
+void adapt_to_scenario(EditorState& e);
+
+inline constexpr std::size_t kCrowd = 200;  // aircraft; more: the crowd defaults
 
 }  // namespace sidestep::editor

@@ -31,7 +31,7 @@ void append_provisional(LiveRun& r) {
   RunHistory& h = r.history;
   const std::size_t n = h.aircraft();
   append_frame(h.live, r.state, nullptr);
-  append_frame(h.ghost, r.ghost, nullptr);
+  if (r.ghost_on) append_frame(h.ghost, r.ghost, nullptr);
   for (std::size_t i = 0; i < n; ++i)
     h.attention.push_back(h.step.empty() ? 0.0f : h.attention[h.attention.size() - n]);
   h.step.push_back(r.state.step);
@@ -49,7 +49,7 @@ void keep(LiveRun& r, std::size_t frames) {
 
 void raw_step(LiveRun& r) {
   step(r.scenario, r.state, r.work);
-  step(r.ghost_scenario, r.ghost, r.ghost_work);
+  if (r.ghost_on) step(r.ghost_scenario, r.ghost, r.ghost_work);
 }
 
 // Make the state the one of the frame shown, so that stepping continues from there.
@@ -100,7 +100,7 @@ void restart(LiveRun& r) {
     return;
   }
   r.state = initial_state(r.scenario);
-  r.ghost = initial_state(r.ghost_scenario);
+  r.ghost = r.ghost_on ? initial_state(r.ghost_scenario) : State{};
   const double steps = static_cast<double>(std::max<std::int64_t>(1, max_steps(r.scenario)));
   r.history.live.aircraft = r.history.ghost.aircraft = n;
   r.history.steps_per_sample =
@@ -133,7 +133,7 @@ void step_once(LiveRun& r) {
   const State live_before = r.state, ghost_before = r.ghost;
   raw_step(r);
   append_frame(h.live, live_before, &r.work);
-  append_frame(h.ghost, ghost_before, &r.ghost_work);
+  if (r.ghost_on) append_frame(h.ghost, ghost_before, &r.ghost_work);
   for (double u : r.work.commands.attention) h.attention.push_back(static_cast<float>(u));
   h.step.push_back(live_before.step);
   for (int k = 1; k < h.steps_per_sample && !finished(r); ++k) raw_step(r);

@@ -48,6 +48,7 @@ struct LiveRun {
   double speed = 2.0;      // simulated seconds per wall-clock second
   double debt = 0.0;       // s of simulated time owed to the wall clock
   bool lagging = false;    // the last frame could not keep up with the speed
+  bool ghost_on = true;    // step and record the ghost (off for crowds: it doubles the cost)
   long long view = -1;     // sample shown; -1: follow the newest
   std::uint64_t generation = ~0ull;  // document generation the run follows
 };

@@ -36,6 +36,7 @@ render::DrawOptions map_draw_options(const EditorState& e) {
   o.opinion_plot = false;  // the plots panel shows opinions and more
   o.selected = e.selected;
   o.legend = e.options.show_legend;
+  o.trails = e.options.show_trails;
   return o;
 }
 
