@@ -141,7 +141,7 @@ TEST(Editor, AFailedOpenShowsTheErrorAndKeepsTheScenario) {
   EXPECT_EQ(load.scenario.name, "symmetric crossing");
 }
 
-TEST(Editor, UndoAndRedoStepThroughWholeGesturesAndNewAsksFirst) {
+TEST(Editor, UndoRedoDuplicateDeleteAndNewAsksFirst) {
   if (!have_xvfb()) GTEST_SKIP() << "xvfb-run is not installed";
   TempDir dir;
   const fs::path undone = dir.path / "undone.toml", redone = dir.path / "redone.toml";
@@ -152,6 +152,11 @@ TEST(Editor, UndoAndRedoStepThroughWholeGesturesAndNewAsksFirst) {
                                     "save " + undone.string() + "\n"
                                     "key ctrl+y\n"
                                     "save " + redone.string() + "\n"
+                                    "click world 10 -10         # A2's start selects A2\n"
+                                    "key ctrl+d\n"
+                                    "expect aircraft 3\n"
+                                    "key delete                 # the copy, selected\n"
+                                    "expect aircraft 2\n"
                                     "set opinion.other_weight 5\n"
                                     "key ctrl+n                 # unsaved changes: asks\n"
                                     "expect prompt\n"
