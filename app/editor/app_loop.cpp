@@ -280,9 +280,12 @@ int run_app(const AppConfig& c) {
   ScriptInput script_input;
   FrameStats stats;
   std::string title;
-  auto last = std::chrono::steady_clock::now();
   while (!e.quit) {
-    glfwPollEvents();
+    // Idle and paused: sleep until an event (or 0.25 s, for ImGui's timers) instead of
+    // redrawing as fast as llvmpipe allows.
+    if (!c.headless && !e.run.playing && !e.video.running) glfwWaitEventsTimeout(0.25);
+    else glfwPollEvents();
+    const auto frame_start = std::chrono::steady_clock::now();  // work only, not waiting
     if (glfwWindowShouldClose(window)) {
       glfwSetWindowShouldClose(window, GLFW_FALSE);
       if (c.headless) e.quit = true;
@@ -356,9 +359,7 @@ int run_app(const AppConfig& c) {
     stats.swap.push_back(ms_since(t0));
     if (last_frame) e.quit = true;
 
-    const auto now = std::chrono::steady_clock::now();
-    const double ms = std::chrono::duration<double, std::milli>(now - last).count();
-    last = now;
+    const double ms = ms_since(frame_start);
     stats.frame.push_back(ms);
     e.frame_ms = e.frame_ms == 0.0 ? ms : 0.95 * e.frame_ms + 0.05 * ms;
     const std::string want = "sidestep-editor - " +
