@@ -10,5 +10,10 @@ using Args = std::vector<std::string>;
 
 int run_command(const Args& args);
 int render_command(const Args& args);
+int sweep_command(const Args& args);
+int merge_command(const Args& args);
+int bifurcation_command(const Args& args);
+int map_command(const Args& args);
+int reproduce_command(const Args& args);
 
 }  // namespace sidestep::app

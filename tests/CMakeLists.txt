@@ -3,17 +3,23 @@ add_executable(sidestep_tests
   test_determinism.cpp
   test_editor.cpp
   test_filter.cpp
+  test_bifurcation.cpp
+  test_chart.cpp
+  test_commands_repro.cpp
   test_lemma1.cpp
   test_opinion.cpp
   test_recording.cpp
   test_render_cli.cpp
   test_render_frame.cpp
+  test_param_map.cpp
   test_scenario_errors.cpp
   test_separation_property.cpp
+  test_sweep.cpp
   test_symmetric.cpp
 )
 target_link_libraries(sidestep_tests PRIVATE sidestep_core sidestep_render sidestep_offscreen
-                      sidestep_warnings GTest::gtest_main GTest::gmock nlohmann_json::nlohmann_json)
+                      sidestep_chart sidestep_warnings GTest::gtest_main GTest::gmock
+                      nlohmann_json::nlohmann_json)
 target_compile_definitions(sidestep_tests PRIVATE
   SIDESTEP_SCENARIOS="${PROJECT_SOURCE_DIR}/scenarios"
   SIDESTEP_GOLDEN="${CMAKE_CURRENT_SOURCE_DIR}/golden"
