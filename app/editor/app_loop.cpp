@@ -65,7 +65,8 @@ void draw_help(bool& open) {
     ImGui::TextUnformatted(
         "Map:   click an aircraft, start (circle) or target (square) to select it;\n"
         "       drag a start or a target to move it; drag empty space or right-drag to pan;\n"
-        "       mouse wheel zooms.  A: add an aircraft (click start, then target).\n"
+        "       mouse wheel zooms.  A: add aircraft (click a start, then its target;\n"
+        "       repeat for more; Esc stops).\n"
         "Keys:  Space play/pause   .  step   R restart   F fit   G ghost run\n"
         "       Del delete   Ctrl+D duplicate   Ctrl+Z undo   Ctrl+Y redo\n"
         "       Ctrl+S save   Ctrl+Shift+S save as   Ctrl+O open   Ctrl+N new   Ctrl+E export\n"

@@ -53,7 +53,7 @@ int key_code(const std::string& name) {
   } kNamed[] = {{"space", GLFW_KEY_SPACE},   {"enter", GLFW_KEY_ENTER},
                 {"escape", GLFW_KEY_ESCAPE}, {"delete", GLFW_KEY_DELETE},
                 {"backspace", GLFW_KEY_BACKSPACE}, {"period", GLFW_KEY_PERIOD},
-                {"tab", GLFW_KEY_TAB}};
+                {"tab", GLFW_KEY_TAB},     {"f1", GLFW_KEY_F1}};
   for (const auto& k : kNamed)
     if (name == k.name) return k.code;
   throw ParseError{"unknown key '" + name + "'"};

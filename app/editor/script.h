@@ -7,7 +7,7 @@
 //   click screen X Y [right]       window pixel (px)
 //   drag world X Y -> X2 Y2 [N]    press, move over N frames (10), release
 //   wheel world X Y AMOUNT         mouse wheel (zoom) at a point
-//   key [ctrl+][shift+]NAME        a key press: a-z, 0-9, space, enter, escape,
+//   key [ctrl+][shift+]NAME        a key press: a-z, 0-9, f1, space, enter, escape,
 //                                  delete, backspace, period, tab
 //   wait N                         N frames with no input
 //   set SECTION.KEY VALUE          change a scenario value (as `sidestep run --set`)
