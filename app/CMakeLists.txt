@@ -21,6 +21,6 @@ add_executable(sidestep
 )
 target_compile_definitions(sidestep PRIVATE SIDESTEP_VERSION="${PROJECT_VERSION}"
   SIDESTEP_SCENARIOS="${PROJECT_SOURCE_DIR}/scenarios")
-target_link_libraries(sidestep PRIVATE sidestep_core sidestep_render sidestep_offscreen sidestep_chart
+target_link_libraries(sidestep PRIVATE sidestep_core sidestep_chart sidestep_render sidestep_offscreen
                       sidestep_warnings nlohmann_json::nlohmann_json)
 add_subdirectory(editor)

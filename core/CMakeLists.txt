@@ -6,8 +6,8 @@ add_library(sidestep_core STATIC
   hash.cpp
   metrics.cpp
   opinion.cpp
-  recording.cpp
   param_map.cpp
+  recording.cpp
   run.cpp
   safety_filter.cpp
   scenario_check.cpp

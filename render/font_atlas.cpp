@@ -5,6 +5,9 @@
 #include <fstream>
 #include <iterator>
 
+// Our own static copy of stb_truetype (the chart canvas has another).
+#define STBTT_STATIC
+#define STB_TRUETYPE_IMPLEMENTATION
 #include <stb/stb_truetype.h>
 
 namespace sidestep::render {
@@ -127,7 +130,7 @@ float FontAtlas::ascent(int size) const {
 std::vector<unsigned char> read_default_font(std::string& error) {
   std::string dir = SIDESTEP_ASSET_DIR;
   if (const char* env = std::getenv("SIDESTEP_ASSETS"); env && *env) dir = env;
-  const std::string path = dir + "/DejaVuSans.ttf";
+  const std::string path = dir + "/fonts/DejaVuSans.ttf";
   std::ifstream in(path, std::ios::binary);
   std::vector<unsigned char> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   error = bytes.empty() ? path + ": cannot read the font" : "";

@@ -48,7 +48,8 @@ float text_width(const FontAtlas& font, std::string_view utf8, int size);
 // Decode one UTF-8 code point from s at i, advancing i (U+FFFD on bad input).
 char32_t next_code_point(std::string_view s, std::size_t& i);
 
-// The font file shipped in assets/ (read from the source tree, or $SIDESTEP_ASSETS).
+// The font file shipped in assets/fonts/ (read from the source tree's assets/, or
+// from $SIDESTEP_ASSETS).
 std::vector<unsigned char> read_default_font(std::string& error);
 
 }  // namespace sidestep::render
