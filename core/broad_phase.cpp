@@ -57,6 +57,8 @@ struct Collector {
 
 BroadPhase::BroadPhase() = default;
 BroadPhase::~BroadPhase() = default;
+BroadPhase::BroadPhase(BroadPhase&&) noexcept = default;
+BroadPhase& BroadPhase::operator=(BroadPhase&&) noexcept = default;
 
 void BroadPhase::reset(const State& st, double radius) {
   const std::size_t n = st.x.size();

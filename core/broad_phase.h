@@ -21,6 +21,8 @@ class BroadPhase {
   ~BroadPhase();
   BroadPhase(const BroadPhase&) = delete;
   BroadPhase& operator=(const BroadPhase&) = delete;
+  BroadPhase(BroadPhase&&) noexcept;
+  BroadPhase& operator=(BroadPhase&&) noexcept;
 
   // Every pair (i < j) of flying aircraft at most `radius` (m, finite) apart, sorted
   // by (i, j): exactly the pairs of the all-pairs find_pairs. pool may be null.

@@ -6,6 +6,7 @@ add_executable(sidestep_tests
   test_cli.cpp
   test_commands_repro.cpp
   test_determinism.cpp
+  test_editor.cpp
   test_eight.cpp
   test_filter.cpp
   test_generators.cpp
@@ -30,7 +31,8 @@ target_compile_definitions(sidestep_tests PRIVATE
   SIDESTEP_SCENARIOS="${PROJECT_SOURCE_DIR}/scenarios"
   SIDESTEP_GOLDEN="${CMAKE_CURRENT_SOURCE_DIR}/golden"
   SIDESTEP_BIN="${CMAKE_BINARY_DIR}/bin")
-add_dependencies(sidestep_tests sidestep)
+# The end-to-end tests run the executables: build them with the tests.
+add_dependencies(sidestep_tests sidestep sidestep-editor)
 include(GoogleTest)
 gtest_discover_tests(sidestep_tests DISCOVERY_TIMEOUT 60)
 

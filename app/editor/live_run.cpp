@@ -1,0 +1,176 @@
+#include "live_run.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+
+#include "core/run.h"
+#include "core/scenario_io.h"
+#include "live_recording.h"
+
+namespace sidestep::editor {
+
+namespace {
+
+// Keep the history within about this many aircraft-frames (~70 bytes each, both runs).
+constexpr double kMaxEntries = 2.0e6;
+
+bool same_geometry(const Scenario& a, const Scenario& b) {
+  if (a.aircraft.size() != b.aircraft.size() || a.sim.dt != b.sim.dt || a.sim.seed != b.sim.seed)
+    return false;
+  for (std::size_t i = 0; i < a.aircraft.size(); ++i) {
+    if (a.aircraft[i].start != b.aircraft[i].start ||
+        a.aircraft[i].heading != b.aircraft[i].heading)
+      return false;
+  }
+  return true;
+}
+
+// The newest frame: the current states, commands not decided yet.
+void append_provisional(LiveRun& r) {
+  RunHistory& h = r.history;
+  const std::size_t n = h.aircraft();
+  append_frame(h.live, r.state, nullptr);
+  if (r.ghost_on) append_frame(h.ghost, r.ghost, nullptr);
+  for (std::size_t i = 0; i < n; ++i)
+    h.attention.push_back(h.step.empty() ? 0.0f : h.attention[h.attention.size() - n]);
+  h.step.push_back(r.state.step);
+}
+
+// Keep the first `frames` frames (and the keyframes among them).
+void keep(LiveRun& r, std::size_t frames) {
+  RunHistory& h = r.history;
+  keep_frames(h.live, frames);
+  keep_frames(h.ghost, frames);
+  h.attention.resize(std::min(h.attention.size(), frames * h.aircraft()));
+  h.step.resize(std::min(h.step.size(), frames));
+  while (!r.keyframes.empty() && r.keyframes.back().sample >= frames) r.keyframes.pop_back();
+}
+
+void raw_step(LiveRun& r) {
+  step(r.scenario, r.state, r.work);
+  if (r.ghost_on) step(r.ghost_scenario, r.ghost, r.ghost_work);
+}
+
+// Make the state the one of the frame shown, so that stepping continues from there.
+void resume_from_view(LiveRun& r) {
+  if (r.view < 0) return;
+  const std::size_t target = static_cast<std::size_t>(r.view);
+  r.view = -1;
+  if (target + 1 >= r.history.samples()) return;
+  const Keyframe* key = nullptr;
+  for (const Keyframe& k : r.keyframes)
+    if (k.sample <= target) key = &k;
+  r.state = key->live;
+  r.ghost = key->ghost;
+  while (r.state.step < r.history.step[target]) raw_step(r);
+  keep(r, target);
+  append_provisional(r);
+}
+
+}  // namespace
+
+bool finished(const LiveRun& r) {
+  return !r.problem.empty() || all_arrived(r.state) || r.state.step >= max_steps(r.scenario);
+}
+
+std::size_t shown_sample(const LiveRun& r) {
+  const std::size_t n = r.history.samples();
+  if (n == 0) return 0;
+  return r.view < 0 ? n - 1 : std::min<std::size_t>(static_cast<std::size_t>(r.view), n - 1);
+}
+
+void restart(LiveRun& r) {
+  r.problem = validate_scenario(r.scenario);
+  r.history = RunHistory{};
+  r.keyframes.clear();
+  r.view = -1;
+  r.debt = 0.0;
+  r.work = StepWork{};
+  r.ghost_work = StepWork{};
+  r.ghost_scenario = r.scenario;
+  r.ghost_scenario.opinion.enabled = false;
+  const std::size_t n = r.scenario.aircraft.size();
+  if (!r.problem.empty()) {
+    r.state = State{};
+    r.ghost = State{};
+    r.playing = false;
+    r.history.live = preview_recording(r.scenario);
+    r.history.ghost.aircraft = n;
+    return;
+  }
+  r.state = initial_state(r.scenario);
+  r.ghost = r.ghost_on ? initial_state(r.ghost_scenario) : State{};
+  const double steps = static_cast<double>(std::max<std::int64_t>(1, max_steps(r.scenario)));
+  r.history.live.aircraft = r.history.ghost.aircraft = n;
+  r.history.steps_per_sample =
+      static_cast<int>(std::max(1.0, std::ceil(static_cast<double>(n) * steps / kMaxEntries)));
+  r.samples_per_keyframe = static_cast<std::size_t>(
+      std::max(1.0, std::round(1.0 / (r.scenario.sim.dt * r.history.steps_per_sample))));
+  append_provisional(r);
+}
+
+void sync_scenario(LiveRun& r, const Scenario& s) {
+  const bool can_continue = r.problem.empty() && r.history.samples() > 0 &&
+                            same_geometry(r.scenario, s) && validate_scenario(s).empty();
+  r.scenario = s;
+  if (!can_continue) {
+    restart(r);
+    return;
+  }
+  r.ghost_scenario = s;
+  r.ghost_scenario.opinion.enabled = false;
+  resume_from_view(r);
+}
+
+void step_once(LiveRun& r) {
+  resume_from_view(r);
+  if (finished(r)) return;
+  RunHistory& h = r.history;
+  const std::size_t frame = h.samples() - 1;  // the provisional frame, decided now
+  keep(r, frame);
+  if (frame % r.samples_per_keyframe == 0) r.keyframes.push_back({frame, r.state, r.ghost});
+  const State live_before = r.state, ghost_before = r.ghost;
+  raw_step(r);
+  append_frame(h.live, live_before, &r.work);
+  if (r.ghost_on) append_frame(h.ghost, ghost_before, &r.ghost_work);
+  for (double u : r.work.commands.attention) h.attention.push_back(static_cast<float>(u));
+  h.step.push_back(live_before.step);
+  for (int k = 1; k < h.steps_per_sample && !finished(r); ++k) raw_step(r);
+  append_provisional(r);
+}
+
+void set_playing(LiveRun& r, bool playing) {
+  if (playing && !r.problem.empty()) return;
+  if (playing && r.view >= 0) resume_from_view(r);
+  if (playing && finished(r)) restart(r);
+  r.playing = playing;
+  r.debt = 0.0;
+}
+
+void advance(LiveRun& r, double wall_dt, double budget_s) {
+  r.lagging = false;
+  if (!r.playing) return;
+  using clock = std::chrono::steady_clock;
+  const auto start = clock::now();
+  const double sample_dt = r.scenario.sim.dt * r.history.steps_per_sample;
+  r.debt += r.speed * std::min(wall_dt, 0.1);
+  while (r.debt >= sample_dt && !finished(r)) {
+    step_once(r);
+    r.debt -= sample_dt;
+    if (std::chrono::duration<double>(clock::now() - start).count() > budget_s) {
+      r.lagging = r.debt >= sample_dt;
+      r.debt = 0.0;
+      break;
+    }
+  }
+  if (finished(r)) r.playing = false;
+}
+
+void scrub_to(LiveRun& r, std::size_t sample) {
+  if (r.history.samples() == 0) return;
+  r.playing = false;
+  r.view = sample + 1 >= r.history.samples() ? -1 : static_cast<long long>(sample);
+}
+
+}  // namespace sidestep::editor
