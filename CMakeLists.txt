@@ -22,7 +22,6 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 
 add_subdirectory(core)
 add_subdirectory(render)
-add_subdirectory(offscreen)
 add_subdirectory(app)
 
 include(CTest)

@@ -10,7 +10,7 @@
 #include "core/recording.h"
 #include "core/scenario_io.h"
 #include "frame_output.h"
-#include "offscreen/osmesa_context.h"
+#include "render/offscreen/osmesa_context.h"
 #include "options.h"
 #include "progress_bar.h"
 #include "render/frame_target.h"

@@ -5,7 +5,7 @@
 #include <memory>
 #include <string>
 
-#include "offscreen/osmesa_context.h"
+#include "render/offscreen/osmesa_context.h"
 #include "render/frame_target.h"
 #include "render/image_io.h"
 #include "render/renderer.h"

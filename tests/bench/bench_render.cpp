@@ -11,7 +11,7 @@
 
 #include "core/recording.h"
 #include "core/scenario_io.h"
-#include "offscreen/osmesa_context.h"
+#include "render/offscreen/osmesa_context.h"
 #include "render/frame_target.h"
 #include "render/image_io.h"
 #include "render/renderer.h"

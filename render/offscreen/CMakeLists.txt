@@ -1,4 +1,5 @@
-# The headless GL context (OSMesa): used by `sidestep render` and the render tests.
+# The headless GL context (OSMesa), a target of its own: the renderer never creates a
+# context; `sidestep render`, the render tests and the benchmark choose this one.
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 add_library(sidestep_offscreen STATIC osmesa_context.cpp)
 target_include_directories(sidestep_offscreen PUBLIC ${PROJECT_SOURCE_DIR})
