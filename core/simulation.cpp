@@ -59,8 +59,10 @@ static void resize_work(const Scenario& s, std::size_t n, std::size_t pairs, Ste
 }
 
 // Per aircraft, the indices of its pairs (compressed rows), in pair order.
-static void index_pairs(std::size_t n, const std::vector<PairState>& pairs, StepWork& w) {
-  if (w.pair_offsets.size() == n + 1 && w.indexed_pairs == w.pairs) return;  // unchanged
+// pairs_found false: w.pairs is what the last call indexed.
+static void index_pairs(std::size_t n, const std::vector<PairState>& pairs, bool pairs_found,
+                        StepWork& w) {
+  if (w.pair_offsets.size() == n + 1 && (!pairs_found || w.indexed_pairs == w.pairs)) return;
   w.indexed_pairs = w.pairs;
   w.pair_offsets.assign(n + 1, 0);
   for (const PairState& p : pairs) ++w.pair_offsets[p.i + 1], ++w.pair_offsets[p.j + 1];
@@ -140,12 +142,15 @@ static void command_aircraft(const Scenario& s, const State& st, std::size_t i,
   double opinion = 0.0, strength = -1.0, att = 0.0;
   double steering_bearing = 0.0;  // rad, to the other aircraft of the strongest-opinion pair
   bool desired_unsafe = false, blocking = false;
+  const int begin = w.pair_offsets[i], end = w.pair_offsets[i + 1];
+  const UnsafeArc* last_arc = nullptr;  // with one pair, its arc (arcs stays unused)
   arcs.clear();
-  for (int q = w.pair_offsets[i]; q < w.pair_offsets[i + 1]; ++q) {
+  for (int q = begin; q < end; ++q) {
     const int k = w.pair_index[q];
     const bool first = st.pairs[k].i == static_cast<int>(i);
     const UnsafeArc& arc = first ? w.pair.arc_i[k] : w.pair.arc_j[k];
-    arcs.push_back(arc);
+    last_arc = &arc;
+    if (end - begin > 1) arcs.push_back(arc);
     if (op.enabled) {
       // |tanh(kz z)| grows with |z|: compare |z| and take tanh once, for the winner.
       const double z = st.pairs[k].z[first ? 0 : 1];
@@ -163,8 +168,8 @@ static void command_aircraft(const Scenario& s, const State& st, std::size_t i,
     nominal = guided_heading(desired, steering_bearing, t);
   }
   c.nominal[i] = nominal, c.opinion[i] = opinion, c.attention[i] = att;
-  if (arcs.size() == 1) {  // what filter_many does with one arc, without the call
-    c.safe[i] = filter_one(arcs[0], nominal), c.infeasible[i] = 0;
+  if (end - begin == 1) {  // what filter_many does with one arc, without the call
+    c.safe[i] = filter_one(*last_arc, nominal), c.infeasible[i] = 0;
   } else {
     const FilterResult f = filter_many(arcs, nominal);
     c.safe[i] = f.heading, c.infeasible[i] = f.feasible ? 0 : 1;
@@ -218,9 +223,24 @@ static int chunk_count(const StepWork& w, std::size_t n, std::size_t min_chunk) 
   return w.pool ? w.pool->chunks(n, min_chunk) : 1;
 }
 
-static void find_all_pairs(const Scenario& s, const State& st, StepWork& w) {
-  if (std::isinf(s.model.sensing_radius)) find_pairs(s, st, w.pairs);
-  else w.broad_phase.find_pairs(st, s.model.sensing_radius, w.pool.get(), w.pairs);
+static bool all_finite(const std::vector<double>& v) {
+  return std::all_of(v.begin(), v.end(), [](double a) { return std::isfinite(a); });
+}
+
+// Fills w.pairs; false when they are known unchanged since the last call. With an
+// infinite sensing radius the pairs of aircraft at finite positions depend only on
+// who has arrived, so they are found again only when that changes.
+static bool find_all_pairs(const Scenario& s, const State& st, StepWork& w) {
+  if (!std::isinf(s.model.sensing_radius)) {
+    w.broad_phase.find_pairs(st, s.model.sensing_radius, w.pool.get(), w.pairs);
+    return true;
+  }
+  const bool finite = all_finite(st.x) && all_finite(st.y);
+  if (finite && w.pairs_arrived == st.arrived) return false;
+  find_pairs(s, st, w.pairs);
+  if (finite) w.pairs_arrived = st.arrived;
+  else w.pairs_arrived.clear();
+  return true;
 }
 
 // Grains: below these many items per thread a loop stays on one thread.
@@ -228,11 +248,11 @@ constexpr std::size_t kAircraftGrain = 2048, kPairGrain = 1024;
 
 void step(const Scenario& s, State& st, StepWork& w) {
   const std::size_t n = st.x.size();
-  find_all_pairs(s, st, w);
+  const bool pairs_found = find_all_pairs(s, st, w);
   update_pair_states(w.pairs, st, w.pair_scratch);
   const std::size_t np = st.pairs.size();
   resize_work(s, n, np, w);
-  index_pairs(n, st.pairs, w);
+  index_pairs(n, st.pairs, pairs_found, w);
 
   for_chunks(w, n, kAircraftGrain, [&](int, std::size_t b, std::size_t e) {
     for (std::size_t i = b; i < e; ++i) {

@@ -47,6 +47,7 @@ struct StepWork {
   Commands commands;
   PairCommands pair;
   std::vector<AircraftPair> pairs;
+  std::vector<std::uint8_t> pairs_arrived;    // State::arrived when pairs were found (all-pairs)
   std::vector<int> pair_offsets, pair_index;  // per aircraft: its pairs (CSR)
   std::vector<int> arcs_fill;                 // scratch for building pair_index
   std::vector<AircraftPair> indexed_pairs;    // the pairs pair_index was built for
