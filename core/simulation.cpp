@@ -177,23 +177,40 @@ static void command_aircraft(const Scenario& s, const State& st, std::size_t i,
   c.mode[i] = !desired_unsafe ? Mode::cruising : blocking ? Mode::blocking : Mode::avoiding;
 }
 
+// What phase 2 needs from the parameters, the same for every aircraft of a step.
+struct Flight {
+  double dt = 0.0;          // s
+  double decay = 0.0;       // exp(-heading_gain dt), used when heading_gain is finite
+  double turn_limit = 0.0;  // rad per step, used when max_turn_rate is finite
+  double noise_std = 0.0;   // rad per step
+  double goal_tolerance2 = 0.0;  // m^2
+};
+
+static Flight flight(const Scenario& s) {
+  const ModelParams& m = s.model;
+  Flight f;
+  f.dt = s.sim.dt;
+  if (std::isfinite(m.heading_gain)) f.decay = std::exp(-m.heading_gain * f.dt);
+  if (std::isfinite(m.max_turn_rate)) f.turn_limit = m.max_turn_rate * f.dt;
+  f.noise_std = m.noise_std * (m.noise_per_sqrt_time ? std::sqrt(f.dt) : 1.0);
+  f.goal_tolerance2 = m.goal_tolerance * m.goal_tolerance;
+  return f;
+}
+
 // Phase 2 for one aircraft: track the safe heading (E2/E3), add noise, fly (E1).
-static void integrate_aircraft(const Scenario& s, State& st, std::size_t i,
+static void integrate_aircraft(const Scenario& s, const Flight& f, State& st, std::size_t i,
                                const StepWork& w) {
   if (st.arrived[i]) return;
   const ModelParams& m = s.model;
-  const double dt = s.sim.dt;
+  const double dt = f.dt;
   const double safe = w.commands.safe[i], previous = st.heading[i];
   double h = safe;
   if (std::isfinite(m.heading_gain))  // exact decay of the tracking error: no overshoot
-    h = safe + wrap(previous - safe) * std::exp(-m.heading_gain * dt);
-  if (std::isfinite(m.max_turn_rate)) {
-    const double limit = m.max_turn_rate * dt;
-    h = previous + std::clamp(wrap(h - previous), -limit, limit);
-  }
-  const double std_dev = m.noise_std * (m.noise_per_sqrt_time ? std::sqrt(dt) : 1.0);
-  if (std_dev > 0.0)
-    h += std_dev * standard_normal(w.noise_key[i], static_cast<std::uint64_t>(st.step));
+    h = safe + wrap(previous - safe) * f.decay;
+  if (std::isfinite(m.max_turn_rate))
+    h = previous + std::clamp(wrap(h - previous), -f.turn_limit, f.turn_limit);
+  if (f.noise_std > 0.0)
+    h += f.noise_std * standard_normal(w.noise_key[i], static_cast<std::uint64_t>(st.step));
   h = wrap(h);
   const double v = aircraft_speed(s, i);
   st.heading[i] = h;
@@ -202,7 +219,7 @@ static void integrate_aircraft(const Scenario& s, State& st, std::size_t i,
   st.y[i] += dt * st.vy[i];
   const Vec2 g = s.aircraft[i].target;
   const double gx = g[0] - st.x[i], gy = g[1] - st.y[i];
-  if (gx * gx + gy * gy <= m.goal_tolerance * m.goal_tolerance) {
+  if (gx * gx + gy * gy <= f.goal_tolerance2) {
     st.arrived[i] = 1;
     st.arrival_time[i] = static_cast<double>(st.step + 1) * dt;
   }
@@ -223,8 +240,11 @@ static int chunk_count(const StepWork& w, std::size_t n, std::size_t min_chunk) 
   return w.pool ? w.pool->chunks(n, min_chunk) : 1;
 }
 
+// 0 * a is 0 for finite a and NaN otherwise, so the sum is NaN iff one is not finite.
 static bool all_finite(const std::vector<double>& v) {
-  return std::all_of(v.begin(), v.end(), [](double a) { return std::isfinite(a); });
+  double zero = 0.0;
+  for (double a : v) zero += 0.0 * a;
+  return zero == 0.0;
 }
 
 // Fills w.pairs; false when they are known unchanged since the last call. With an
@@ -295,8 +315,9 @@ void step(const Scenario& s, State& st, StepWork& w) {
   w.infeasible_count = 0;
   for (int f : w.chunk_infeasible) w.infeasible_count += f;
   // Phase 2: integrate.
+  const Flight f = flight(s);
   for_chunks(w, n, kAircraftGrain, [&](int, std::size_t b, std::size_t e) {
-    for (std::size_t i = b; i < e; ++i) integrate_aircraft(s, st, i, w);
+    for (std::size_t i = b; i < e; ++i) integrate_aircraft(s, f, st, i, w);
   });
   for_chunks(w, np, kPairGrain, [&](int, std::size_t b, std::size_t e) {
     for (std::size_t k = b; k < e; ++k) {
