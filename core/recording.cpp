@@ -20,19 +20,19 @@ Recorder::Recorder(const Scenario& s, double interval)
 
 void Recorder::observe(const State& before, const StepWork& work) {
   if (finished_ || before.time + 1e-9 < next_time_) return;
-  append(before, &work);
+  append_frame(rec_, before, &work);
   // Keep the sample times on the grid k * interval even when dt does not divide it.
   while (next_time_ <= before.time + 1e-9) next_time_ += interval_ > 0.0 ? interval_ : 1e-300;
 }
 
 void Recorder::finish(const State& final_state) {
   if (finished_) return;
-  append(final_state, nullptr);
+  append_frame(rec_, final_state, nullptr);
   finished_ = true;
 }
 
-void Recorder::append(const State& st, const StepWork* work) {
-  Recording& r = rec_;
+void append_frame(Recording& r, const State& st, const StepWork* work, PairsKept kept) {
+  if (r.pair_begin.empty()) r.pair_begin.push_back(0);
   const std::size_t n = r.aircraft;
   const std::size_t prev = r.frames() == 0 ? 0 : r.at(r.frames() - 1, 0);
   const bool have_prev = r.frames() > 0;
@@ -65,16 +65,17 @@ void Recorder::append(const State& st, const StepWork* work) {
     for (std::size_t k = 0; k < work->pairs.size(); ++k) {
       RecordedPair p;
       p.i = work->pairs[k].first, p.j = work->pairs[k].second;
+      p.opinion_active = pc.attention_i[k] > 0.0 || pc.attention_j[k] > 0.0;
+      if (kept == PairsKept::opinion_active && !p.opinion_active) continue;
       const auto it = std::lower_bound(
           st.pairs.begin(), st.pairs.end(), work->pairs[k],
           [](const PairState& a, const AircraftPair& b) { return std::pair(a.i, a.j) < b; });
       if (it != st.pairs.end() && it->i == p.i && it->j == p.j)
         p.z_i = static_cast<float>(it->z[0]), p.z_j = static_cast<float>(it->z[1]);
       p.arc_i = pc.arc_i[k], p.arc_j = pc.arc_j[k];
-      p.opinion_active = pc.attention_i[k] > 0.0 || pc.attention_j[k] > 0.0;
       r.pairs.push_back(p);
     }
-  } else {
+  } else if (kept == PairsKept::all) {
     for (const PairState& ps : st.pairs) {
       RecordedPair p;
       p.i = ps.i, p.j = ps.j;

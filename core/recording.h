@@ -39,6 +39,14 @@ struct Recording {
   double end_time() const { return time.empty() ? 0.0 : time.back(); }
 };
 
+enum class PairsKept { all, opinion_active };
+
+// Append one frame: the state st and, when work is given, the commands decided from
+// it; without work (a final or not yet stepped state) the last commands are repeated.
+// PairsKept::opinion_active stores only pairs whose opinions are active (crowds).
+void append_frame(Recording& r, const State& st, const StepWork* work,
+                  PairsKept kept = PairsKept::all);
+
 // Builds a recording step by step: feed it every step's (before, work) from a run's
 // observer, then finish() with the final state. Frames are kept every interval
 // seconds (0: every step).
@@ -50,7 +58,6 @@ class Recorder {
   Recording& recording() { return rec_; }
 
  private:
-  void append(const State& st, const StepWork* work);
   Recording rec_;
   double interval_;
   double next_time_ = 0.0;

@@ -30,8 +30,8 @@ bool same_geometry(const Scenario& a, const Scenario& b) {
 void append_provisional(LiveRun& r) {
   RunHistory& h = r.history;
   const std::size_t n = h.aircraft();
-  append_frame(h.live, r.state, nullptr);
-  if (r.ghost_on) append_frame(h.ghost, r.ghost, nullptr);
+  append_live_frame(h.live, r.state, nullptr);
+  if (r.ghost_on) append_live_frame(h.ghost, r.ghost, nullptr);
   for (std::size_t i = 0; i < n; ++i)
     h.attention.push_back(h.step.empty() ? 0.0f : h.attention[h.attention.size() - n]);
   h.step.push_back(r.state.step);
@@ -132,8 +132,8 @@ void step_once(LiveRun& r) {
   if (frame % r.samples_per_keyframe == 0) r.keyframes.push_back({frame, r.state, r.ghost});
   const State live_before = r.state, ghost_before = r.ghost;
   raw_step(r);
-  append_frame(h.live, live_before, &r.work);
-  if (r.ghost_on) append_frame(h.ghost, ghost_before, &r.ghost_work);
+  append_live_frame(h.live, live_before, &r.work);
+  if (r.ghost_on) append_live_frame(h.ghost, ghost_before, &r.ghost_work);
   for (double u : r.work.commands.attention) h.attention.push_back(static_cast<float>(u));
   h.step.push_back(live_before.step);
   for (int k = 1; k < h.steps_per_sample && !finished(r); ++k) raw_step(r);
