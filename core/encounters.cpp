@@ -28,18 +28,17 @@ static bool same_pairs(const std::vector<AircraftPair>& pairs, const State& st) 
 bool update_pair_states(const std::vector<AircraftPair>& pairs, State& st,
                         std::vector<PairState>& next) {
   if (same_pairs(pairs, st)) return false;  // the usual case: nobody came or went
-  next.clear();
-  next.reserve(pairs.size());
+  next.resize(pairs.size());  // assigned below: no push_back in the sequential merge
   std::size_t k = 0;
-  for (const AircraftPair& p : pairs) {
+  for (std::size_t q = 0; q < pairs.size(); ++q) {
+    const AircraftPair& p = pairs[q];
     while (k < st.pairs.size() &&
            std::make_pair(st.pairs[k].i, st.pairs[k].j) < p) ++k;
     if (k < st.pairs.size() && st.pairs[k].i == p.first && st.pairs[k].j == p.second) {
-      next.push_back(st.pairs[k]);
+      next[q] = st.pairs[k];
     } else {
-      PairState fresh;
-      fresh.i = p.first, fresh.j = p.second;
-      next.push_back(fresh);
+      next[q] = PairState{};
+      next[q].i = p.first, next[q].j = p.second;
     }
   }
   st.pairs.swap(next);
