@@ -168,7 +168,9 @@ static void command_aircraft(const Scenario& s, const State& st, std::size_t i,
     nominal = guided_heading(desired, steering_bearing, t);
   }
   c.nominal[i] = nominal, c.opinion[i] = opinion, c.attention[i] = att;
-  if (end - begin == 1) {  // what filter_many does with one arc, without the call
+  if (end == begin) {  // what filter_many does without arcs, without the call
+    c.safe[i] = nominal, c.infeasible[i] = 0;
+  } else if (end - begin == 1) {  // and with one arc
     c.safe[i] = filter_one(*last_arc, nominal), c.infeasible[i] = 0;
   } else {
     const FilterResult f = filter_many(arcs, nominal);
