@@ -44,14 +44,13 @@ void accumulate(const Scenario& s, const StepWork& w, Summary& out) {
   ++out.steps;
 }
 
-void finish_summary(const Scenario& s, const State& st, Summary& out) {
+void finish_summary(const State& st, Summary& out) {
   out.time = st.time;
   for (std::size_t i = 0; i < out.aircraft.size(); ++i) {
     AircraftSummary& a = out.aircraft[i];
     a.arrived = st.arrived[i] != 0;
     if (a.arrived) a.flight_time = st.arrival_time[i];
   }
-  (void)s;
 }
 
 }  // namespace sidestep

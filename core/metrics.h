@@ -44,6 +44,6 @@ Summary start_summary(const Scenario& s);
 void accumulate(const Scenario& s, const StepWork& w, Summary& out);
 
 // Arrival times and the final closest approach, from the state at the end.
-void finish_summary(const Scenario& s, const State& st, Summary& out);
+void finish_summary(const State& st, Summary& out);
 
 }  // namespace sidestep

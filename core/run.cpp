@@ -38,7 +38,7 @@ RunResult run(const Scenario& s, const StepObserver& observer, int threads) {
     accumulate(s, work, r.summary);
     if (observer) observer(before, work);
   }
-  finish_summary(s, st, r.summary);
+  finish_summary(st, r.summary);
   add_warnings(s, r.summary);
   return r;
 }
