@@ -19,17 +19,8 @@ void paint_pair_lines_over_time(DrawList& out, const Recording& rec, const Viewp
   double next = 0.0;
   for (std::size_t f = 0; f + 1 < rec.frames(); ++f) {
     if (rec.time[f] + 1e-9 < next) continue;
-    bool drew = false;
-    for (int q = rec.pair_begin[f]; q < rec.pair_begin[f + 1]; ++q) {
-      const RecordedPair& p = rec.pairs[static_cast<std::size_t>(q)];
-      if (!p.opinion_active) continue;
-      const std::size_t a = rec.at(f, static_cast<std::size_t>(p.i));
-      const std::size_t b = rec.at(f, static_cast<std::size_t>(p.j));
-      out.dashed_line(to_pixel(cam, vp, rec.x[a], rec.y[a]), to_pixel(cam, vp, rec.x[b], rec.y[b]),
-                      1.2f, 5.0f, 4.0f, with_alpha(palette::pair_line, 170));
-      drew = true;
-    }
-    if (drew) next = rec.time[f] + kPairLineEvery;
+    if (paint_pair_lines(out, rec, f, vp, cam, {1.2f, 5.0f, 4.0f, 170}))
+      next = rec.time[f] + kPairLineEvery;
   }
 }
 

@@ -81,17 +81,6 @@ void paint_trails(DrawList& out, const Recording& rec, std::size_t frame, const 
   }
 }
 
-void paint_pair_lines(DrawList& out, const Recording& rec, std::size_t frame,
-                      const Viewport& vp, const Camera& cam) {
-  for (int q = rec.pair_begin[frame]; q < rec.pair_begin[frame + 1]; ++q) {
-    const RecordedPair& p = rec.pairs[static_cast<std::size_t>(q)];
-    if (!p.opinion_active) continue;
-    const std::size_t a = rec.at(frame, static_cast<std::size_t>(p.i));
-    const std::size_t b = rec.at(frame, static_cast<std::size_t>(p.j));
-    out.dashed_line(to_pixel(cam, vp, rec.x[a], rec.y[a]), to_pixel(cam, vp, rec.x[b], rec.y[b]),
-                    1.5f, 6.0f, 5.0f, with_alpha(palette::pair_line, 200));
-  }
-}
 
 // The paper's filter figure around one aircraft: the safe headings in green, each
 // unsafe arc split at the bearing into the half the filter leaves to the left
@@ -221,7 +210,7 @@ void paint_frame(DrawList& out, const FrameInput& in, const Viewport& vp, const 
       out.circle(to_pixel(cam, scene, rec.x[a], rec.y[a]), radius_px, 1.5f,
                  with_alpha(mode_colour(rec.mode[a]), 110));
     }
-  if (o.pair_lines) paint_pair_lines(out, rec, frame, scene, cam);
+  if (o.pair_lines) paint_pair_lines(out, rec, frame, scene, cam, {1.5f, 6.0f, 5.0f, 200});
   const auto pixel_of = [&](std::size_t i) {
     const std::size_t a = rec.at(frame, i);
     return to_pixel(cam, scene, rec.x[a], rec.y[a]);
@@ -259,6 +248,21 @@ void paint_frame(DrawList& out, const FrameInput& in, const Viewport& vp, const 
     paint_legend(out, {static_cast<float>(vp.x), static_cast<float>(scene.y + scene.height)},
                  static_cast<float>(vp.width), items);
   }
+}
+
+bool paint_pair_lines(DrawList& out, const Recording& rec, std::size_t frame, const Viewport& vp,
+                      const Camera& cam, DashStyle style) {
+  bool drew = false;
+  for (int q = rec.pair_begin[frame]; q < rec.pair_begin[frame + 1]; ++q) {
+    const RecordedPair& p = rec.pairs[static_cast<std::size_t>(q)];
+    if (!p.opinion_active) continue;
+    const std::size_t a = rec.at(frame, static_cast<std::size_t>(p.i));
+    const std::size_t b = rec.at(frame, static_cast<std::size_t>(p.j));
+    out.dashed_line(to_pixel(cam, vp, rec.x[a], rec.y[a]), to_pixel(cam, vp, rec.x[b], rec.y[b]),
+                    style.width, style.dash, style.gap, with_alpha(palette::pair_line, style.alpha));
+    drew = true;
+  }
+  return drew;
 }
 
 }  // namespace sidestep::render
