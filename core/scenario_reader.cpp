@@ -181,15 +181,29 @@ void read_opinion(Reader& r, const toml::table& root, OpinionParams& o) {
   r.number(*t, p, "estimate_tau", o.estimate_tau);
 }
 
-void read_aircraft(Reader& r, const toml::table& root, std::vector<AircraftDef>& out) {
-  const toml::node* n = root.get("aircraft");
-  if (!n) return;
+// The tables of an array of tables [[name]], each with its key "name.N"; absent: none.
+std::vector<std::pair<std::string, const toml::table*>> table_array(const Reader& r,
+                                                                    const toml::table& root,
+                                                                    const std::string& name) {
+  std::vector<std::pair<std::string, const toml::table*>> out;
+  const toml::node* n = root.get(name);
+  if (!n) return out;
   const toml::array* list = n->as_array();
-  if (!list) r.fail(n->source(), "aircraft", "expected [[aircraft]] tables");
+  if (!list) r.fail(n->source(), name, "expected [[" + name + "]] tables");
   for (std::size_t i = 0; i < list->size(); ++i) {
-    const std::string key = "aircraft." + std::to_string(i), p = key + ".";
+    const std::string key = name + "." + std::to_string(i);
     const toml::table* t = (*list)[i].as_table();
     if (!t) r.fail((*list)[i].source(), key, "expected a table");
+    out.emplace_back(key, t);
+  }
+  return out;
+}
+
+void read_aircraft(Reader& r, const toml::table& root, std::vector<AircraftDef>& out) {
+  const auto tables = table_array(r, root, "aircraft");
+  for (std::size_t i = 0; i < tables.size(); ++i) {
+    const auto& [key, t] = tables[i];
+    const std::string p = key + ".";
     r.remember_table(key, t->source());
     r.only_keys(*t, p, {"name", "start", "target", "bias", "speed", "heading"});
     AircraftDef a;
@@ -206,14 +220,10 @@ void read_aircraft(Reader& r, const toml::table& root, std::vector<AircraftDef>&
 
 // [[generate]] tables: crowds appended after the [[aircraft]] (core/generators.h).
 void read_generate(Reader& r, const toml::table& root, Scenario& s) {
-  const toml::node* n = root.get("generate");
-  if (!n) return;
-  const toml::array* list = n->as_array();
-  if (!list) r.fail(n->source(), "generate", "expected [[generate]] tables");
-  for (std::size_t g = 0; g < list->size(); ++g) {
-    const std::string key = "generate." + std::to_string(g), p = key + ".";
-    const toml::table* t = (*list)[g].as_table();
-    if (!t) r.fail((*list)[g].source(), key, "expected a table");
+  const auto tables = table_array(r, root, "generate");
+  if (tables.empty()) return;  // no crowd: the sensing radius stays as the file says
+  for (const auto& [key, t] : tables) {
+    const std::string p = key + ".";
     std::string kind;
     r.string(*t, p, "kind", kind);
     const toml::node* count_node = t->get("count");
