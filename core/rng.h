@@ -3,9 +3,10 @@
 // (seed, i, n), so results never depend on aircraft order or thread count, and the
 // numbers are the same on every platform (std::normal_distribution is not).
 #include <cmath>
+#include <cstddef>
 #include <cstdint>
 
-#include "angles.h"
+#include "normal_tables.h"
 
 namespace sidestep {
 
@@ -26,11 +27,33 @@ inline std::uint64_t stream_key(std::uint64_t seed, std::uint64_t stream) {
   return splitmix64(splitmix64(seed) ^ splitmix64(stream + 0x632be59bd9b4e019ULL));
 }
 
-// A standard normal deviate for draw `counter` of a stream, by Box-Muller.
+// A standard normal deviate for draw `counter` of a stream, by the 256-layer
+// ziggurat (core/normal_tables.h): one 64-bit word and one multiply for 98.8 % of
+// draws, exp or log only in the wedges and the tail. A rejected attempt takes the
+// next word of the draw, splitmix64(first + attempt), so the draw stays a function
+// of (key, counter) alone.
 inline double standard_normal(std::uint64_t key, std::uint64_t counter) {
-  const std::uint64_t a = splitmix64(key ^ (2 * counter));
-  const std::uint64_t b = splitmix64(key ^ (2 * counter + 1));
-  return std::sqrt(-2.0 * std::log(unit_uniform(a))) * std::cos(2.0 * kPi * unit_uniform(b));
+  using namespace normal_tables;
+  const std::uint64_t first = splitmix64(key ^ counter);
+  std::uint64_t attempt = 0;
+  auto next_word = [&] { return splitmix64(first + ++attempt); };
+  for (std::uint64_t bits = first;; bits = next_word()) {
+    const std::size_t layer = bits & 0xff;
+    const double sign = (bits & 0x100) != 0 ? -1.0 : 1.0;
+    const double x = static_cast<double>(bits >> 11) * 0x1p-53 * kWidth[layer];  // [0, X)
+    if (x < kWidth[layer + 1]) return sign * x;  // inside the layer's rectangle
+    if (layer == 0) {  // the tail beyond R (Marsaglia 1964)
+      double a = 0.0, b = 0.0;
+      do {
+        a = -std::log(unit_uniform(next_word())) / kTailStart;
+        b = -std::log(unit_uniform(next_word()));
+      } while (b + b < a * a);
+      return sign * (kTailStart + a);
+    }
+    const double y = kDensity[layer] +
+                     unit_uniform(next_word()) * (kDensity[layer + 1] - kDensity[layer]);
+    if (y < std::exp(-0.5 * x * x)) return sign * x;  // under the curve in the wedge
+  }
 }
 
 }  // namespace sidestep

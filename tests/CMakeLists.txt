@@ -12,6 +12,7 @@ add_executable(sidestep_tests
   test_generators.cpp
   test_lemma1.cpp
   test_multi_filter.cpp
+  test_normal.cpp
   test_opinion.cpp
   test_param_map.cpp
   test_recording.cpp
