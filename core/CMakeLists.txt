@@ -8,6 +8,7 @@ add_library(sidestep_core STATIC
   hash.cpp
   metrics.cpp
   opinion.cpp
+  pair_update.cpp
   param_map.cpp
   recording.cpp
   run.cpp

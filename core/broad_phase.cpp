@@ -151,6 +151,14 @@ void BroadPhase::rebuild(const State& st, ThreadPool* pool) {
 
 void BroadPhase::find_pairs(const State& st, double radius, ThreadPool* pool,
                             std::vector<AircraftPair>& out) {
+  FoundPairs found;
+  find_pieces(st, radius, pool, found);
+  out.clear();
+  for (const auto& piece : found.piece) out.insert(out.end(), piece.begin(), piece.end());
+}
+
+void BroadPhase::find_pieces(const State& st, double radius, ThreadPool* pool,
+                             FoundPairs& out) {
   const std::size_t n = st.x.size();
   if (!tree_ || tree_->proxy.size() != n || radius != radius_) reset(st, radius);
   if (moved_too_far(st, pool)) rebuild(st, pool);
@@ -174,8 +182,9 @@ void BroadPhase::find_pairs(const State& st, double radius, ThreadPool* pool,
     }
   };
   if (pool) pool->for_chunks(n, exact, 1024); else exact(0, 0, n);
-  out.clear();
-  for (const auto& pairs : chunk_pairs_) out.insert(out.end(), pairs.begin(), pairs.end());
+  out.piece.assign(chunk_pairs_.begin(), chunk_pairs_.end());
+  out.begin.resize(static_cast<std::size_t>(chunks) + 1);
+  for (int c = 0; c <= chunks; ++c) out.begin[static_cast<std::size_t>(c)] = chunk_begin(n, c, chunks);
 }
 
 }  // namespace sidestep

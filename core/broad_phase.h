@@ -29,6 +29,10 @@ class BroadPhase {
   void find_pairs(const State& st, double radius, ThreadPool* pool,
                   std::vector<AircraftPair>& out);
 
+  // The same pairs in pieces by aircraft range (one per chunk of the pool), without
+  // the copy into one list; `out` points into this object until the next call.
+  void find_pieces(const State& st, double radius, ThreadPool* pool, FoundPairs& out);
+
   // How many times the candidates were rebuilt from the tree (for tests and tuning).
   long rebuilds() const { return rebuilds_; }
 

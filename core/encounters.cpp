@@ -1,5 +1,6 @@
 #include "encounters.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace sidestep {
@@ -18,31 +19,22 @@ void find_pairs(const Scenario& s, const State& st, std::vector<AircraftPair>& o
   }
 }
 
-static bool same_pairs(const std::vector<AircraftPair>& pairs, const State& st) {
-  if (pairs.size() != st.pairs.size()) return false;
-  for (std::size_t k = 0; k < pairs.size(); ++k)
-    if (pairs[k].first != st.pairs[k].i || pairs[k].second != st.pairs[k].j) return false;
-  return true;
-}
-
-bool update_pair_states(const std::vector<AircraftPair>& pairs, State& st,
-                        std::vector<PairState>& next) {
-  if (same_pairs(pairs, st)) return false;  // the usual case: nobody came or went
-  next.resize(pairs.size());  // assigned below: no push_back in the sequential merge
-  std::size_t k = 0;
-  for (std::size_t q = 0; q < pairs.size(); ++q) {
-    const AircraftPair& p = pairs[q];
-    while (k < st.pairs.size() &&
-           std::make_pair(st.pairs[k].i, st.pairs[k].j) < p) ++k;
-    if (k < st.pairs.size() && st.pairs[k].i == p.first && st.pairs[k].j == p.second) {
-      next[q] = st.pairs[k];
-    } else {
-      next[q] = PairState{};
-      next[q].i = p.first, next[q].j = p.second;
-    }
+void split_pairs(std::span<const AircraftPair> pairs, std::size_t n, int pieces,
+                 FoundPairs& out) {
+  out.piece.clear(), out.begin.clear();
+  std::size_t from = 0;
+  out.begin.push_back(0);
+  for (int c = 0; c < pieces; ++c) {
+    const std::size_t end_aircraft =
+        n * static_cast<std::size_t>(c + 1) / static_cast<std::size_t>(pieces);
+    const auto it = std::partition_point(
+        pairs.begin() + static_cast<long>(from), pairs.end(),
+        [&](const AircraftPair& p) { return static_cast<std::size_t>(p.first) < end_aircraft; });
+    const std::size_t to = static_cast<std::size_t>(it - pairs.begin());
+    out.piece.push_back(pairs.subspan(from, to - from));
+    out.begin.push_back(end_aircraft);
+    from = to;
   }
-  st.pairs.swap(next);
-  return true;
 }
 
 }  // namespace sidestep

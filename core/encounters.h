@@ -1,5 +1,7 @@
 #pragma once
 // Which aircraft interact: every pair of flying aircraft closer than the sensing radius.
+#include <cstddef>
+#include <span>
 #include <utility>
 #include <vector>
 
@@ -13,10 +15,15 @@ using AircraftPair = std::pair<int, int>;  // (i, j) with i < j
 // All-pairs search, sorted by (i, j). Arrived aircraft take no part.
 void find_pairs(const Scenario& s, const State& st, std::vector<AircraftPair>& out);
 
-// Keep the opinion state of pairs that persist, start new pairs neutral and drop the
-// rest, so st.pairs matches `pairs` (both sorted). Returns false when nothing changed.
-// scratch: reused storage for the new list.
-bool update_pair_states(const std::vector<AircraftPair>& pairs, State& st,
-                        std::vector<PairState>& scratch);
+// The pairs found, in pieces: piece c holds the pairs with i in [begin[c], begin[c+1]),
+// sorted by (i, j); begin[0] = 0 and begin.back() = the aircraft count.
+struct FoundPairs {
+  std::vector<std::span<const AircraftPair>> piece;
+  std::vector<std::size_t> begin;
+};
+
+// Cuts a list sorted by (i, j) into `pieces` pieces at aircraft n c / pieces.
+void split_pairs(std::span<const AircraftPair> pairs, std::size_t n, int pieces,
+                 FoundPairs& out);
 
 }  // namespace sidestep

@@ -59,22 +59,25 @@ void append_frame(Recording& r, const State& st, const StepWork* work, PairsKept
     }
   }
   if (work) {
-    // work.pairs (and work.pair) are this step's pairs; their opinions are the ones
+    // work.found (and work.pair) are this step's pairs; their opinions are the ones
     // in `st` when the pair already existed, neutral when it is new.
     const PairCommands& pc = work->pair;
-    for (std::size_t k = 0; k < work->pairs.size(); ++k) {
+    auto keep = [&](std::size_t k, const AircraftPair& pair) {
       RecordedPair p;
-      p.i = work->pairs[k].first, p.j = work->pairs[k].second;
+      p.i = pair.first, p.j = pair.second;
       p.opinion_active = pc.attention_i[k] > 0.0 || pc.attention_j[k] > 0.0;
-      if (kept == PairsKept::opinion_active && !p.opinion_active) continue;
+      if (kept == PairsKept::opinion_active && !p.opinion_active) return;
       const auto it = std::lower_bound(
-          st.pairs.begin(), st.pairs.end(), work->pairs[k],
+          st.pairs.begin(), st.pairs.end(), pair,
           [](const PairState& a, const AircraftPair& b) { return std::pair(a.i, a.j) < b; });
       if (it != st.pairs.end() && it->i == p.i && it->j == p.j)
         p.z_i = static_cast<float>(it->z[0]), p.z_j = static_cast<float>(it->z[1]);
       p.arc_i = pc.arc_i[k], p.arc_j = pc.arc_j[k];
       r.pairs.push_back(p);
-    }
+    };
+    std::size_t k = 0;
+    for (const auto& piece : work->found.piece)
+      for (const AircraftPair& pair : piece) keep(k++, pair);
   } else if (kept == PairsKept::all) {
     for (const PairState& ps : st.pairs) {
       RecordedPair p;

@@ -58,24 +58,6 @@ static void resize_work(const Scenario& s, std::size_t n, std::size_t pairs, Ste
     v->resize(pairs);
 }
 
-// Per aircraft, the indices of its pairs (compressed rows), in pair order.
-// pairs_found false: w.pairs is what the last call indexed.
-static void index_pairs(std::size_t n, const std::vector<PairState>& pairs, bool pairs_found,
-                        StepWork& w) {
-  if (w.pair_offsets.size() == n + 1 && (!pairs_found || w.indexed_pairs == w.pairs)) return;
-  w.indexed_pairs = w.pairs;
-  w.pair_offsets.assign(n + 1, 0);
-  for (const PairState& p : pairs) ++w.pair_offsets[p.i + 1], ++w.pair_offsets[p.j + 1];
-  for (std::size_t i = 0; i < n; ++i) w.pair_offsets[i + 1] += w.pair_offsets[i];
-  w.pair_index.resize(2 * pairs.size());
-  std::vector<int>& fill = w.arcs_fill;
-  fill.assign(w.pair_offsets.begin(), w.pair_offsets.end() - 1);
-  for (std::size_t k = 0; k < pairs.size(); ++k) {
-    w.pair_index[fill[pairs[k].i]++] = static_cast<int>(k);
-    w.pair_index[fill[pairs[k].j]++] = static_cast<int>(k);
-  }
-}
-
 // Phase 1a: geometry, attention and the next opinions of one pair.
 static void command_pair(const Scenario& s, const State& st, std::size_t k, double estimate_gain,
                          StepWork& w) {
@@ -249,32 +231,34 @@ static bool all_finite(const std::vector<double>& v) {
   return zero == 0.0;
 }
 
-// Fills w.pairs; false when they are known unchanged since the last call. With an
-// infinite sensing radius the pairs of aircraft at finite positions depend only on
-// who has arrived, so they are found again only when that changes.
-static bool find_all_pairs(const Scenario& s, const State& st, StepWork& w) {
-  if (!std::isinf(s.model.sensing_radius)) {
-    w.broad_phase.find_pairs(st, s.model.sensing_radius, w.pool.get(), w.pairs);
-    return true;
-  }
-  const bool finite = all_finite(st.x) && all_finite(st.y);
-  if (finite && w.pairs_arrived == st.arrived) return false;
-  find_pairs(s, st, w.pairs);
-  if (finite) w.pairs_arrived = st.arrived;
-  else w.pairs_arrived.clear();
-  return true;
-}
-
 // Grains: below these many items per thread a loop stays on one thread.
 constexpr std::size_t kAircraftGrain = 2048, kPairGrain = 1024;
 
+// Fills w.found. With an infinite sensing radius the pairs of aircraft at finite
+// positions depend only on who has arrived, so they are found again only when that
+// changes.
+static void find_all_pairs(const Scenario& s, const State& st, StepWork& w) {
+  if (!std::isinf(s.model.sensing_radius)) {
+    w.broad_phase.find_pieces(st, s.model.sensing_radius, w.pool.get(), w.found);
+    return;
+  }
+  const bool finite = all_finite(st.x) && all_finite(st.y);
+  const std::size_t n = st.x.size();
+  if (finite && w.pairs_arrived == st.arrived && !w.found.begin.empty() &&
+      w.found.begin.back() == n)
+    return;
+  find_pairs(s, st, w.pairs);
+  if (finite) w.pairs_arrived = st.arrived;
+  else w.pairs_arrived.clear();
+  split_pairs(w.pairs, n, chunk_count(w, n, kAircraftGrain), w.found);
+}
+
 void step(const Scenario& s, State& st, StepWork& w) {
   const std::size_t n = st.x.size();
-  const bool pairs_found = find_all_pairs(s, st, w);
-  update_pair_states(w.pairs, st, w.pair_scratch);
+  find_all_pairs(s, st, w);
+  update_pairs(w.found, st, w.pair_offsets, w.pair_index, w.pair_update, w.pool.get());
   const std::size_t np = st.pairs.size();
   resize_work(s, n, np, w);
-  index_pairs(n, st.pairs, pairs_found, w);
 
   for_chunks(w, n, kAircraftGrain, [&](int, std::size_t b, std::size_t e) {
     for (std::size_t i = b; i < e; ++i) {

@@ -8,6 +8,7 @@
 
 #include "broad_phase.h"
 #include "encounters.h"
+#include "pair_update.h"
 #include "params.h"
 #include "safety_filter.h"
 #include "state.h"
@@ -46,13 +47,12 @@ struct StepWork {
 
   Commands commands;
   PairCommands pair;
-  std::vector<AircraftPair> pairs;
+  FoundPairs found;                           // this step's pairs, = State::pairs (i, j)
+  std::vector<AircraftPair> pairs;            // the all-pairs search's list (found points in)
   std::vector<std::uint8_t> pairs_arrived;    // State::arrived when pairs were found (all-pairs)
   std::vector<int> pair_offsets, pair_index;  // per aircraft: its pairs (CSR)
-  std::vector<int> arcs_fill;                 // scratch for building pair_index
-  std::vector<AircraftPair> indexed_pairs;    // the pairs pair_index was built for
+  PairUpdateWork pair_update;                 // scratch of update_pairs
   std::vector<std::vector<UnsafeArc>> chunk_arcs;  // per chunk: one aircraft's arcs
-  std::vector<PairState> pair_scratch;        // for update_pair_states
   std::vector<double> chunk_min;              // per chunk: the closest pair, m
   std::vector<int> chunk_infeasible;          // per chunk: infeasible aircraft
   std::vector<double> to_target_x, to_target_y;  // per aircraft, unit vector to the target

@@ -1,0 +1,154 @@
+#include "pair_update.h"
+
+#include <algorithm>
+
+namespace sidestep {
+
+namespace {
+
+// fn(piece) for every piece, one piece per chunk of the pool, or inline.
+template <class Fn>
+void for_pieces(ThreadPool* pool, std::size_t pieces, const Fn& fn) {
+  auto run = [&](int, std::size_t b, std::size_t e) {
+    for (std::size_t c = b; c < e; ++c) fn(c);
+  };
+  if (pool && pieces > 1) pool->for_chunks(pieces, run, 1);
+  else run(0, 0, pieces);
+}
+
+// The first position in a list sorted by i whose i is at least `aircraft`.
+template <class Pair, class First>
+std::size_t first_of(const std::vector<Pair>& list, std::size_t aircraft, const First& first) {
+  const auto it = std::partition_point(list.begin(), list.end(), [&](const Pair& p) {
+    return static_cast<std::size_t>(first(p)) < aircraft;
+  });
+  return static_cast<std::size_t>(it - list.begin());
+}
+
+int pair_i(const PairState& p) { return p.i; }
+int found_i(const AircraftPair& p) { return p.first; }
+
+// Whether piece c equals list[b, e) in (i, j).
+template <class Pair, class Same>
+bool equal_piece(std::span<const AircraftPair> piece, const std::vector<Pair>& list,
+                 std::size_t b, std::size_t e, const Same& same) {
+  if (e - b != piece.size()) return false;
+  for (std::size_t q = 0; q < piece.size(); ++q)
+    if (!same(piece[q], list[b + q])) return false;
+  return true;
+}
+
+bool same_state(const AircraftPair& p, const PairState& s) {
+  return p.first == s.i && p.second == s.j;
+}
+bool same_pair(const AircraftPair& p, const AircraftPair& q) { return p == q; }
+
+// The merge of one piece: persisting pairs keep their state, new ones start neutral.
+void merge_piece(std::span<const AircraftPair> piece, const std::vector<PairState>& old,
+                 std::size_t k, std::size_t end, PairState* out) {
+  for (const AircraftPair& p : piece) {
+    while (k < end && std::make_pair(old[k].i, old[k].j) < p) ++k;
+    if (k < end && old[k].i == p.first && old[k].j == p.second) {
+      *out++ = old[k];
+    } else {
+      *out = PairState{};
+      out->i = p.first, out->j = p.second;
+      ++out;
+    }
+  }
+}
+
+// The index, built piece by piece: piece c owns the rows of its aircraft. The pairs
+// that name one of them as j lie in pieces 0..c (j > i), as i only in piece c; a scan
+// of those pieces in pair order fills each row in increasing k, as one pass would.
+void rebuild_index(const FoundPairs& found, std::size_t n, std::vector<int>& offsets,
+                   std::vector<int>& index, PairUpdateWork& w, ThreadPool* pool) {
+  const std::size_t pieces = found.piece.size();
+  offsets.resize(n + 1);
+  offsets[0] = 0;
+  w.fill.resize(n);
+  std::vector<std::size_t>& row_total = w.row_total;
+  std::vector<std::size_t>& row_base = w.row_base;
+  row_total.assign(pieces, 0), row_base.assign(pieces, 0);
+  for_pieces(pool, pieces, [&](std::size_t c) {  // count each row
+    const std::size_t b = found.begin[c], e = found.begin[c + 1];
+    std::fill(offsets.begin() + static_cast<long>(b) + 1,
+              offsets.begin() + static_cast<long>(e) + 1, 0);
+    for (std::size_t p = 0; p <= c; ++p)
+      for (const AircraftPair& q : found.piece[p]) {
+        const std::size_t i = static_cast<std::size_t>(q.first);
+        const std::size_t j = static_cast<std::size_t>(q.second);
+        if (i >= b && i < e) ++offsets[i + 1];
+        if (j >= b && j < e) ++offsets[j + 1];
+      }
+    std::size_t total = 0;
+    for (std::size_t a = b; a < e; ++a) total += static_cast<std::size_t>(offsets[a + 1]);
+    row_total[c] = total;
+    std::copy(found.piece[c].begin(), found.piece[c].end(),
+              w.indexed.begin() + static_cast<long>(w.base[c]));
+  });
+  for (std::size_t c = 1; c < pieces; ++c) row_base[c] = row_base[c - 1] + row_total[c - 1];
+  index.resize(pieces == 0 ? 0 : row_base[pieces - 1] + row_total[pieces - 1]);
+  for_pieces(pool, pieces, [&](std::size_t c) {  // offsets, then fill the rows
+    const std::size_t b = found.begin[c], e = found.begin[c + 1];
+    int running = static_cast<int>(row_base[c]);
+    for (std::size_t a = b; a < e; ++a) {
+      w.fill[a] = running;
+      running += offsets[a + 1];
+      offsets[a + 1] = running;
+    }
+    for (std::size_t p = 0; p <= c; ++p) {
+      int k = static_cast<int>(w.base[p]);
+      for (const AircraftPair& q : found.piece[p]) {
+        const std::size_t i = static_cast<std::size_t>(q.first);
+        const std::size_t j = static_cast<std::size_t>(q.second);
+        if (i >= b && i < e) index[static_cast<std::size_t>(w.fill[i]++)] = k;
+        if (j >= b && j < e) index[static_cast<std::size_t>(w.fill[j]++)] = k;
+        ++k;
+      }
+    }
+  });
+}
+
+}  // namespace
+
+bool update_pairs(const FoundPairs& found, State& st, std::vector<int>& offsets,
+                  std::vector<int>& index, PairUpdateWork& w, ThreadPool* pool) {
+  const std::size_t pieces = found.piece.size();
+  const std::size_t n = found.begin.empty() ? 0 : found.begin.back();
+  for (auto* v : {&w.old_begin, &w.old_end, &w.indexed_begin, &w.indexed_end}) v->resize(pieces);
+  w.changed.assign(pieces, 0), w.stale.assign(pieces, 0);
+  for_pieces(pool, pieces, [&](std::size_t c) {  // compare with the pairs of the last step
+    const std::size_t b = found.begin[c], e = found.begin[c + 1];
+    w.old_begin[c] = first_of(st.pairs, b, pair_i);
+    w.old_end[c] = first_of(st.pairs, e, pair_i);
+    w.changed[c] = !equal_piece(found.piece[c], st.pairs, w.old_begin[c], w.old_end[c], same_state);
+    w.indexed_begin[c] = first_of(w.indexed, b, found_i);
+    w.indexed_end[c] = first_of(w.indexed, e, found_i);
+    w.stale[c] = !equal_piece(found.piece[c], w.indexed, w.indexed_begin[c], w.indexed_end[c],
+                              same_pair);
+  });
+  std::size_t total = 0;
+  w.base.assign(pieces + 1, 0);
+  for (std::size_t c = 0; c < pieces; ++c) total += found.piece[c].size(), w.base[c + 1] = total;
+  const auto any = [](const std::vector<char>& v) {
+    return std::any_of(v.begin(), v.end(), [](char f) { return f != 0; });
+  };
+  // Pairs outside the pieces' aircraft (none in a state made by step) count as changes.
+  const bool changed = any(w.changed) || st.pairs.size() != total;
+  const bool stale = any(w.stale) || w.indexed.size() != total || offsets.size() != n + 1;
+  if (changed) {
+    w.next.resize(total);
+    for_pieces(pool, pieces, [&](std::size_t c) {
+      merge_piece(found.piece[c], st.pairs, w.old_begin[c], w.old_end[c], w.next.data() + w.base[c]);
+    });
+    st.pairs.swap(w.next);
+  }
+  if (changed || stale) {
+    w.indexed.resize(total);
+    rebuild_index(found, n, offsets, index, w, pool);
+  }
+  return changed;
+}
+
+}  // namespace sidestep
