@@ -3,33 +3,27 @@
 #include <algorithm>
 #include <box2d/b2_dynamic_tree.h>
 #include <cmath>
-#include <cstdint>
-#include <unordered_map>
 
 namespace sidestep {
 
-struct BroadPhase::Tree {
-  double tile = 1.0;  // m, side of a tile
-  std::unordered_map<std::uint64_t, b2DynamicTree> tiles;
-  std::vector<int> proxy;            // per aircraft: its proxy in its tile's tree, -1 once arrived
-  std::vector<std::uint64_t> where;  // per aircraft: its tile
-
-  long cell(double v) const {  // clamped: far-out coordinates share an edge tile
-    return static_cast<long>(std::clamp(std::floor(v / tile), -1e9, 1e9));
-  }
-  static std::uint64_t key(long cx, long cy) {
-    return (static_cast<std::uint64_t>(cx) << 32) ^ (static_cast<std::uint64_t>(cy) & 0xffffffffULL);
-  }
-  std::uint64_t tile_of(double x, double y) const { return key(cell(x), cell(y)); }
-  void insert(std::size_t i, double x, double y, const b2AABB& box) {
-    where[i] = tile_of(x, y);
-    void* id = reinterpret_cast<void*>(static_cast<std::intptr_t>(i));
-    proxy[i] = tiles[where[i]].CreateProxy(box, id);
-  }
-  void remove(std::size_t i) { tiles[where[i]].DestroyProxy(proxy[i]), proxy[i] = -1; }
+// One tree per slot; slot s holds tile tile_keys_[s]. Trees are kept between
+// rebuilds (emptied and refilled) so that their node storage is reused.
+struct BroadPhase::Trees {
+  std::vector<std::unique_ptr<b2DynamicTree>> slot;
 };
 
 namespace {
+
+// Clamped: far-out coordinates share an edge tile; NaN goes to tile 0 (its distance
+// test fails anyway).
+long cell(double v, double tile) {
+  const double c = std::floor(v / tile);
+  return c == c ? static_cast<long>(std::clamp(c, -1e9, 1e9)) : 0;
+}
+
+std::uint64_t tile_key(long cx, long cy) {
+  return (static_cast<std::uint64_t>(cx) << 32) ^ (static_cast<std::uint64_t>(cy) & 0xffffffffULL);
+}
 
 // The tree stores floats: widen every box by more than the rounding of its corners,
 // so the tree's answer is always a superset of the exact (double) test.
@@ -53,6 +47,15 @@ struct Collector {
   }
 };
 
+// fn(chunk, begin, end) over [0, n): on the pool, or inline.
+template <class Fn>
+void chunked(ThreadPool* pool, std::size_t n, std::size_t grain, const Fn& fn) {
+  if (pool) pool->for_chunks(n, fn, grain);
+  else fn(0, std::size_t{0}, n);
+}
+
+constexpr std::size_t kGrain = 1024;  // aircraft per chunk at least
+
 }  // namespace
 
 BroadPhase::BroadPhase() = default;
@@ -61,92 +64,109 @@ BroadPhase::BroadPhase(BroadPhase&&) noexcept = default;
 BroadPhase& BroadPhase::operator=(BroadPhase&&) noexcept = default;
 
 void BroadPhase::reset(const State& st, double radius) {
-  const std::size_t n = st.x.size();
-  tree_ = std::make_unique<Tree>();
-  tree_->proxy.assign(n, -1), tree_->where.assign(n, 0);
+  trees_ = std::make_unique<Trees>();
   radius_ = radius;
   skin_ = 0.25 * radius;  // rebuild after an aircraft moved radius / 8 (measured, docs/scaling.md)
-  tree_->tile = 4.0 * (radius_ + skin_);
-  for (std::size_t i = 0; i < n; ++i)
-    if (!st.arrived[i]) tree_->insert(i, st.x[i], st.y[i], box_around(st.x[i], st.y[i], 0.0));
-  anchor_x_.clear(), anchor_y_.clear();  // forces a rebuild
+  tile_ = 4.0 * (radius_ + skin_);
+  tile_keys_.clear(), tile_start_.assign(1, 0), members_.clear(), member_proxy_.clear();
+  anchor_x_.assign(st.x.size() + 1, 0.0), anchor_y_.clear();  // forces a rebuild
 }
 
 bool BroadPhase::moved_too_far(const State& st, ThreadPool* pool) const {
   const std::size_t n = st.x.size();
   if (anchor_x_.size() != n) return true;
   const double limit2 = 0.25 * skin_ * skin_;
-  std::vector<char> far(pool ? pool->size() : 1, 0);
-  auto check = [&](int c, std::size_t b, std::size_t e) {
+  std::vector<char> far(pool ? static_cast<std::size_t>(pool->size()) : 1, 0);
+  chunked(pool, n, 4096, [&](int c, std::size_t b, std::size_t e) {
     for (std::size_t i = b; i < e; ++i) {
       const double dx = st.x[i] - anchor_x_[i], dy = st.y[i] - anchor_y_[i];
-      if (dx * dx + dy * dy > limit2 && !st.arrived[i]) { far[c] = 1; return; }
+      if (dx * dx + dy * dy > limit2 && !st.arrived[i]) { far[static_cast<std::size_t>(c)] = 1; return; }
     }
-  };
-  if (pool) pool->for_chunks(n, check, 4096); else check(0, 0, n);
+  });
   return std::any_of(far.begin(), far.end(), [](char f) { return f != 0; });
 }
 
-void BroadPhase::rebuild(const State& st, ThreadPool* pool) {
-  ++rebuilds_;
+// The flying aircraft by tile: sorted_ (key, aircraft), tile_keys_, tile_start_, members_.
+void BroadPhase::sort_into_tiles(const State& st) {
   const std::size_t n = st.x.size();
-  Tree& t = *tree_;
-  std::vector<int>& proxy = t.proxy;
-  const bool first = anchor_x_.size() != n;
-  for (std::size_t i = 0; i < n; ++i) {
-    if (proxy[i] < 0) continue;
-    if (st.arrived[i]) {
-      t.remove(i);
-      continue;
+  sorted_.clear();
+  for (std::size_t i = 0; i < n; ++i)
+    if (!st.arrived[i])
+      sorted_.emplace_back(tile_key(cell(st.x[i], tile_), cell(st.y[i], tile_)), static_cast<int>(i));
+  std::sort(sorted_.begin(), sorted_.end());
+  old_tile_start_.swap(tile_start_), old_member_proxy_.swap(member_proxy_);
+  tile_keys_.clear(), tile_start_.clear(), members_.resize(sorted_.size());
+  member_proxy_.resize(sorted_.size());
+  for (std::size_t m = 0; m < sorted_.size(); ++m) {
+    if (m == 0 || sorted_[m].first != sorted_[m - 1].first) {
+      tile_keys_.push_back(sorted_[m].first);
+      tile_start_.push_back(static_cast<int>(m));
     }
-    const b2AABB box = box_around(st.x[i], st.y[i], 0.0);
-    if (t.tile_of(st.x[i], st.y[i]) != t.where[i]) {  // crossed into another tile
-      t.remove(i), t.insert(i, st.x[i], st.y[i], box);
-      continue;
-    }
-    const b2Vec2 moved(first ? 0.0f : static_cast<float>(st.x[i] - anchor_x_[i]),
-                       first ? 0.0f : static_cast<float>(st.y[i] - anchor_y_[i]));
-    t.tiles[t.where[i]].MoveProxy(proxy[i], box, moved);
+    members_[m] = sorted_[m].second;
   }
-  anchor_x_ = st.x, anchor_y_ = st.y;
+  tile_start_.push_back(static_cast<int>(sorted_.size()));
+}
 
-  // Candidates: every j > i whose proxy lies within radius + skin of i (per axis).
-  const int chunks = pool ? pool->chunks(n, 256) : 1;
+// Empties the trees of the last fill and fills slot s with tile s's aircraft.
+void BroadPhase::fill_trees(const State& st, ThreadPool* pool) {
+  const std::size_t tiles = tile_keys_.size(), old_tiles = old_tile_start_.size() - 1;
+  std::vector<std::unique_ptr<b2DynamicTree>>& slot = trees_->slot;
+  while (slot.size() < tiles) slot.push_back(std::make_unique<b2DynamicTree>());
+  chunked(pool, std::max(tiles, old_tiles), 64, [&](int, std::size_t b, std::size_t e) {
+    for (std::size_t s = b; s < e; ++s) {
+      b2DynamicTree& tree = *slot[s];
+      if (s < old_tiles)
+        for (int m = old_tile_start_[s]; m < old_tile_start_[s + 1]; ++m)
+          tree.DestroyProxy(old_member_proxy_[static_cast<std::size_t>(m)]);
+      if (s >= tiles) continue;
+      for (int m = tile_start_[s]; m < tile_start_[s + 1]; ++m) {
+        const std::size_t q = static_cast<std::size_t>(m);
+        const std::size_t i = static_cast<std::size_t>(members_[q]);
+        void* id = reinterpret_cast<void*>(static_cast<std::intptr_t>(i));
+        member_proxy_[q] = tree.CreateProxy(box_around(st.x[i], st.y[i], 0.0), id);
+      }
+    }
+  });
+}
+
+// Candidates: every j > i whose proxy lies within radius + skin of i (per axis).
+void BroadPhase::query(const State& st, ThreadPool* pool, int chunks) {
+  const std::size_t n = st.x.size();
+  chunk_offsets_.resize(static_cast<std::size_t>(chunks));
   chunk_candidates_.resize(static_cast<std::size_t>(chunks));
-  std::vector<std::vector<int>> counts(static_cast<std::size_t>(chunks));
-  auto query = [&](int c, std::size_t b, std::size_t e) {
+  const double reach = radius_ + skin_;
+  chunked(pool, n, kGrain, [&](int c, std::size_t b, std::size_t e) {
     std::vector<int>& out = chunk_candidates_[static_cast<std::size_t>(c)];
-    std::vector<int>& count = counts[static_cast<std::size_t>(c)];
-    out.clear(), count.assign(e - b, 0);
+    std::vector<int>& offsets = chunk_offsets_[static_cast<std::size_t>(c)];
+    out.clear(), offsets.assign(e - b + 1, 0);
     Collector collect{nullptr, 0, &out};
     for (std::size_t i = b; i < e; ++i) {
-      if (proxy[i] < 0) continue;
       const std::size_t before = out.size();
-      collect.self = static_cast<int>(i);
-      const double reach = radius_ + skin_;
-      const b2AABB box = box_around(st.x[i], st.y[i], reach);
-      for (long cx = t.cell(st.x[i] - reach); cx <= t.cell(st.x[i] + reach); ++cx)
-        for (long cy = t.cell(st.y[i] - reach); cy <= t.cell(st.y[i] + reach); ++cy) {
-          const auto tile = t.tiles.find(Tree::key(cx, cy));  // read only: safe on threads
-          if (tile == t.tiles.end()) continue;
-          collect.tree = &tile->second;
-          tile->second.Query(&collect, box);
-        }
-      std::sort(out.begin() + static_cast<long>(before), out.end());
-      count[i - b] = static_cast<int>(out.size() - before);
+      if (!st.arrived[i]) {
+        collect.self = static_cast<int>(i);
+        const b2AABB box = box_around(st.x[i], st.y[i], reach);
+        for (long cx = cell(st.x[i] - reach, tile_); cx <= cell(st.x[i] + reach, tile_); ++cx)
+          for (long cy = cell(st.y[i] - reach, tile_); cy <= cell(st.y[i] + reach, tile_); ++cy) {
+            const auto it = std::lower_bound(tile_keys_.begin(), tile_keys_.end(), tile_key(cx, cy));
+            if (it == tile_keys_.end() || *it != tile_key(cx, cy)) continue;
+            const b2DynamicTree& tree = *trees_->slot[static_cast<std::size_t>(it - tile_keys_.begin())];
+            collect.tree = &tree;
+            tree.Query(&collect, box);
+          }
+        std::sort(out.begin() + static_cast<long>(before), out.end());
+      }
+      offsets[i - b + 1] = static_cast<int>(out.size());
     }
-  };
-  if (pool) pool->for_chunks(n, query, 256); else query(0, 0, n);
-  candidate_offsets_.assign(n + 1, 0);
-  candidates_.clear();
-  for (int c = 0; c < chunks; ++c) {
-    const std::size_t b = chunk_begin(n, c, chunks);
-    const std::vector<int>& count = counts[static_cast<std::size_t>(c)];
-    for (std::size_t k = 0; k < count.size(); ++k)
-      candidate_offsets_[b + k + 1] = candidate_offsets_[b + k] + count[k];
-    candidates_.insert(candidates_.end(), chunk_candidates_[static_cast<std::size_t>(c)].begin(),
-                       chunk_candidates_[static_cast<std::size_t>(c)].end());
-  }
+  });
+}
+
+void BroadPhase::rebuild(const State& st, ThreadPool* pool, int chunks) {
+  ++rebuilds_;
+  sort_into_tiles(st);
+  fill_trees(st, pool);
+  anchor_x_ = st.x, anchor_y_ = st.y;
+  query(st, pool, chunks);
+  candidate_chunks_ = chunks;
 }
 
 void BroadPhase::find_pairs(const State& st, double radius, ThreadPool* pool,
@@ -160,28 +180,29 @@ void BroadPhase::find_pairs(const State& st, double radius, ThreadPool* pool,
 void BroadPhase::find_pieces(const State& st, double radius, ThreadPool* pool,
                              FoundPairs& out) {
   const std::size_t n = st.x.size();
-  if (!tree_ || tree_->proxy.size() != n || radius != radius_) reset(st, radius);
-  if (moved_too_far(st, pool)) rebuild(st, pool);
+  if (!trees_ || radius != radius_) reset(st, radius);
+  const int chunks = pool ? pool->chunks(n, kGrain) : 1;
+  if (chunks != candidate_chunks_ || moved_too_far(st, pool)) rebuild(st, pool, chunks);
 
   // The exact test on the candidates: the same expression as the all-pairs search.
   const double r2 = radius * radius;
-  const int chunks = pool ? pool->chunks(n, 1024) : 1;
   chunk_pairs_.resize(static_cast<std::size_t>(chunks));
-  auto exact = [&](int c, std::size_t b, std::size_t e) {
+  chunked(pool, n, kGrain, [&](int c, std::size_t b, std::size_t e) {
     std::vector<AircraftPair>& pairs = chunk_pairs_[static_cast<std::size_t>(c)];
+    const std::vector<int>& offsets = chunk_offsets_[static_cast<std::size_t>(c)];
+    const std::vector<int>& candidates = chunk_candidates_[static_cast<std::size_t>(c)];
     pairs.clear();
     for (std::size_t i = b; i < e; ++i) {
       if (st.arrived[i]) continue;
-      for (int q = candidate_offsets_[i]; q < candidate_offsets_[i + 1]; ++q) {
-        const int j = candidates_[static_cast<std::size_t>(q)];
-        if (st.arrived[static_cast<std::size_t>(j)]) continue;
-        const double dx = st.x[static_cast<std::size_t>(j)] - st.x[i];
-        const double dy = st.y[static_cast<std::size_t>(j)] - st.y[i];
-        if (dx * dx + dy * dy <= r2) pairs.emplace_back(static_cast<int>(i), j);
+      for (int q = offsets[i - b]; q < offsets[i - b + 1]; ++q) {
+        const std::size_t j = static_cast<std::size_t>(candidates[static_cast<std::size_t>(q)]);
+        if (st.arrived[j]) continue;
+        const double dx = st.x[j] - st.x[i];
+        const double dy = st.y[j] - st.y[i];
+        if (dx * dx + dy * dy <= r2) pairs.emplace_back(static_cast<int>(i), static_cast<int>(j));
       }
     }
-  };
-  if (pool) pool->for_chunks(n, exact, 1024); else exact(0, 0, n);
+  });
   out.piece.assign(chunk_pairs_.begin(), chunk_pairs_.end());
   out.begin.resize(static_cast<std::size_t>(chunks) + 1);
   for (int c = 0; c <= chunks; ++c) out.begin[static_cast<std::size_t>(c)] = chunk_begin(n, c, chunks);

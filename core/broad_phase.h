@@ -1,11 +1,13 @@
 #pragma once
 // Which aircraft are near which, with Box2D's dynamic tree (the only file that
-// includes Box2D is broad_phase.cpp). A proxy per flying aircraft, in the tree of its
-// square tile (one b2DynamicTree per tile of 4 (radius + skin): Box2D 2.4's greedy
-// insertion builds poor trees from 100k spread-out points, 30 us per query, see
-// docs/scaling.md). The trees are queried with a box of the sensing radius plus a
-// skin, and the candidates found are kept until some aircraft has moved half the
-// skin (a Verlet list), so most steps only check the candidates' exact distances.
+// includes Box2D is broad_phase.cpp). One b2DynamicTree per occupied square tile of
+// 4 (radius + skin) (Box2D 2.4's greedy insertion builds poor trees from 100k
+// spread-out points, 30 us per query, see docs/scaling.md), holding a proxy per
+// flying aircraft of the tile. The trees are queried with a box of the sensing radius
+// plus a skin, and the candidates found are kept until some aircraft has moved half
+// the skin (a Verlet list), so most steps only check the candidates' exact distances.
+// A rebuild sorts the aircraft by tile and refills the trees tile by tile, on the pool.
+#include <cstdint>
 #include <memory>
 #include <vector>
 
@@ -37,17 +39,27 @@ class BroadPhase {
   long rebuilds() const { return rebuilds_; }
 
  private:
-  struct Tree;  // the b2DynamicTrees of the tiles and the proxy ids
+  struct Trees;  // the tiles' b2DynamicTrees (Box2D types stay in the .cpp)
   void reset(const State& st, double radius);
-  void rebuild(const State& st, ThreadPool* pool);
+  void rebuild(const State& st, ThreadPool* pool, int chunks);
+  void sort_into_tiles(const State& st);
+  void fill_trees(const State& st, ThreadPool* pool);
+  void query(const State& st, ThreadPool* pool, int chunks);
   bool moved_too_far(const State& st, ThreadPool* pool) const;
 
-  std::unique_ptr<Tree> tree_;
-  double radius_ = 0.0, skin_ = 0.0;      // m
+  std::unique_ptr<Trees> trees_;
+  double radius_ = 0.0, skin_ = 0.0, tile_ = 1.0;  // m
   std::vector<double> anchor_x_, anchor_y_;  // m, positions at the last rebuild
-  std::vector<int> candidate_offsets_, candidates_;  // per aircraft i: the j > i (CSR)
-  std::vector<std::vector<int>> chunk_candidates_;   // scratch, per chunk
+  // The flying aircraft sorted by tile (key, aircraft); per occupied tile its key and
+  // where its aircraft start in `members_`; per member its proxy in its tile's tree.
+  std::vector<std::pair<std::uint64_t, int>> sorted_;
+  std::vector<std::uint64_t> tile_keys_;
+  std::vector<int> tile_start_, members_, member_proxy_;
+  std::vector<int> old_tile_start_, old_member_proxy_;  // the last fill, to empty the trees
+  // Per chunk of aircraft [b, e): for each i, the candidates j > i (CSR, local offsets).
+  std::vector<std::vector<int>> chunk_offsets_, chunk_candidates_;
   std::vector<std::vector<AircraftPair>> chunk_pairs_;  // scratch, per chunk
+  int candidate_chunks_ = 0;  // the chunk count the candidates were made with
   long rebuilds_ = 0;
 };
 
