@@ -63,27 +63,13 @@ BroadPhase::~BroadPhase() = default;
 BroadPhase::BroadPhase(BroadPhase&&) noexcept = default;
 BroadPhase& BroadPhase::operator=(BroadPhase&&) noexcept = default;
 
-void BroadPhase::reset(const State& st, double radius) {
+void BroadPhase::reset(double radius) {
   trees_ = std::make_unique<Trees>();
   radius_ = radius;
   skin_ = 0.25 * radius;  // rebuild after an aircraft moved radius / 8 (measured, docs/scaling.md)
   tile_ = 4.0 * (radius_ + skin_);
   tile_keys_.clear(), tile_start_.assign(1, 0), members_.clear(), member_proxy_.clear();
-  anchor_x_.assign(st.x.size() + 1, 0.0), anchor_y_.clear();  // forces a rebuild
-}
-
-bool BroadPhase::moved_too_far(const State& st, ThreadPool* pool) const {
-  const std::size_t n = st.x.size();
-  if (anchor_x_.size() != n) return true;
-  const double limit2 = 0.25 * skin_ * skin_;
-  std::vector<char> far(pool ? static_cast<std::size_t>(pool->size()) : 1, 0);
-  chunked(pool, n, 4096, [&](int c, std::size_t b, std::size_t e) {
-    for (std::size_t i = b; i < e; ++i) {
-      const double dx = st.x[i] - anchor_x_[i], dy = st.y[i] - anchor_y_[i];
-      if (dx * dx + dy * dy > limit2 && !st.arrived[i]) { far[static_cast<std::size_t>(c)] = 1; return; }
-    }
-  });
-  return std::any_of(far.begin(), far.end(), [](char f) { return f != 0; });
+  anchor_x_.clear(), anchor_y_.clear();  // forces a rebuild
 }
 
 // The flying aircraft by tile: sorted_ (key, aircraft), tile_keys_, tile_start_, members_.
@@ -132,30 +118,29 @@ void BroadPhase::fill_trees(const State& st, ThreadPool* pool) {
 // Candidates: every j > i whose proxy lies within radius + skin of i (per axis).
 void BroadPhase::query(const State& st, ThreadPool* pool, int chunks) {
   const std::size_t n = st.x.size();
-  chunk_offsets_.resize(static_cast<std::size_t>(chunks));
   chunk_candidates_.resize(static_cast<std::size_t>(chunks));
   const double reach = radius_ + skin_;
   chunked(pool, n, kGrain, [&](int c, std::size_t b, std::size_t e) {
-    std::vector<int>& out = chunk_candidates_[static_cast<std::size_t>(c)];
-    std::vector<int>& offsets = chunk_offsets_[static_cast<std::size_t>(c)];
-    out.clear(), offsets.assign(e - b + 1, 0);
-    Collector collect{nullptr, 0, &out};
+    std::vector<AircraftPair>& out = chunk_candidates_[static_cast<std::size_t>(c)];
+    out.clear();
+    std::vector<int> near;
+    Collector collect{nullptr, 0, &near};
     for (std::size_t i = b; i < e; ++i) {
-      const std::size_t before = out.size();
-      if (!st.arrived[i]) {
-        collect.self = static_cast<int>(i);
-        const b2AABB box = box_around(st.x[i], st.y[i], reach);
-        for (long cx = cell(st.x[i] - reach, tile_); cx <= cell(st.x[i] + reach, tile_); ++cx)
-          for (long cy = cell(st.y[i] - reach, tile_); cy <= cell(st.y[i] + reach, tile_); ++cy) {
-            const auto it = std::lower_bound(tile_keys_.begin(), tile_keys_.end(), tile_key(cx, cy));
-            if (it == tile_keys_.end() || *it != tile_key(cx, cy)) continue;
-            const b2DynamicTree& tree = *trees_->slot[static_cast<std::size_t>(it - tile_keys_.begin())];
-            collect.tree = &tree;
-            tree.Query(&collect, box);
-          }
-        std::sort(out.begin() + static_cast<long>(before), out.end());
-      }
-      offsets[i - b + 1] = static_cast<int>(out.size());
+      if (st.arrived[i]) continue;
+      near.clear();
+      collect.self = static_cast<int>(i);
+      const b2AABB box = box_around(st.x[i], st.y[i], reach);
+      for (long cx = cell(st.x[i] - reach, tile_); cx <= cell(st.x[i] + reach, tile_); ++cx)
+        for (long cy = cell(st.y[i] - reach, tile_); cy <= cell(st.y[i] + reach, tile_); ++cy) {
+          const std::uint64_t key = tile_key(cx, cy);
+          const auto it = std::lower_bound(tile_keys_.begin(), tile_keys_.end(), key);
+          if (it == tile_keys_.end() || *it != key) continue;
+          const b2DynamicTree& tree = *trees_->slot[static_cast<std::size_t>(it - tile_keys_.begin())];
+          collect.tree = &tree;
+          tree.Query(&collect, box);
+        }
+      std::sort(near.begin(), near.end());
+      for (int j : near) out.emplace_back(static_cast<int>(i), j);
     }
   });
 }
@@ -177,34 +162,56 @@ void BroadPhase::find_pairs(const State& st, double radius, ThreadPool* pool,
   for (const auto& piece : found.piece) out.insert(out.end(), piece.begin(), piece.end());
 }
 
+// The exact test on the candidates (the same expression as the all-pairs search),
+// and in the same pass whether some flying aircraft moved more than half the skin
+// since the last rebuild: then the candidates may miss pairs, and it returns false.
+bool BroadPhase::exact_pairs(const State& st, ThreadPool* pool, int chunks) {
+  const std::size_t n = st.x.size();
+  if (chunks != candidate_chunks_ || anchor_x_.size() != n) return false;
+  const double r2 = radius_ * radius_, limit2 = 0.25 * skin_ * skin_;
+  chunk_pairs_.resize(static_cast<std::size_t>(chunks));
+  chunk_found_.assign(static_cast<std::size_t>(chunks), 0);
+  std::vector<char> far(static_cast<std::size_t>(chunks), 0);
+  chunked(pool, n, kGrain, [&](int c, std::size_t b, std::size_t e) {
+    const std::size_t cc = static_cast<std::size_t>(c);
+    for (std::size_t i = b; i < e; ++i) {
+      const double dx = st.x[i] - anchor_x_[i], dy = st.y[i] - anchor_y_[i];
+      if (dx * dx + dy * dy > limit2 && !st.arrived[i]) {
+        far[cc] = 1;
+        return;
+      }
+    }
+    const std::vector<AircraftPair>& candidates = chunk_candidates_[cc];
+    std::vector<AircraftPair>& pairs = chunk_pairs_[cc];
+    if (pairs.size() < candidates.size()) pairs.resize(candidates.size());
+    std::size_t found = 0;
+    for (const AircraftPair& p : candidates) {  // branch-free: the test is a coin toss
+      const std::size_t i = static_cast<std::size_t>(p.first), j = static_cast<std::size_t>(p.second);
+      const double dx = st.x[j] - st.x[i];
+      const double dy = st.y[j] - st.y[i];
+      pairs[found] = p;
+      found += static_cast<std::size_t>((dx * dx + dy * dy <= r2) & !st.arrived[i] & !st.arrived[j]);
+    }
+    chunk_found_[cc] = found;
+  });
+  return std::none_of(far.begin(), far.end(), [](char f) { return f != 0; });
+}
+
 void BroadPhase::find_pieces(const State& st, double radius, ThreadPool* pool,
                              FoundPairs& out) {
   const std::size_t n = st.x.size();
-  if (!trees_ || radius != radius_) reset(st, radius);
+  if (!trees_ || radius != radius_) reset(radius);
   const int chunks = pool ? pool->chunks(n, kGrain) : 1;
-  if (chunks != candidate_chunks_ || moved_too_far(st, pool)) rebuild(st, pool, chunks);
-
-  // The exact test on the candidates: the same expression as the all-pairs search.
-  const double r2 = radius * radius;
-  chunk_pairs_.resize(static_cast<std::size_t>(chunks));
-  chunked(pool, n, kGrain, [&](int c, std::size_t b, std::size_t e) {
-    std::vector<AircraftPair>& pairs = chunk_pairs_[static_cast<std::size_t>(c)];
-    const std::vector<int>& offsets = chunk_offsets_[static_cast<std::size_t>(c)];
-    const std::vector<int>& candidates = chunk_candidates_[static_cast<std::size_t>(c)];
-    pairs.clear();
-    for (std::size_t i = b; i < e; ++i) {
-      if (st.arrived[i]) continue;
-      for (int q = offsets[i - b]; q < offsets[i - b + 1]; ++q) {
-        const std::size_t j = static_cast<std::size_t>(candidates[static_cast<std::size_t>(q)]);
-        if (st.arrived[j]) continue;
-        const double dx = st.x[j] - st.x[i];
-        const double dy = st.y[j] - st.y[i];
-        if (dx * dx + dy * dy <= r2) pairs.emplace_back(static_cast<int>(i), static_cast<int>(j));
-      }
-    }
-  });
-  out.piece.assign(chunk_pairs_.begin(), chunk_pairs_.end());
+  if (!exact_pairs(st, pool, chunks)) {
+    rebuild(st, pool, chunks);
+    exact_pairs(st, pool, chunks);
+  }
+  out.piece.resize(static_cast<std::size_t>(chunks));
   out.begin.resize(static_cast<std::size_t>(chunks) + 1);
+  for (int c = 0; c < chunks; ++c) {
+    const std::size_t cc = static_cast<std::size_t>(c);
+    out.piece[cc] = std::span<const AircraftPair>(chunk_pairs_[cc].data(), chunk_found_[cc]);
+  }
   for (int c = 0; c <= chunks; ++c) out.begin[static_cast<std::size_t>(c)] = chunk_begin(n, c, chunks);
 }
 

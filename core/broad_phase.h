@@ -40,12 +40,12 @@ class BroadPhase {
 
  private:
   struct Trees;  // the tiles' b2DynamicTrees (Box2D types stay in the .cpp)
-  void reset(const State& st, double radius);
+  void reset(double radius);
   void rebuild(const State& st, ThreadPool* pool, int chunks);
   void sort_into_tiles(const State& st);
   void fill_trees(const State& st, ThreadPool* pool);
   void query(const State& st, ThreadPool* pool, int chunks);
-  bool moved_too_far(const State& st, ThreadPool* pool) const;
+  bool exact_pairs(const State& st, ThreadPool* pool, int chunks);
 
   std::unique_ptr<Trees> trees_;
   double radius_ = 0.0, skin_ = 0.0, tile_ = 1.0;  // m
@@ -56,9 +56,10 @@ class BroadPhase {
   std::vector<std::uint64_t> tile_keys_;
   std::vector<int> tile_start_, members_, member_proxy_;
   std::vector<int> old_tile_start_, old_member_proxy_;  // the last fill, to empty the trees
-  // Per chunk of aircraft [b, e): for each i, the candidates j > i (CSR, local offsets).
-  std::vector<std::vector<int>> chunk_offsets_, chunk_candidates_;
-  std::vector<std::vector<AircraftPair>> chunk_pairs_;  // scratch, per chunk
+  // Per chunk of aircraft [b, e): the candidate pairs (i, j > i) with i in the chunk,
+  // sorted; and the pairs of the last call (the first chunk_found_[c] entries).
+  std::vector<std::vector<AircraftPair>> chunk_candidates_, chunk_pairs_;
+  std::vector<std::size_t> chunk_found_;
   int candidate_chunks_ = 0;  // the chunk count the candidates were made with
   long rebuilds_ = 0;
 };

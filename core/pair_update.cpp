@@ -123,10 +123,6 @@ bool update_pairs(const FoundPairs& found, State& st, std::vector<int>& offsets,
     w.old_begin[c] = first_of(st.pairs, b, pair_i);
     w.old_end[c] = first_of(st.pairs, e, pair_i);
     w.changed[c] = !equal_piece(found.piece[c], st.pairs, w.old_begin[c], w.old_end[c], same_state);
-    w.indexed_begin[c] = first_of(w.indexed, b, found_i);
-    w.indexed_end[c] = first_of(w.indexed, e, found_i);
-    w.stale[c] = !equal_piece(found.piece[c], w.indexed, w.indexed_begin[c], w.indexed_end[c],
-                              same_pair);
   });
   std::size_t total = 0;
   w.base.assign(pieces + 1, 0);
@@ -136,7 +132,17 @@ bool update_pairs(const FoundPairs& found, State& st, std::vector<int>& offsets,
   };
   // Pairs outside the pieces' aircraft (none in a state made by step) count as changes.
   const bool changed = any(w.changed) || st.pairs.size() != total;
-  const bool stale = any(w.stale) || w.indexed.size() != total || offsets.size() != n + 1;
+  bool stale = changed || w.indexed.size() != total || offsets.size() != n + 1;
+  if (!stale) {  // the pairs are the last step's: was the index built for them?
+    for_pieces(pool, pieces, [&](std::size_t c) {
+      const std::size_t b = found.begin[c], e = found.begin[c + 1];
+      w.indexed_begin[c] = first_of(w.indexed, b, found_i);
+      w.indexed_end[c] = first_of(w.indexed, e, found_i);
+      w.stale[c] = !equal_piece(found.piece[c], w.indexed, w.indexed_begin[c], w.indexed_end[c],
+                                same_pair);
+    });
+    stale = any(w.stale);
+  }
   if (changed) {
     w.next.resize(total);
     for_pieces(pool, pieces, [&](std::size_t c) {
@@ -144,7 +150,7 @@ bool update_pairs(const FoundPairs& found, State& st, std::vector<int>& offsets,
     });
     st.pairs.swap(w.next);
   }
-  if (changed || stale) {
+  if (stale) {
     w.indexed.resize(total);
     rebuild_index(found, n, offsets, index, w, pool);
   }
