@@ -121,7 +121,7 @@ void BroadPhase::query(const State& st, ThreadPool* pool, int chunks) {
   chunk_candidates_.resize(static_cast<std::size_t>(chunks));
   const double reach = radius_ + skin_;
   chunked(pool, n, kGrain, [&](int c, std::size_t b, std::size_t e) {
-    std::vector<AircraftPair>& out = chunk_candidates_[static_cast<std::size_t>(c)];
+    std::vector<AircraftPair>& out = chunk_candidates_[static_cast<std::size_t>(c)].list;
     out.clear();
     std::vector<int> near;
     Collector collect{nullptr, 0, &near};
@@ -181,8 +181,8 @@ bool BroadPhase::exact_pairs(const State& st, ThreadPool* pool, int chunks) {
         return;
       }
     }
-    const std::vector<AircraftPair>& candidates = chunk_candidates_[cc];
-    std::vector<AircraftPair>& pairs = chunk_pairs_[cc];
+    const std::vector<AircraftPair>& candidates = chunk_candidates_[cc].list;
+    std::vector<AircraftPair>& pairs = chunk_pairs_[cc].list;
     if (pairs.size() < candidates.size()) pairs.resize(candidates.size());
     std::size_t found = 0;
     for (const AircraftPair& p : candidates) {  // branch-free: the test is a coin toss
@@ -210,7 +210,7 @@ void BroadPhase::find_pieces(const State& st, double radius, ThreadPool* pool,
   out.begin.resize(static_cast<std::size_t>(chunks) + 1);
   for (int c = 0; c < chunks; ++c) {
     const std::size_t cc = static_cast<std::size_t>(c);
-    out.piece[cc] = std::span<const AircraftPair>(chunk_pairs_[cc].data(), chunk_found_[cc]);
+    out.piece[cc] = std::span<const AircraftPair>(chunk_pairs_[cc].list.data(), chunk_found_[cc]);
   }
   for (int c = 0; c <= chunks; ++c) out.begin[static_cast<std::size_t>(c)] = chunk_begin(n, c, chunks);
 }

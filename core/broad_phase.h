@@ -57,8 +57,12 @@ class BroadPhase {
   std::vector<int> tile_start_, members_, member_proxy_;
   std::vector<int> old_tile_start_, old_member_proxy_;  // the last fill, to empty the trees
   // Per chunk of aircraft [b, e): the candidate pairs (i, j > i) with i in the chunk,
-  // sorted; and the pairs of the last call (the first chunk_found_[c] entries).
-  std::vector<std::vector<AircraftPair>> chunk_candidates_, chunk_pairs_;
+  // sorted; and the pairs of the last call (the first chunk_found_[c] entries). Each
+  // list on its own cache line: the threads grow them at once (no false sharing).
+  struct alignas(64) PairList {
+    std::vector<AircraftPair> list;
+  };
+  std::vector<PairList> chunk_candidates_, chunk_pairs_;
   std::vector<std::size_t> chunk_found_;
   int candidate_chunks_ = 0;  // the chunk count the candidates were made with
   long rebuilds_ = 0;

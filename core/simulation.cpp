@@ -293,7 +293,7 @@ void step(const Scenario& s, State& st, StepWork& w) {
   for_chunks(w, n, kAircraftGrain, [&](int c, std::size_t b, std::size_t e) {
     int infeasible = 0;
     for (std::size_t i = b; i < e; ++i) {
-      command_aircraft(s, st, i, w.chunk_arcs[static_cast<std::size_t>(c)], w);
+      command_aircraft(s, st, i, w.chunk_arcs[static_cast<std::size_t>(c)].arcs, w);
       infeasible += w.commands.infeasible[i];
     }
     w.chunk_infeasible[static_cast<std::size_t>(c)] = infeasible;

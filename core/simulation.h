@@ -40,6 +40,13 @@ struct PairCommands {
   std::vector<double> z_next_i, z_next_j, zhat_next_i, zhat_next_j;
 };
 
+// One chunk's scratch for an aircraft's arcs, on its own cache line: the threads
+// push_back into their vectors all the time, and headers sharing a line would make
+// every push_back a cache miss for the other thread (false sharing).
+struct alignas(64) ChunkArcs {
+  std::vector<UnsafeArc> arcs;
+};
+
 // Scratch and outputs of a step, reused between steps to avoid allocation. It owns the
 // worker threads of the parallel step: every thread count gives the same bits.
 struct StepWork {
@@ -52,7 +59,7 @@ struct StepWork {
   std::vector<std::uint8_t> pairs_arrived;    // State::arrived when pairs were found (all-pairs)
   std::vector<int> pair_offsets, pair_index;  // per aircraft: its pairs (CSR)
   PairUpdateWork pair_update;                 // scratch of update_pairs
-  std::vector<std::vector<UnsafeArc>> chunk_arcs;  // per chunk: one aircraft's arcs
+  std::vector<ChunkArcs> chunk_arcs;          // per chunk: one aircraft's arcs
   std::vector<double> chunk_min;              // per chunk: the closest pair, m
   std::vector<int> chunk_infeasible;          // per chunk: infeasible aircraft
   std::vector<double> to_target_x, to_target_y;  // per aircraft, unit vector to the target

@@ -2,6 +2,10 @@
 // A fixed set of worker threads that run one job at a time over contiguous chunks of
 // an index range. Chunk t of T always covers [n t / T, n (t+1) / T), so each chunk's
 // output (and so the result) never depends on which thread ran it or when.
+// A step runs about ten short jobs back to back, and waking a blocked thread takes
+// 0.1 ms on a VM: between jobs the workers (and the caller waiting for them) spin
+// for a while before they block.
+#include <atomic>
 #include <condition_variable>
 #include <cstddef>
 #include <functional>
@@ -40,12 +44,12 @@ class ThreadPool {
   const ChunkFn* job_ = nullptr;
   std::size_t n_ = 0;
   int job_chunks_ = 0;
-  unsigned long generation_ = 0;
-  int pending_ = 0;
-  bool stop_ = false;
+  std::atomic<unsigned long> generation_{0};  // counts jobs; written under mutex_
+  std::atomic<int> pending_{0};               // chunks of the job not done yet
+  std::atomic<bool> stop_{false};
 };
 
-// Chunk t of T over [0, n): [n t / T, n (t + 1) / T).
+// Chunk t of T over [0, n): [n t / T, n (t+1) / T).
 inline std::size_t chunk_begin(std::size_t n, int t, int chunks) {
   return n * static_cast<std::size_t>(t) / static_cast<std::size_t>(chunks);
 }
