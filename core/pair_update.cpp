@@ -58,54 +58,73 @@ void merge_piece(std::span<const AircraftPair> piece, const std::vector<PairStat
   }
 }
 
-// The index, built piece by piece: piece c owns the rows of its aircraft. The pairs
-// that name one of them as j lie in pieces 0..c (j > i), as i only in piece c; a scan
-// of those pieces in pair order fills each row in increasing k, as one pass would.
+// The index, built piece by piece in three passes (piece c owns the rows of its
+// aircraft; each pass scans only its own pairs, so the threads share the work evenly):
+// 1. count: own[a] for its aircraft, and later[c][a] for the later pieces' aircraft
+//    that its pairs name as j; 2. offsets: row a starts with the pairs (i, a) of
+//    pieces 0, 1, ... in turn (later[p][a] becomes where piece p writes them), then
+//    its own piece's pairs; 3. fill, each piece in pair order. Every row lists its
+//    pairs in increasing k, as one pass over all pairs would.
 void rebuild_index(const FoundPairs& found, std::size_t n, std::vector<int>& offsets,
                    std::vector<int>& index, PairUpdateWork& w, ThreadPool* pool) {
   const std::size_t pieces = found.piece.size();
   offsets.resize(n + 1);
   offsets[0] = 0;
-  w.fill.resize(n);
-  std::vector<std::size_t>& row_total = w.row_total;
-  std::vector<std::size_t>& row_base = w.row_base;
-  row_total.assign(pieces, 0), row_base.assign(pieces, 0);
-  for_pieces(pool, pieces, [&](std::size_t c) {  // count each row
+  w.fill.resize(n);  // first own counts, then where the own piece writes next
+  w.later.resize(pieces);
+  w.row_total.assign(pieces, 0), w.row_base.assign(pieces, 0);
+  for_pieces(pool, pieces, [&](std::size_t c) {  // 1. count
     const std::size_t b = found.begin[c], e = found.begin[c + 1];
-    std::fill(offsets.begin() + static_cast<long>(b) + 1,
-              offsets.begin() + static_cast<long>(e) + 1, 0);
-    for (std::size_t p = 0; p <= c; ++p)
-      for (const AircraftPair& q : found.piece[p]) {
-        const std::size_t i = static_cast<std::size_t>(q.first);
-        const std::size_t j = static_cast<std::size_t>(q.second);
-        if (i >= b && i < e) ++offsets[i + 1];
-        if (j >= b && j < e) ++offsets[j + 1];
-      }
-    std::size_t total = 0;
-    for (std::size_t a = b; a < e; ++a) total += static_cast<std::size_t>(offsets[a + 1]);
-    row_total[c] = total;
+    std::vector<int>& later = w.later[c].list;
+    std::fill(w.fill.begin() + static_cast<long>(b), w.fill.begin() + static_cast<long>(e), 0);
+    later.assign(n - e, 0);
+    for (const AircraftPair& q : found.piece[c]) {
+      const std::size_t j = static_cast<std::size_t>(q.second);
+      ++w.fill[static_cast<std::size_t>(q.first)];
+      if (j < e) ++w.fill[j];
+      else ++later[j - e];
+    }
     std::copy(found.piece[c].begin(), found.piece[c].end(),
               w.indexed.begin() + static_cast<long>(w.base[c]));
   });
-  for (std::size_t c = 1; c < pieces; ++c) row_base[c] = row_base[c - 1] + row_total[c - 1];
-  index.resize(pieces == 0 ? 0 : row_base[pieces - 1] + row_total[pieces - 1]);
-  for_pieces(pool, pieces, [&](std::size_t c) {  // offsets, then fill the rows
+  for_pieces(pool, pieces, [&](std::size_t c) {  // 2a. row lengths
     const std::size_t b = found.begin[c], e = found.begin[c + 1];
-    int running = static_cast<int>(row_base[c]);
+    std::size_t total = 0;
     for (std::size_t a = b; a < e; ++a) {
-      w.fill[a] = running;
+      int length = w.fill[a];
+      for (std::size_t p = 0; p < c; ++p) length += w.later[p].list[a - found.begin[p + 1]];
+      offsets[a + 1] = length;
+      total += static_cast<std::size_t>(length);
+    }
+    w.row_total[c] = total;
+  });
+  for (std::size_t c = 1; c < pieces; ++c) w.row_base[c] = w.row_base[c - 1] + w.row_total[c - 1];
+  index.resize(pieces == 0 ? 0 : w.row_base[pieces - 1] + w.row_total[pieces - 1]);
+  for_pieces(pool, pieces, [&](std::size_t c) {  // 2b. offsets and write positions
+    const std::size_t b = found.begin[c], e = found.begin[c + 1];
+    int running = static_cast<int>(w.row_base[c]);
+    for (std::size_t a = b; a < e; ++a) {
+      int at = running;
+      for (std::size_t p = 0; p < c; ++p) {
+        int& later = w.later[p].list[a - found.begin[p + 1]];
+        const int count = later;
+        later = at, at += count;
+      }
+      w.fill[a] = at;
       running += offsets[a + 1];
       offsets[a + 1] = running;
     }
-    for (std::size_t p = 0; p <= c; ++p) {
-      int k = static_cast<int>(w.base[p]);
-      for (const AircraftPair& q : found.piece[p]) {
-        const std::size_t i = static_cast<std::size_t>(q.first);
-        const std::size_t j = static_cast<std::size_t>(q.second);
-        if (i >= b && i < e) index[static_cast<std::size_t>(w.fill[i]++)] = k;
-        if (j >= b && j < e) index[static_cast<std::size_t>(w.fill[j]++)] = k;
-        ++k;
-      }
+  });
+  for_pieces(pool, pieces, [&](std::size_t c) {  // 3. fill
+    const std::size_t e = found.begin[c + 1];
+    std::vector<int>& later = w.later[c].list;
+    int k = static_cast<int>(w.base[c]);
+    for (const AircraftPair& q : found.piece[c]) {
+      const std::size_t j = static_cast<std::size_t>(q.second);
+      index[static_cast<std::size_t>(w.fill[static_cast<std::size_t>(q.first)]++)] = k;
+      if (j < e) index[static_cast<std::size_t>(w.fill[j]++)] = k;
+      else index[static_cast<std::size_t>(later[j - e]++)] = k;
+      ++k;
     }
   });
 }

@@ -21,6 +21,10 @@ struct PairUpdateWork {
   std::vector<std::size_t> row_total, row_base;  // per piece: its aircraft's index entries
   std::vector<char> changed, stale;     // per piece: st.pairs / the index differ
   std::vector<int> fill;                // per aircraft: the next free entry of its row
+  struct alignas(64) Later {            // per piece: for the later pieces' aircraft
+    std::vector<int> list;              // a - (end of the piece): its pairs' count, then
+  };                                    // where the piece writes the next of them
+  std::vector<Later> later;
 };
 
 // Keep the opinion state of pairs that persist, start new pairs neutral and drop the
