@@ -14,6 +14,7 @@ add_executable(sidestep_tests
   test_multi_filter.cpp
   test_normal.cpp
   test_opinion.cpp
+  test_pair_update.cpp
   test_param_map.cpp
   test_recording.cpp
   test_render_cli.cpp
