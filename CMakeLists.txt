@@ -16,6 +16,7 @@ target_compile_options(sidestep_warnings INTERFACE -Wall -Wextra -Wpedantic -Wer
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(TOMLPP REQUIRED IMPORTED_TARGET tomlplusplus)
 pkg_check_modules(BOX2D REQUIRED IMPORTED_TARGET box2d)
+pkg_check_modules(SLEEF REQUIRED IMPORTED_TARGET sleef)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(Threads REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)

@@ -1,6 +1,7 @@
 # The model as a library: no OpenGL, no GLFW, no ImGui.
 add_library(sidestep_core STATIC
   atomic_file.cpp
+  batch_math.cpp
   bifurcation.cpp
   broad_phase.cpp
   encounters.cpp
@@ -23,5 +24,10 @@ add_library(sidestep_core STATIC
   thread_pool.cpp
 )
 target_include_directories(sidestep_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
-target_link_libraries(sidestep_core PRIVATE sidestep_warnings PkgConfig::TOMLPP PkgConfig::BOX2D Eigen3::Eigen
+target_link_libraries(sidestep_core PRIVATE sidestep_warnings PkgConfig::TOMLPP PkgConfig::BOX2D PkgConfig::SLEEF Eigen3::Eigen
                       PUBLIC Threads::Threads)
+# Only this file is built for AVX; batch_math.cpp calls it after checking the CPU.
+if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
+  target_sources(sidestep_core PRIVATE batch_math_avx.cpp)
+  set_source_files_properties(batch_math_avx.cpp PROPERTIES COMPILE_OPTIONS -mavx)
+endif()

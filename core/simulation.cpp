@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "angles.h"
+#include "batch_math.h"
 #include "opinion.h"
 #include "rng.h"
 
@@ -48,13 +49,13 @@ static void resize_work(const Scenario& s, std::size_t n, std::size_t pairs, Ste
   Commands& c = w.commands;
   if (c.desired.size() == n && w.pair.distance.size() == pairs) return;
   for (auto* v : {&c.desired, &c.nominal, &c.safe, &c.opinion, &c.attention, &w.to_target_x,
-                  &w.to_target_y})
+                  &w.to_target_y, &w.sin_heading, &w.cos_heading})
     v->resize(n);
   c.mode.resize(n), c.infeasible.resize(n);
   PairCommands& p = w.pair;
   p.arc_i.resize(pairs), p.arc_j.resize(pairs);
-  for (auto* v : {&p.attention_i, &p.attention_j, &p.bearing_rate, &p.distance, &p.z_next_i,
-                  &p.z_next_j, &p.zhat_next_i, &p.zhat_next_j})
+  for (auto* v : {&p.attention_i, &p.attention_j, &p.bearing_rate, &p.distance, &p.dx, &p.dy,
+                  &p.bearing, &p.z_next_i, &p.z_next_j, &p.zhat_next_i, &p.zhat_next_j})
     v->resize(pairs);
 }
 
@@ -86,11 +87,10 @@ static void command_pair(const Scenario& s, const State& st, std::size_t k, doub
   const OpinionParams& op = s.opinion;
   PairCommands& pc = w.pair;
 
-  const double rx = st.x[j] - st.x[i], ry = st.y[j] - st.y[i];  // from i to j, m
+  const double rx = pc.dx[k], ry = pc.dy[k], bearing = pc.bearing[k];  // from i to j
   const double rvx = st.vx[j] - st.vx[i], rvy = st.vy[j] - st.vy[i];
   const double d2 = rx * rx + ry * ry;
   const double dist = std::sqrt(d2), h = d2 - m.radius * m.radius;  // E4
-  const double bearing = std::atan2(ry, rx);
   pc.distance[k] = dist;
   pc.bearing_rate[k] = d2 > 0.0 ? (rx * rvy - ry * rvx) / d2 : 0.0;  // E7
   pc.arc_i[k] = unsafe_arc_from(bearing, dist, h, vi, m.cbf_alpha);
@@ -199,12 +199,11 @@ static Flight flight(const Scenario& s) {
   return f;
 }
 
-// Phase 2 for one aircraft: track the safe heading (E2/E3), add noise, fly (E1).
-static void integrate_aircraft(const Scenario& s, const Flight& f, State& st, std::size_t i,
-                               const StepWork& w) {
+// Phase 2a for one aircraft: track the safe heading (E2/E3) and add noise.
+static void turn_aircraft(const Scenario& s, const Flight& f, State& st, std::size_t i,
+                          const StepWork& w) {
   if (st.arrived[i]) return;
   const ModelParams& m = s.model;
-  const double dt = f.dt;
   const double safe = w.commands.safe[i], previous = st.heading[i];
   double h = safe;
   if (std::isfinite(m.heading_gain))  // exact decay of the tracking error: no overshoot
@@ -213,10 +212,15 @@ static void integrate_aircraft(const Scenario& s, const Flight& f, State& st, st
     h = previous + std::clamp(wrap(h - previous), -f.turn_limit, f.turn_limit);
   if (f.noise_std > 0.0)
     h += f.noise_std * standard_normal(w.noise_key[i], static_cast<std::uint64_t>(st.step));
-  h = wrap(h);
-  const double v = aircraft_speed(s, i);
-  st.heading[i] = h;
-  st.vx[i] = v * std::cos(h), st.vy[i] = v * std::sin(h);
+  st.heading[i] = wrap(h);
+}
+
+// Phase 2b for one aircraft, with the sine and cosine of its new heading: fly (E1).
+static void fly_aircraft(const Scenario& s, const Flight& f, State& st, std::size_t i,
+                         const StepWork& w) {
+  if (st.arrived[i]) return;
+  const double dt = f.dt, v = aircraft_speed(s, i);
+  st.vx[i] = v * w.cos_heading[i], st.vy[i] = v * w.sin_heading[i];
   st.x[i] += dt * st.vx[i];
   st.y[i] += dt * st.vy[i];
   const Vec2 g = s.aircraft[i].target;
@@ -277,11 +281,15 @@ void step(const Scenario& s, State& st, StepWork& w) {
   index_pairs(n, st.pairs, pairs_found, w);
 
   for_chunks(w, n, kAircraftGrain, [&](int, std::size_t b, std::size_t e) {
-    for (std::size_t i = b; i < e; ++i) {
+    for (std::size_t i = b; i < e; ++i) {  // to_target holds the offset until normalised
       const Vec2 g = s.aircraft[i].target;
-      const double gx = g[0] - st.x[i], gy = g[1] - st.y[i];
+      w.to_target_x[i] = g[0] - st.x[i], w.to_target_y[i] = g[1] - st.y[i];
+    }
+    batch_atan2(&w.to_target_y[b], &w.to_target_x[b], &w.commands.desired[b], e - b);
+    for (std::size_t i = b; i < e; ++i) {
+      const double gx = w.to_target_x[i], gy = w.to_target_y[i];
       const double len = std::sqrt(gx * gx + gy * gy);
-      w.commands.desired[i] = st.arrived[i] ? st.heading[i] : std::atan2(gy, gx);
+      if (st.arrived[i]) w.commands.desired[i] = st.heading[i];
       w.to_target_x[i] = len > 0.0 ? gx / len : 0.0;
       w.to_target_y[i] = len > 0.0 ? gy / len : 0.0;
     }
@@ -294,6 +302,11 @@ void step(const Scenario& s, State& st, StepWork& w) {
   const double estimate_gain = w.estimate_gain;
   w.chunk_min.resize(static_cast<std::size_t>(chunk_count(w, np, kPairGrain)));
   for_chunks(w, np, kPairGrain, [&](int c, std::size_t b, std::size_t e) {
+    for (std::size_t k = b; k < e; ++k) {
+      const PairState& ps = st.pairs[k];
+      w.pair.dx[k] = st.x[ps.j] - st.x[ps.i], w.pair.dy[k] = st.y[ps.j] - st.y[ps.i];
+    }
+    batch_atan2(&w.pair.dy[b], &w.pair.dx[b], &w.pair.bearing[b], e - b);
     double closest = kInf;
     for (std::size_t k = b; k < e; ++k) {
       command_pair(s, st, k, estimate_gain, w);
@@ -319,7 +332,9 @@ void step(const Scenario& s, State& st, StepWork& w) {
   // Phase 2: integrate.
   const Flight f = flight(s);
   for_chunks(w, n, kAircraftGrain, [&](int, std::size_t b, std::size_t e) {
-    for (std::size_t i = b; i < e; ++i) integrate_aircraft(s, f, st, i, w);
+    for (std::size_t i = b; i < e; ++i) turn_aircraft(s, f, st, i, w);
+    batch_sincos(&st.heading[b], &w.sin_heading[b], &w.cos_heading[b], e - b);
+    for (std::size_t i = b; i < e; ++i) fly_aircraft(s, f, st, i, w);
   });
   for_chunks(w, np, kPairGrain, [&](int, std::size_t b, std::size_t e) {
     for (std::size_t k = b; k < e; ++k) {

@@ -36,6 +36,7 @@ struct PairCommands {
   std::vector<double> attention_i, attention_j;  // 1/s, E9 for each side
   std::vector<double> bearing_rate;      // rad/s, beta_dot (the same for both sides)
   std::vector<double> distance;          // m
+  std::vector<double> dx, dy, bearing;   // m, m, rad: from i to j
   std::vector<double> z_next_i, z_next_j, zhat_next_i, zhat_next_j;
 };
 
@@ -56,6 +57,7 @@ struct StepWork {
   std::vector<double> chunk_min;              // per chunk: the closest pair, m
   std::vector<int> chunk_infeasible;          // per chunk: infeasible aircraft
   std::vector<double> to_target_x, to_target_y;  // per aircraft, unit vector to the target
+  std::vector<double> sin_heading, cos_heading;  // per aircraft, of the new heading
   std::vector<std::uint64_t> noise_key;          // per aircraft, its noise stream's key
   unsigned long long noise_seed = 0;             // the seed noise_key was made for
   double estimate_gain = 0.0;                    // low_pass_gain(estimate_tau, dt), cached

@@ -7,6 +7,7 @@
 #include <cstring>
 
 #include "core/angles.h"
+#include "core/batch_math.h"
 #include "core/hash.h"
 #include "core/opinion.h"
 #include "core/rng.h"
@@ -47,7 +48,7 @@ void reference_step(const Scenario& s, Reference& r) {
   for (int i = 0; i < 2; ++i) {
     const double gx = s.aircraft[i].target[0] - r.x[i], gy = s.aircraft[i].target[1] - r.y[i];
     const double len = std::sqrt(gx * gx + gy * gy);
-    desired[i] = r.arrived[i] ? r.heading[i] : std::atan2(gy, gx);
+    desired[i] = r.arrived[i] ? r.heading[i] : batch_atan2_one(gy, gx);
     ux[i] = len > 0.0 ? gx / len : 0.0, uy[i] = len > 0.0 ? gy / len : 0.0;
   }
   const bool pair = !r.arrived[0] && !r.arrived[1];  // an arrived aircraft takes no part
@@ -56,7 +57,7 @@ void reference_step(const Scenario& s, Reference& r) {
   if (r.paired) {
     const double rx = r.x[1] - r.x[0], ry = r.y[1] - r.y[0];
     const double d2 = rx * rx + ry * ry, d = std::sqrt(d2), h = d2 - m.radius * m.radius;
-    const double beta = std::atan2(ry, rx);
+    const double beta = batch_atan2_one(ry, rx);
     const double beta_dot = (rx * (r.vy[1] - r.vy[0]) - ry * (r.vx[1] - r.vx[0])) / d2;
     const double v[2] = {aircraft_speed(s, 0), aircraft_speed(s, 1)};
     const UnsafeArc arc[2] = {unsafe_arc_from(beta, d, h, v[0], m.cbf_alpha),
@@ -93,7 +94,8 @@ void reference_step(const Scenario& s, Reference& r) {
       th += sd * standard_normal(stream_key(s.sim.seed, i), static_cast<std::uint64_t>(r.step));
     th = wrap(th);
     const double v = aircraft_speed(s, i);
-    r.heading[i] = th, r.vx[i] = v * std::cos(th), r.vy[i] = v * std::sin(th);
+    const SinCos sc = batch_sincos_one(th);
+    r.heading[i] = th, r.vx[i] = v * sc.cos, r.vy[i] = v * sc.sin;
     r.x[i] += dt * r.vx[i], r.y[i] += dt * r.vy[i];
     const double gx = s.aircraft[i].target[0] - r.x[i], gy = s.aircraft[i].target[1] - r.y[i];
     if (gx * gx + gy * gy <= m.goal_tolerance * m.goal_tolerance)

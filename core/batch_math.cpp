@@ -1,0 +1,63 @@
+#include "batch_math.h"
+
+#include <sleef.h>
+
+#include "batch_math_avx.h"
+
+namespace sidestep {
+
+namespace {
+
+// One element: SLEEF's scalar code, bit-identical to its vector lanes (checked by
+// tests/test_batch_math.cpp), so a partial vector at the end changes nothing.
+void atan2_scalar(const double* y, const double* x, double* out, std::size_t n) {
+  for (std::size_t k = 0; k < n; ++k) out[k] = Sleef_atan2d1_u35purec(y[k], x[k]);
+}
+
+void sincos_scalar(const double* angle, double* sin_out, double* cos_out, std::size_t n) {
+  for (std::size_t k = 0; k < n; ++k) {
+    const Sleef_double_2 r = Sleef_sincosd1_u35purec(angle[k]);
+    sin_out[k] = r.x, cos_out[k] = r.y;
+  }
+}
+
+#if defined(__x86_64__)
+// SSE2 is part of x86-64.
+void atan2_sse2(const double* y, const double* x, double* out, std::size_t n) {
+  std::size_t k = 0;
+  for (; k + 2 <= n; k += 2)
+    _mm_storeu_pd(out + k, Sleef_atan2d2_u35sse2(_mm_loadu_pd(y + k), _mm_loadu_pd(x + k)));
+  atan2_scalar(y + k, x + k, out + k, n - k);
+}
+
+void sincos_sse2(const double* angle, double* sin_out, double* cos_out, std::size_t n) {
+  std::size_t k = 0;
+  for (; k + 2 <= n; k += 2) {
+    const Sleef___m128d_2 r = Sleef_sincosd2_u35sse2(_mm_loadu_pd(angle + k));
+    _mm_storeu_pd(sin_out + k, r.x), _mm_storeu_pd(cos_out + k, r.y);
+  }
+  sincos_scalar(angle + k, sin_out + k, cos_out + k, n - k);
+}
+#endif
+
+}  // namespace
+
+void batch_atan2(const double* y, const double* x, double* out, std::size_t n) {
+#if defined(__x86_64__)
+  if (__builtin_cpu_supports("avx")) return avx::atan2(y, x, out, n);
+  atan2_sse2(y, x, out, n);
+#else
+  atan2_scalar(y, x, out, n);
+#endif
+}
+
+void batch_sincos(const double* angle, double* sin_out, double* cos_out, std::size_t n) {
+#if defined(__x86_64__)
+  if (__builtin_cpu_supports("avx")) return avx::sincos(angle, sin_out, cos_out, n);
+  sincos_sse2(angle, sin_out, cos_out, n);
+#else
+  sincos_scalar(angle, sin_out, cos_out, n);
+#endif
+}
+
+}  // namespace sidestep

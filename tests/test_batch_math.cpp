@@ -1,0 +1,121 @@
+// The batched atan2 and sincos behind the step (core/batch_math.h): accurate to the
+// documented 3.5 ulp, and the same bits whatever the batch length, the offset into the
+// arrays or the CPU path, which thread-count and aircraft-order independence rely on.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstring>
+#include <vector>
+
+#include "core/angles.h"
+#include "core/batch_math.h"
+#include "core/batch_math_avx.h"
+#include "core/rng.h"
+
+namespace {
+
+using namespace sidestep;
+
+bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
+
+// |a - exact| in units of the last place of exact.
+double ulps(double a, long double exact) {
+  const double e = static_cast<double>(exact);
+  const double ulp = std::nextafter(std::abs(e), INFINITY) - std::abs(e);
+  return static_cast<double>(std::abs(static_cast<long double>(a) - exact) / ulp);
+}
+
+struct Inputs {
+  std::vector<double> y, x;
+};
+
+// Coordinates from 1e-9 m to 1e6 m, both signs, plus axis points and zeros.
+Inputs inputs(std::size_t n) {
+  Inputs in;
+  const std::uint64_t key = stream_key(11, 0);
+  for (std::size_t k = 0; k < n; ++k) {
+    const double scale = std::pow(10.0, -9.0 + 15.0 * unit_uniform(splitmix64(key ^ (3 * k))));
+    in.y.push_back(scale * (2.0 * unit_uniform(splitmix64(key ^ (3 * k + 1))) - 1.0));
+    in.x.push_back(scale * (2.0 * unit_uniform(splitmix64(key ^ (3 * k + 2))) - 1.0));
+    if (k % 97 == 0) in.y.back() = 0.0;
+    if (k % 89 == 0) in.x.back() = 0.0;
+  }
+  return in;
+}
+
+TEST(BatchMath, Atan2IsWithinThreeAndAHalfUlp) {
+  const Inputs in = inputs(200'000);
+  std::vector<double> out(in.y.size());
+  batch_atan2(in.y.data(), in.x.data(), out.data(), out.size());
+  double worst = 0.0;
+  for (std::size_t k = 0; k < out.size(); ++k) {
+    if (in.y[k] == 0.0 && in.x[k] == 0.0) continue;
+    worst = std::max(worst, ulps(out[k], atan2l(in.y[k], in.x[k])));
+  }
+  EXPECT_LE(worst, 3.5);
+  EXPECT_GT(worst, 0.0);
+}
+
+TEST(BatchMath, SinCosIsWithinThreeAndAHalfUlpOnHeadings) {
+  const std::size_t n = 200'000;
+  std::vector<double> a(n), s(n), c(n);
+  for (std::size_t k = 0; k < n; ++k)  // headings: [-pi, pi), and some wider
+    a[k] = (k % 10 == 0 ? 8.0 : 1.0) * kPi * (2.0 * unit_uniform(splitmix64(k)) - 1.0);
+  batch_sincos(a.data(), s.data(), c.data(), n);
+  double worst = 0.0;
+  for (std::size_t k = 0; k < n; ++k) {
+    // Away from the zeros, where an ulp of the result is meaningless for a heading.
+    if (std::abs(sinl(a[k])) > 1e-3) worst = std::max(worst, ulps(s[k], sinl(a[k])));
+    if (std::abs(cosl(a[k])) > 1e-3) worst = std::max(worst, ulps(c[k], cosl(a[k])));
+    EXPECT_LE(std::abs(s[k] - sinl(a[k])), 4e-16) << a[k];
+    EXPECT_LE(std::abs(c[k] - cosl(a[k])), 4e-16) << a[k];
+  }
+  EXPECT_LE(worst, 3.5);
+}
+
+// Every split of an array into batches, every offset and one element at a time agree.
+TEST(BatchMath, SameBitsForEveryLengthAndOffset) {
+  const Inputs in = inputs(1'000);
+  const std::size_t n = in.y.size();
+  std::vector<double> whole(n), s_whole(n), c_whole(n);
+  batch_atan2(in.y.data(), in.x.data(), whole.data(), n);
+  batch_sincos(in.x.data(), s_whole.data(), c_whole.data(), n);
+  for (std::size_t piece : {1, 2, 3, 5, 7, 64}) {
+    std::vector<double> part(n), s_part(n), c_part(n);
+    for (std::size_t b = 0; b < n; b += piece) {
+      const std::size_t len = std::min(piece, n - b);
+      batch_atan2(&in.y[b], &in.x[b], &part[b], len);
+      batch_sincos(&in.x[b], &s_part[b], &c_part[b], len);
+    }
+    for (std::size_t k = 0; k < n; ++k) {
+      ASSERT_TRUE(same_bits(part[k], whole[k])) << "piece " << piece << " element " << k;
+      ASSERT_TRUE(same_bits(s_part[k], s_whole[k]) && same_bits(c_part[k], c_whole[k]))
+          << "piece " << piece << " element " << k;
+    }
+  }
+  for (std::size_t k = 0; k < n; ++k) {
+    ASSERT_TRUE(same_bits(batch_atan2_one(in.y[k], in.x[k]), whole[k])) << k;
+    ASSERT_TRUE(same_bits(batch_sincos_one(in.x[k]).sin, s_whole[k])) << k;
+  }
+}
+
+#if defined(__x86_64__)
+// The AVX path (when the CPU has it) against the one-element path, which is SLEEF's
+// scalar code: the lanes must give the scalar bits.
+TEST(BatchMath, AvxLanesEqualTheScalarCode) {
+  if (!__builtin_cpu_supports("avx")) GTEST_SKIP() << "no AVX on this CPU";
+  const Inputs in = inputs(4'000);
+  const std::size_t n = in.y.size();
+  std::vector<double> out(n), s(n), c(n);
+  avx::atan2(in.y.data(), in.x.data(), out.data(), n);
+  avx::sincos(in.x.data(), s.data(), c.data(), n);
+  for (std::size_t k = 0; k < n; ++k) {
+    double one = 0.0, s1 = 0.0, c1 = 0.0;
+    batch_atan2(&in.y[k], &in.x[k], &one, 1);  // shorter than a vector: the scalar code
+    batch_sincos(&in.x[k], &s1, &c1, 1);
+    ASSERT_TRUE(same_bits(out[k], one) && same_bits(s[k], s1) && same_bits(c[k], c1)) << k;
+  }
+}
+#endif
+
+}  // namespace
