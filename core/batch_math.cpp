@@ -22,7 +22,7 @@ void sincos_scalar(const double* angle, double* sin_out, double* cos_out, std::s
 }
 
 #if defined(__x86_64__)
-// SSE2 is part of x86-64.
+// SSE2 is part of x86-64: two lanes, then the scalar code for an odd last element.
 void atan2_sse2(const double* y, const double* x, double* out, std::size_t n) {
   std::size_t k = 0;
   for (; k + 2 <= n; k += 2)
@@ -44,8 +44,8 @@ void sincos_sse2(const double* angle, double* sin_out, double* cos_out, std::siz
 
 void batch_atan2(const double* y, const double* x, double* out, std::size_t n) {
 #if defined(__x86_64__)
-  if (__builtin_cpu_supports("avx")) return avx::atan2(y, x, out, n);
-  atan2_sse2(y, x, out, n);
+  const std::size_t k = __builtin_cpu_supports("avx") ? avx::atan2(y, x, out, n) : 0;
+  atan2_sse2(y + k, x + k, out + k, n - k);
 #else
   atan2_scalar(y, x, out, n);
 #endif
@@ -53,8 +53,8 @@ void batch_atan2(const double* y, const double* x, double* out, std::size_t n) {
 
 void batch_sincos(const double* angle, double* sin_out, double* cos_out, std::size_t n) {
 #if defined(__x86_64__)
-  if (__builtin_cpu_supports("avx")) return avx::sincos(angle, sin_out, cos_out, n);
-  sincos_sse2(angle, sin_out, cos_out, n);
+  const std::size_t k = __builtin_cpu_supports("avx") ? avx::sincos(angle, sin_out, cos_out, n) : 0;
+  sincos_sse2(angle + k, sin_out + k, cos_out + k, n - k);
 #else
   sincos_scalar(angle, sin_out, cos_out, n);
 #endif

@@ -6,23 +6,20 @@
 
 namespace sidestep::avx {
 
-void atan2(const double* y, const double* x, double* out, std::size_t n) {
+std::size_t atan2(const double* y, const double* x, double* out, std::size_t n) {
   std::size_t k = 0;
   for (; k + 4 <= n; k += 4)
     _mm256_storeu_pd(out + k, Sleef_atan2d4_u35avx(_mm256_loadu_pd(y + k), _mm256_loadu_pd(x + k)));
-  for (; k < n; ++k) out[k] = Sleef_atan2d1_u35purec(y[k], x[k]);  // the same bits
+  return k;
 }
 
-void sincos(const double* angle, double* sin_out, double* cos_out, std::size_t n) {
+std::size_t sincos(const double* angle, double* sin_out, double* cos_out, std::size_t n) {
   std::size_t k = 0;
   for (; k + 4 <= n; k += 4) {
     const Sleef___m256d_2 r = Sleef_sincosd4_u35avx(_mm256_loadu_pd(angle + k));
     _mm256_storeu_pd(sin_out + k, r.x), _mm256_storeu_pd(cos_out + k, r.y);
   }
-  for (; k < n; ++k) {  // the same bits
-    const Sleef_double_2 r = Sleef_sincosd1_u35purec(angle[k]);
-    sin_out[k] = r.x, cos_out[k] = r.y;
-  }
+  return k;
 }
 
 }  // namespace sidestep::avx

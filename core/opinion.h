@@ -5,6 +5,7 @@
 
 #include "angles.h"
 #include "params.h"
+#include "tanh_by_exp.h"
 
 namespace sidestep {
 
@@ -16,7 +17,7 @@ inline double opinion_rate(const OpinionParams& p, double z_self, double z_other
   // Without attention the drive cannot act: 0 * tanh(x) is a zero with the sign of x,
   // so skipping tanh gives the same bits (most pairs of a crowd are out of reach).
   const double pull = attention == 0.0 && !std::isnan(drive) ? std::copysign(0.0, drive)
-                                                             : attention * std::tanh(drive);
+                                                             : attention * tanh_by_exp(drive);
   return -p.damping * z_self + pull;
 }
 

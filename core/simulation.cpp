@@ -7,6 +7,7 @@
 #include "batch_math.h"
 #include "opinion.h"
 #include "rng.h"
+#include "tanh_by_exp.h"
 
 namespace sidestep {
 
@@ -94,7 +95,11 @@ static void command_pair(const Scenario& s, const State& st, std::size_t k, doub
   pc.distance[k] = dist;
   pc.bearing_rate[k] = d2 > 0.0 ? (rx * rvy - ry * rvx) / d2 : 0.0;  // E7
   pc.arc_i[k] = unsafe_arc_from(bearing, dist, h, vi, m.cbf_alpha);
-  pc.arc_j[k] = unsafe_arc_from(wrap(bearing + kPi), dist, h, vj, m.cbf_alpha);
+  if (vj == vi) {  // the same half-width: one acos for both sides
+    pc.arc_j[k] = {wrap(bearing + kPi), pc.arc_i[k].half_width};
+  } else {
+    pc.arc_j[k] = unsafe_arc_from(wrap(bearing + kPi), dist, h, vj, m.cbf_alpha);
+  }
 
   if (!op.enabled) {
     pc.attention_i[k] = pc.attention_j[k] = 0.0;
@@ -164,7 +169,7 @@ static void command_aircraft(const Scenario& s, const State& st, std::size_t i,
   }
   double nominal = desired;
   if (strength >= 0.0) {
-    const double t = opinion == 0.0 ? opinion : std::tanh(op.kz * opinion);  // tanh(+-0) = +-0
+    const double t = opinion == 0.0 ? opinion : tanh_by_exp(op.kz * opinion);  // tanh(+-0) = +-0
     nominal = guided_heading(desired, steering_bearing, t);
   }
   c.nominal[i] = nominal, c.opinion[i] = opinion, c.attention[i] = att;

@@ -23,6 +23,7 @@ add_executable(sidestep_tests
   test_separation_property.cpp
   test_sweep.cpp
   test_symmetric.cpp
+  test_tanh_by_exp.cpp
   test_threads.cpp
   test_two_aircraft_equality.cpp
 )

@@ -107,8 +107,8 @@ TEST(BatchMath, AvxLanesEqualTheScalarCode) {
   const Inputs in = inputs(4'000);
   const std::size_t n = in.y.size();
   std::vector<double> out(n), s(n), c(n);
-  avx::atan2(in.y.data(), in.x.data(), out.data(), n);
-  avx::sincos(in.x.data(), s.data(), c.data(), n);
+  ASSERT_EQ(avx::atan2(in.y.data(), in.x.data(), out.data(), n), n);
+  ASSERT_EQ(avx::sincos(in.x.data(), s.data(), c.data(), n), n);
   for (std::size_t k = 0; k < n; ++k) {
     double one = 0.0, s1 = 0.0, c1 = 0.0;
     batch_atan2(&in.y[k], &in.x[k], &one, 1);  // shorter than a vector: the scalar code

@@ -14,6 +14,7 @@
 #include "core/safety_filter.h"
 #include "core/scenario_io.h"
 #include "core/simulation.h"
+#include "core/tanh_by_exp.h"
 
 namespace sidestep {
 namespace {
@@ -74,7 +75,7 @@ void reference_step(const Scenario& s, Reference& r) {
         zhat_next[i] = r.estimate_started ? low_pass(r.zhat[i], raw[i], gain) : raw[i];
         const double other = op.communication ? r.z[1 - i] : zhat_next[i];
         z_next[i] = r.z[i] + dt * opinion_rate(op, r.z[i], other, u[i], s.aircraft[i].bias);
-        nominal[i] = guided_heading(desired[i], arc[i].bearing, std::tanh(op.kz * r.z[i]));
+        nominal[i] = guided_heading(desired[i], arc[i].bearing, tanh_by_exp(op.kz * r.z[i]));
       }
     }
     for (int i = 0; i < 2; ++i) safe[i] = r.arrived[i] ? desired[i] : filter_one(arc[i], nominal[i]);
