@@ -7,6 +7,8 @@
 
 #include "render/gl_api.h"
 
+struct osmesa_context;  // GL/osmesa.h: typedef struct osmesa_context* OSMesaContext
+
 namespace sidestep::offscreen {
 
 class OsmesaContext {
@@ -21,7 +23,9 @@ class OsmesaContext {
 
  private:
   OsmesaContext() = default;
-  void* context_ = nullptr;  // OSMesaContext
+  osmesa_context* context_ = nullptr;
+  void (*destroy_)(osmesa_context*) = nullptr;  // OSMesaDestroyContext, loaded at run time
+  render::GetProcAddress get_proc_ = nullptr;    // OSMesaGetProcAddress
   std::vector<unsigned char> buffer_;  // the default framebuffer's memory
 };
 
