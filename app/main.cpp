@@ -4,6 +4,7 @@
 #include <string>
 
 #include "commands.h"
+#include "keep_freed_memory.h"
 
 namespace {
 
@@ -36,6 +37,7 @@ void usage(std::FILE* to) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  sidestep::app::keep_freed_memory_mapped();
   if (argc < 2) {
     usage(stderr);
     return 2;

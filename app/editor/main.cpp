@@ -1,10 +1,9 @@
 // sidestep-editor: place aircraft, tune gains live, watch blocking resolve.
-#include <malloc.h>
-
 #include <cstdio>
 #include <string>
 
 #include "app_loop.h"
+#include "keep_freed_memory.h"
 #include "options.h"
 
 namespace {
@@ -23,16 +22,6 @@ constexpr const char* kUsage =
     "  --help, --version\n\n"
     "Without a display, run it under xvfb-run -a -s \"-screen 0 1600x1000x24\".\n";
 
-// llvmpipe allocates and frees several MB of vertex data per frame. glibc hands such
-// blocks back to the kernel at once, and faulting them in again cost 20 ms a frame
-// with 1,000 aircraft on the map whenever the simulation was paused (page faults are
-// slow in a VM). Keep freed memory mapped: blocks up to 32 MB come from the heap, and
-// the heap is trimmed only past 512 MB of free memory at its top.
-void keep_freed_memory_mapped() {
-  mallopt(M_MMAP_THRESHOLD, 32 << 20);
-  mallopt(M_TRIM_THRESHOLD, 512 << 20);
-}
-
 bool parse_size(const std::string& text, int& w, int& h) {
   return std::sscanf(text.c_str(), "%dx%d", &w, &h) == 2 && w >= 200 && h >= 200 && w <= 16384 &&
          h <= 16384;
@@ -41,7 +30,7 @@ bool parse_size(const std::string& text, int& w, int& h) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  keep_freed_memory_mapped();
+  sidestep::app::keep_freed_memory_mapped();
   using sidestep::app::Options;
   using sidestep::app::UsageError;
   sidestep::editor::AppConfig config;
