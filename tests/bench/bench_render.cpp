@@ -9,6 +9,7 @@
 #include <cstdlib>
 #include <stdexcept>
 
+#include "app/keep_freed_memory.h"
 #include "core/recording.h"
 #include "core/scenario_io.h"
 #include "render/offscreen/osmesa_context.h"
@@ -61,6 +62,7 @@ Scenario blocking() {
 }
 
 void render_frames(benchmark::State& bench, const Scenario& s, const Recording& rec) {
+  app::keep_freed_memory_mapped();  // as sidestep and the editor do
   constexpr int kW = 1280, kH = 720;
   std::string err;
   auto ctx = offscreen::OsmesaContext::create(kW, kH, err);
