@@ -1,4 +1,5 @@
 add_executable(sidestep_tests
+  test_batch_math.cpp
   test_bench_cli.cpp
   test_bifurcation.cpp
   test_broad_phase.cpp
@@ -23,6 +24,7 @@ add_executable(sidestep_tests
   test_separation_property.cpp
   test_sweep.cpp
   test_symmetric.cpp
+  test_tanh_by_exp.cpp
   test_threads.cpp
   test_two_aircraft_equality.cpp
 )

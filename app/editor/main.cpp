@@ -3,6 +3,7 @@
 #include <string>
 
 #include "app_loop.h"
+#include "keep_freed_memory.h"
 #include "options.h"
 
 namespace {
@@ -29,6 +30,7 @@ bool parse_size(const std::string& text, int& w, int& h) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  sidestep::app::keep_freed_memory_mapped();
   using sidestep::app::Options;
   using sidestep::app::UsageError;
   sidestep::editor::AppConfig config;
