@@ -50,6 +50,19 @@ class SpacedPoints {
   std::unordered_map<std::uint64_t, std::vector<Vec2>> cells_;
 };
 
+// Interleaved bits of p's cell on a 65536 x 65536 grid over the box [lower, upper].
+std::uint64_t z_order(Vec2 p, Vec2 lower, Vec2 upper) {
+  auto cell = [](double v, double lo, double hi) {
+    const double t = hi > lo ? (v - lo) / (hi - lo) : 0.0;
+    return static_cast<std::uint64_t>(std::clamp(t, 0.0, 1.0) * 65535.0);
+  };
+  const std::uint64_t x = cell(p[0], lower[0], upper[0]), y = cell(p[1], lower[1], upper[1]);
+  std::uint64_t key = 0;
+  for (int bit = 0; bit < 16; ++bit)
+    key |= ((x >> bit) & 1u) << (2 * bit) | ((y >> bit) & 1u) << (2 * bit + 1);
+  return key;
+}
+
 }  // namespace
 
 std::vector<AircraftDef> random_crowd(int count, Vec2 lower, Vec2 upper, double min_distance,
@@ -73,11 +86,23 @@ std::vector<AircraftDef> random_crowd(int count, Vec2 lower, Vec2 upper, double 
     if (!starts.fits(a) || !targets.fits(b)) continue;
     starts.add(a), targets.add(b);
     AircraftDef d;
-    d.name = prefix + std::to_string(out.size() + 1);
     d.start = a, d.target = b;
     out.push_back(d);
   }
-  return out;
+  // Numbered along a Z-order curve of the starts: aircraft near in space are near in
+  // memory, so each thread's chunk of aircraft is one region of the crowd and few of
+  // its pairs reach into what the other thread just wrote (100k aircraft: 2 threads
+  // 1.9x one, against 1.1-1.4x in draw order; docs/scaling.md).
+  std::vector<std::pair<std::uint64_t, std::size_t>> order(out.size());
+  for (std::size_t k = 0; k < out.size(); ++k) order[k] = {z_order(out[k].start, lower, upper), k};
+  std::sort(order.begin(), order.end());
+  std::vector<AircraftDef> sorted;
+  sorted.reserve(out.size());
+  for (const auto& [key, k] : order) {
+    sorted.push_back(out[k]);
+    sorted.back().name = prefix + std::to_string(sorted.size());
+  }
+  return sorted;
 }
 
 double filter_reach(const ModelParams& m, double speed) {

@@ -52,6 +52,22 @@ TEST(Generators, RandomCrowdIsDeterministicAndSpaced) {
   EXPECT_NE(other.scenario.aircraft[1].start, ac[1].start);
 }
 
+// Numbered along a Z-order curve of the starts: consecutive aircraft are neighbours in
+// space (in draw order they would be about half the box apart).
+TEST(Generators, RandomCrowdIsNumberedAlongItsStarts) {
+  const auto crowd = random_crowd(10'000, {0.0, 0.0}, {1000.0, 1000.0}, 3.0, 4, "C");
+  ASSERT_EQ(crowd.size(), 10'000u);
+  double step = 0.0;
+  for (std::size_t k = 1; k < crowd.size(); ++k)
+    step += std::hypot(crowd[k].start[0] - crowd[k - 1].start[0], crowd[k].start[1] - crowd[k - 1].start[1]);
+  EXPECT_LT(step / (crowd.size() - 1), 30.0);  // m; a random order: about 520 m
+  EXPECT_EQ(crowd.front().name, "C1");
+  EXPECT_EQ(crowd.back().name, "C10000");
+  // The quarter of the box nearest the origin comes first.
+  for (std::size_t k = 0; k < 2000; ++k)
+    ASSERT_TRUE(crowd[k].start[0] < 500.0 && crowd[k].start[1] < 500.0) << k;
+}
+
 TEST(Generators, ErrorsNameFileLineAndKey) {
   struct Case { std::string text, expected; };
   const std::vector<Case> cases = {
