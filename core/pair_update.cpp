@@ -135,6 +135,11 @@ bool update_pairs(const FoundPairs& found, State& st, std::vector<int>& offsets,
                   std::vector<int>& index, PairUpdateWork& w, ThreadPool* pool) {
   const std::size_t pieces = found.piece.size();
   const std::size_t n = found.begin.empty() ? 0 : found.begin.back();
+  // A few aircraft: one piece, most steps the same pairs and index as the last step.
+  if (pieces == 1 && offsets.size() == n + 1 &&
+      equal_piece(found.piece[0], st.pairs, 0, st.pairs.size(), same_state) &&
+      equal_piece(found.piece[0], w.indexed, 0, w.indexed.size(), same_pair))
+    return false;
   for (auto* v : {&w.old_begin, &w.old_end, &w.indexed_begin, &w.indexed_end}) v->resize(pieces);
   w.changed.assign(pieces, 0), w.stale.assign(pieces, 0);
   for_pieces(pool, pieces, [&](std::size_t c) {  // compare with the pairs of the last step
