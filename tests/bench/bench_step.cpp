@@ -38,10 +38,16 @@ BENCHMARK(BM_TwoAircraftStep)->Arg(0)->Arg(1)->ArgName("opinion");
 void BM_SymmetricEncounter(benchmark::State& bench) {
   sidestep::Scenario s = symmetric();
   s.opinion.enabled = bench.range(0) != 0;
+  double aircraft_steps = 0.0;
   for (auto _ : bench) {
     const sidestep::RunResult r = sidestep::run(s);
     benchmark::DoNotOptimize(r.summary.time);
+    aircraft_steps += 2.0 * static_cast<double>(r.final_state.step);
   }
+  // Averaged over the whole encounter (cruise, avoidance, summary): the same counter as
+  // the single step's, which CSV output needs in every row anyway.
+  bench.counters["ns_per_aircraft_step"] =
+      benchmark::Counter(aircraft_steps, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
 BENCHMARK(BM_SymmetricEncounter)->Arg(0)->Arg(1)->ArgName("opinion")->Unit(benchmark::kMicrosecond);
 
