@@ -142,9 +142,9 @@ int sweep_command(const Args& args) {
       json["shard"] = std::to_string(shard.k) + "/" + std::to_string(shard.n);
       json["runs_total"] = spec.runs;
     }
-    std::fprintf(stderr, "sidestep sweep: %lld runs (%lld simulations) in %.3f s on %d threads\n",
+    std::fprintf(stderr, "sidestep sweep: %lld runs (%lld simulations) in %.3f s on %d thread%s\n",
                  static_cast<long long>(records.size()),
-                 static_cast<long long>(2 * records.size()), seconds, threads);
+                 static_cast<long long>(2 * records.size()), seconds, threads, threads == 1 ? "" : "s");
     return write_outputs(opt, "sweep", summary, json, records, spec.base.aircraft.size());
   } catch (const UsageError& e) {
     std::fprintf(stderr, "sidestep sweep: %s\n", e.message.c_str());
