@@ -2,10 +2,13 @@
 // input that exits 2 with a message and leaves no file.
 #include <gtest/gtest.h>
 
+#include <cctype>
+
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <nlohmann/json.hpp>
+#include <ostream>
 #include <string>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -104,6 +107,9 @@ struct BadCase {
   const char* message;  // part of the error
 };
 
+// How gtest (and so ctest's test names) shows a case.
+void PrintTo(const BadCase& c, std::ostream* os) { *os << c.args; }
+
 class RenderBadInput : public ::testing::TestWithParam<BadCase> {};
 
 TEST_P(RenderBadInput, ExitsTwoWithAMessageAndLeavesNoFile) {
@@ -128,7 +134,14 @@ INSTANTIATE_TEST_SUITE_P(
                       BadCase{"--out DIR/x.mp4 --fps 0", "--fps"},
                       BadCase{"--out DIR/x.png --set model.radius=-1", "radius"},
                       BadCase{"--out DIR/x.mp4 --figure", "--figure"},
-                      BadCase{"--width 100", "--out"}));
+                      BadCase{"--width 100", "--out"}),
+    // Named after the expected message, so ctest lists what each case checks.
+    [](const ::testing::TestParamInfo<BadCase>& info) {
+      std::string name = std::to_string(info.index) + "_";
+      for (char ch : std::string(info.param.message))
+        name += std::isalnum(static_cast<unsigned char>(ch)) ? ch : '_';
+      return name;
+    });
 
 TEST(RenderCli, MissingFfmpegIsAClearError) {
   const fs::path dir = scratch_dir("noffmpeg");
