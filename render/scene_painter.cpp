@@ -51,6 +51,9 @@ void paint_markers(DrawList& out, const Scenario& s, const Viewport& vp, const C
   const std::size_t n = s.aircraft.size();
   const bool few = n <= kFewAircraft;
   const float size = few ? 6.0f : 3.0f;
+  // Hundreds of 1 px outlines: the fringe would be two thirds of a crowd map's vertices.
+  const bool aa = out.antialias();
+  out.set_antialias(aa && few);
   for (std::size_t i = 0; i < n; ++i) {
     const Rgba c = few ? series_colour(i) : with_alpha(palette::muted, 150);
     const AircraftDef& a = s.aircraft[i];
@@ -59,6 +62,7 @@ void paint_markers(DrawList& out, const Scenario& s, const Viewport& vp, const C
     if (few) out.circle(p0, size, 2.0f, c);
     out.rect_outline({p1.x - size, p1.y - size}, {p1.x + size, p1.y + size}, few ? 2.0f : 1.0f, c);
   }
+  out.set_antialias(aa);
 }
 
 // The path flown up to `frame`, each segment in the colour of its mode.
