@@ -10,7 +10,7 @@ namespace sidestep::offscreen {
 namespace {
 
 // OSMesa is loaded when the first context is made, not linked: linking it pulls in
-// LLVM, whose relocations cost every `sidestep` start about 0.1 s, rendering or not.
+// LLVM, whose relocations cost every `sidestep` start about 0.06 s, rendering or not.
 constexpr const char* kLibrary = "libOSMesa.so.8";
 
 struct OsmesaApi {
