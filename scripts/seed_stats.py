@@ -22,7 +22,8 @@ def run(sidestep, scenario, seed, opinion):
 def summarise(runs):
     aircraft = [a for r in runs for a in r["aircraft"]]
     arrived = [r for r in runs if all(a["arrived"] for a in r["aircraft"])]
-    flights = [a["flight_time"] / a["straight_distance"] * 1.0 for a in aircraft if a["arrived"]]
+    # flight time / straight-line time = path / straight distance at constant speed
+    flights = [a["path_length"] / a["straight_distance"] for a in aircraft if a["arrived"]]
     longest = max(((a["time_blocking"], r["seed"], a["name"]) for r in runs for a in r["aircraft"]))
     recovering = [a for r in arrived for a in r["aircraft"]]
     mean = lambda xs: sum(xs) / len(xs) if xs else float("nan")
