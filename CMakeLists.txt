@@ -9,6 +9,19 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
 endif()
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 
+# Sanitizer builds (docs/reliability.md): SIDESTEP_SANITIZE=address gives ASan + UBSan,
+# =thread gives TSan; every target, our code and the Debian sources we compile in.
+set(SIDESTEP_SANITIZE "" CACHE STRING "address (ASan + UBSan), thread (TSan) or empty")
+if(SIDESTEP_SANITIZE STREQUAL "address")
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+elseif(SIDESTEP_SANITIZE STREQUAL "thread")
+  add_compile_options(-fsanitize=thread -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=thread)
+elseif(NOT SIDESTEP_SANITIZE STREQUAL "")
+  message(FATAL_ERROR "SIDESTEP_SANITIZE must be address, thread or empty")
+endif()
+
 # Warnings are errors in our own code (not in the Debian sources we compile in).
 add_library(sidestep_warnings INTERFACE)
 target_compile_options(sidestep_warnings INTERFACE -Wall -Wextra -Wpedantic -Werror)

@@ -12,6 +12,7 @@ add_executable(sidestep
   main.cpp
   map_run.cpp
   options.cpp
+  output_files.cpp
   progress_bar.cpp
   scenario_options.cpp
   summary_output.cpp

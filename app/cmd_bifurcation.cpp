@@ -1,12 +1,14 @@
 // sidestep bifurcation: the equilibria of E8 against shared attention u.
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 
 #include "bifurcation_plot.h"
 #include "commands.h"
 #include "core/opinion.h"
 #include "core/scenario_io.h"
 #include "options.h"
+#include "output_files.h"
 #include "summary_output.h"
 
 namespace sidestep::app {
@@ -57,6 +59,14 @@ int bifurcation_command(const Args& args) {
     }
     if (!opt.positionals().empty()) throw UsageError{"takes no positional arguments"};
     if (!opt.has("--json") && !opt.has("--out")) throw UsageError{"give --json and/or --out"};
+    std::vector<OutputPath> paths;
+    if (const auto out = opt.value("--out")) {
+      if (*out != "-" && !out->empty() && std::filesystem::path(*out).extension() != ".png")
+        throw UsageError{"--out " + *out + ": the file name must end in .png"};
+      paths.push_back({"--out", *out, true});
+    }
+    if (const auto json = opt.value("--json")) paths.push_back({"--json", *json});
+    check_output_paths(paths);
     const OpinionParams p = opinion_params(opt.values("--set"));
     const double u_max = opt.number("--u-max", 1e-9).value_or(3.0 * critical_attention(p));
     const int steps = static_cast<int>(opt.integer("--steps", 2).value_or(300));

@@ -1,6 +1,7 @@
 // sidestep map SCENARIO --x KEY=FROM:TO:N --y KEY=FROM:TO:N: heat maps of blocking and saving.
 #include <algorithm>
 #include <cstdio>
+#include <filesystem>
 #include <sstream>
 #include <thread>
 
@@ -8,10 +9,13 @@
 #include "core/scenario_io.h"
 #include "map_run.h"
 #include "options.h"
+#include "output_files.h"
 
 namespace sidestep::app {
 
 namespace {
+
+namespace fs = std::filesystem;
 
 constexpr const char* kHelp = R"(usage: sidestep map SCENARIO --x KEY=FROM:TO:N --y KEY=FROM:TO:N [options]
 
@@ -35,6 +39,9 @@ options:
                            time saved), min_separation (with opinions, m) or
                            min_separation_filter
   --csv FILE               one row per cell with every metric and flight time
+                           ('-': standard output)
+  --max-work N             accept up to N aircraft-steps (default 1e10;
+                           docs/reliability.md)
   --threads T              worker threads (default: the number of cores)
   --help                   this text
 )";
@@ -43,7 +50,7 @@ options:
 
 int map_command(const Args& args) {
   try {
-    const Options opt(args, {"--help"}, {"--x", "--y", "--csv", "--threads"}, {"--set", "--png"});
+    const Options opt(args, {"--help"}, {"--x", "--y", "--csv", "--threads", "--max-work"}, {"--set", "--png"});
     if (opt.has("--help")) {
       std::fputs(kHelp, stdout);
       return 0;
@@ -55,33 +62,49 @@ int map_command(const Args& args) {
     if (!error.empty()) throw UsageError{"--x " + error};
     const GridAxis y = parse_grid_axis(*opt.value("--y"), error);
     if (!error.empty()) throw UsageError{"--y " + error};
-    std::vector<std::pair<std::string, std::string>> pngs;
+    std::vector<std::string> metrics;  // of the --png outputs, in order
+    std::vector<OutputPath> paths;
     for (const std::string& p : opt.values("--png")) {
       const auto eq = p.find('=');
       const std::string metric = p.substr(0, eq);
       if (eq == std::string::npos || std::find(kMapMetrics.begin(), kMapMetrics.end(), metric) == kMapMetrics.end())
         throw UsageError{"--png " + p + ": expected METRIC=FILE with METRIC one of blocking, "
                          "opinion_blocking, saving, min_separation, min_separation_filter"};
-      pngs.emplace_back(metric, p.substr(eq + 1));
+      const std::string file = p.substr(eq + 1);
+      if (file != "-" && fs::path(file).extension() != ".png")
+        throw UsageError{"--png " + p + ": the file name must end in .png (the heat map is a PNG)"};
+      metrics.push_back(metric);
+      paths.push_back({"--png " + metric, file, true});
     }
-    if (pngs.empty() && !opt.has("--csv")) throw UsageError{"give --png and/or --csv"};
+    if (const auto csv = opt.value("--csv")) paths.push_back({"--csv", *csv});
+    if (paths.empty()) throw UsageError{"give --png and/or --csv"};
+    check_output_paths(paths);
     const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-    const int threads = static_cast<int>(opt.integer("--threads", 1).value_or(cores));
+    const int threads = thread_count(opt, cores);
     chart::Font font;
-    if (!pngs.empty()) {
+    if (!metrics.empty()) {
       font = chart::Font::load(chart::default_font_path(), error);
       if (!error.empty()) throw UsageError{error};
     }
+    const WorkLimits limits = work_limits(max_work(opt));
+    // Work and outputs are checked before any cell is flown.
+    const ScenarioLoad base =
+        load_scenario_file(opt.positionals()[0], opt.values("--set"), {}, limits.aircraft_steps);
+    if (!base.ok()) throw UsageError{base.error};
+    const double cells = static_cast<double>(x.count) * y.count;
+    if (const std::string e = flights_over_limit(base.scenario, 2 * cells, limits); !e.empty())
+      throw UsageError{e};
+    OutputFiles outputs(paths);
     const MapResult m = compute_map(opt.positionals()[0], x, y, opt.values("--set"), threads);
-    for (const auto& [metric, file] : pngs)
-      if (const std::string e = chart::write_png(file, chart::draw_heat_map(map_chart(m, metric), font)); !e.empty())
-        throw UsageError{e};
-    if (const auto csv = opt.value("--csv")) {
-      std::ostringstream text;
-      write_map_csv(text, m);
-      if (const std::string e = write_file_atomically(*csv, text.str()); !e.empty()) throw UsageError{e};
+    for (std::size_t k = 0; k < metrics.size(); ++k) {
+      const std::string bytes = chart::png_bytes(chart::draw_heat_map(map_chart(m, metrics[k]), font));
+      if (bytes.empty()) throw UsageError{paths[k].path + ": cannot encode the PNG"};
+      outputs.stream(k) << bytes;
     }
-    std::printf("map of %d x %d cells (%d simulations) written\n", x.count, y.count, 2 * x.count * y.count);
+    if (opt.has("--csv")) write_map_csv(outputs.stream(paths.size() - 1), m);
+    outputs.commit();
+    if (!outputs.any_to_stdout())
+      std::printf("map of %d x %d cells (%d simulations) written\n", x.count, y.count, 2 * x.count * y.count);
     return 0;
   } catch (const UsageError& e) {
     std::fprintf(stderr, "sidestep map: %s\n", e.message.c_str());

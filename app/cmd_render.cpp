@@ -12,6 +12,7 @@
 #include "frame_output.h"
 #include "render/offscreen/osmesa_context.h"
 #include "options.h"
+#include "output_files.h"
 #include "progress_bar.h"
 #include "render/frame_target.h"
 #include "render/opinion_plot.h"
@@ -48,6 +49,8 @@ options:
   --supersample            2x2 supersampled frames (default for .png; video
                            rendering is then about 4x slower)
   --no-supersample         no supersampling (default for video and folders)
+  --max-work N             accept up to N aircraft-steps and 10 N pixels (frames
+                           x width x height; default 1e10, docs/reliability.md)
   --quiet                  no text on stdout
   --help                   this text
 
@@ -186,7 +189,7 @@ int render_command(const Args& args) {
     std::vector<std::string> flags = {"--compare", "--figure", "--ghost", "--quiet", "--help",
                                       "--supersample", "--no-supersample"};
     std::vector<std::string> valued = {"--out", "--width", "--height", "--fps", "--speed",
-                                       "--time", "--hold", "--select"};
+                                       "--time", "--hold", "--select", "--max-work"};
     flags.insert(flags.end(), kScenarioFlags.begin(), kScenarioFlags.end());
     valued.insert(valued.end(), kScenarioValued.begin(), kScenarioValued.end());
     const Options opt(args, flags, valued, kScenarioRepeatable);
@@ -209,6 +212,7 @@ int render_command(const Args& args) {
     const double hold = opt.number("--hold", 0.0).value_or(1.0);
     if (fps > 240) throw UsageError{"--fps: at most 240"};
     job.figure = opt.has("--figure");
+    check_output_paths({{"--out", *out_path, true}});
     std::string err;
     const OutputKind kind = output_kind(*out_path, err);
     if (!err.empty()) throw UsageError{err};
@@ -218,10 +222,27 @@ int render_command(const Args& args) {
     if (opt.has("--time") && kind != OutputKind::png)
       throw UsageError{"--time picks the moment of a .png frame"};
 
-    const ScenarioLoad load = load_scenario_file(opt.positionals()[0], scenario_overrides(opt));
+    const WorkLimits limits = work_limits(max_work(opt));
+    const ScenarioLoad load = load_scenario_file(opt.positionals()[0], scenario_overrides(opt), {},
+                                                 limits.aircraft_steps);
     if (!load.ok()) {
       std::fprintf(stderr, "sidestep render: %s\n", load.error.c_str());
       return 2;
+    }
+    const double flights = (opt.has("--compare") ? 2 : 1) + (opt.has("--ghost") ? 1 : 0);
+    if (const std::string e = flights_over_limit(load.scenario, flights, limits); !e.empty())
+      throw UsageError{e};
+    {  // frames x pixels, the frames bounded by sim.duration
+      const bool still = kind == OutputKind::png;
+      const double frames = still ? 1.0 : std::ceil((load.scenario.sim.duration / speed + hold) * fps);
+      const bool supersampled = opt.has("--supersample") || (still && !opt.has("--no-supersample"));
+      const double pixels = frames * job.width * job.height * (supersampled ? 4.0 : 1.0);
+      char detail[160];
+      std::snprintf(detail, sizeof detail, "%.0f frames of %d x %d%s", frames, job.width, job.height,
+                    supersampled ? ", supersampled 2x2" : "");
+      if (const std::string e = over_limit("--out", pixels, limits.pixels, "pixels", detail, pixels / 10);
+          !e.empty())
+        throw UsageError{e};
     }
     const long long select_default = load.scenario.aircraft.size() <= 4 ? 0 : -1;
     job.selected = static_cast<int>(opt.integer("--select", -1).value_or(select_default));

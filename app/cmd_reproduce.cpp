@@ -15,6 +15,7 @@
 #include "core/sweep.h"
 #include "map_run.h"
 #include "options.h"
+#include "output_files.h"
 #include "trace_charts.h"
 
 namespace sidestep::app {
@@ -421,12 +422,13 @@ int reproduce_command(const Args& args) {
       return 0;
     }
     if (!opt.value("--out")) throw UsageError{"give --out DIR"};
+    check_output_paths({{"--out", *opt.value("--out"), true}});
     Report r;
     r.dir = *opt.value("--out");
     r.scenarios = opt.value("--scenarios").value_or(SIDESTEP_SCENARIOS);
     r.quick = opt.has("--quick");
     const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-    r.threads = static_cast<int>(opt.integer("--threads", 1).value_or(cores));
+    r.threads = thread_count(opt, cores);
     std::error_code ec;
     fs::create_directories(r.dir, ec);
     if (ec) throw UsageError{r.dir.string() + ": cannot create the folder: " + ec.message()};

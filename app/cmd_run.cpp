@@ -3,10 +3,10 @@
 #include <memory>
 
 #include "commands.h"
-#include "core/atomic_file.h"
 #include "core/run.h"
 #include "core/scenario_io.h"
 #include "options.h"
+#include "output_files.h"
 #include "scenario_options.h"
 #include "summary_output.h"
 #include "trace_csv.h"
@@ -26,11 +26,14 @@ options:
                            and print both with the flight time saved
   --seed N                 override sim.seed
   --threads T              step on T threads (default 1; the result is identical)
+  --max-work N             accept up to N aircraft-steps and N/1000 --csv rows
+                           (default 1e10; docs/reliability.md)
   --set SECTION.KEY=VALUE  override a value of the file (repeatable), e.g.
                            --set model.noise_std=0, --set aircraft.1.bias=-10
   --csv FILE               one row per aircraft per step:
                            t,id,x,y,heading,desired,nominal,safe,opinion,attention,mode
-  --json FILE              the summary as JSON ('-' for stdout)
+  --json FILE              the summary as JSON
+                           ('-' is standard output for --csv and --json)
   --check                  exit 1 if a pair came closer than the radius or an
                            aircraft did not arrive
   --quiet                  no summary on stdout
@@ -51,7 +54,7 @@ bool check_passed(const Summary& s) {
 int run_command(const Args& args) {
   try {
     const Options opt(args, {"--no-opinion", "--compare", "--check", "--quiet", "--help"},
-                      {"--seed", "--csv", "--json", "--threads"}, {"--set"});
+                      {"--seed", "--csv", "--json", "--threads", "--max-work"}, {"--set"});
     if (opt.has("--help")) {
       std::fputs(kHelp, stdout);
       return 0;
@@ -61,30 +64,36 @@ int run_command(const Args& args) {
     if (opt.has("--compare") && (opt.has("--no-opinion") || opt.has("--csv")))
       throw UsageError{"--compare runs both modes; it takes neither --no-opinion nor --csv"};
 
-    const int threads = static_cast<int>(opt.integer("--threads", 1).value_or(1));
-    if (threads > 256) throw UsageError{"--threads: at most 256"};
-    const ScenarioLoad load = load_scenario_file(opt.positionals()[0], scenario_overrides(opt));
+    const int threads = thread_count(opt, 1);
+    const WorkLimits limits = work_limits(max_work(opt));
+    // Outputs are checked before the scenario is read: a bad path fails before any work.
+    std::vector<OutputPath> paths;
+    for (const char* o : {"--csv", "--json"})
+      if (const auto path = opt.value(o)) paths.push_back({o, *path});
+    check_output_paths(paths);
+    const ScenarioLoad load =
+        load_scenario_file(opt.positionals()[0], scenario_overrides(opt), {}, limits.aircraft_steps);
     if (!load.ok()) {
       std::fprintf(stderr, "sidestep run: %s\n", load.error.c_str());
       return 2;
     }
+    const bool compare = opt.has("--compare");
+    if (const std::string e = flights_over_limit(load.scenario, compare ? 2 : 1, limits); !e.empty())
+      throw UsageError{e};
+    if (opt.has("--csv"))
+      if (const std::string e = trace_over_limit(load.scenario, limits); !e.empty())
+        throw UsageError{e};
 
-    // Open every output before the run, so a bad path fails fast and leaves nothing.
-    const std::string json_path = opt.value("--json").value_or("");
-    std::unique_ptr<AtomicFile> csv, json;
-    if (const auto path = opt.value("--csv")) csv = std::make_unique<AtomicFile>(*path);
-    if (!json_path.empty() && json_path != "-") json = std::make_unique<AtomicFile>(json_path);
-    for (const auto* f : {csv.get(), json.get()})
-      if (f && !f->ok()) {
-        std::fprintf(stderr, "sidestep run: %s: cannot write the output file\n",
-                     f->path().c_str());
-        return 2;
-      }
-    const bool quiet = opt.has("--quiet") || json_path == "-";
+    OutputFiles outputs(paths);
+    std::ostream* csv = nullptr;
+    std::ostream* json = nullptr;
+    for (std::size_t k = 0; k < paths.size(); ++k)
+      (paths[k].option == "--csv" ? csv : json) = &outputs.stream(k);
+    const bool quiet = opt.has("--quiet") || outputs.any_to_stdout();
 
     nlohmann::json out;
     bool passed = true;
-    if (opt.has("--compare")) {
+    if (compare) {
       Scenario base = load.scenario;
       base.opinion.enabled = false;
       Scenario with = load.scenario;
@@ -100,9 +109,9 @@ int run_command(const Args& args) {
     } else {
       StepObserver observer;
       if (csv) {
-        write_trace_header(csv->stream());
+        write_trace_header(*csv);
         observer = [&](const State& before, const StepWork& w) {
-          write_trace_rows(csv->stream(), before, w.commands);
+          write_trace_rows(*csv, before, w.commands);
         };
       }
       const Summary s = run(load.scenario, observer, threads).summary;
@@ -110,22 +119,8 @@ int run_command(const Args& args) {
       out = summary_json(s);
       passed = check_passed(s);
     }
-
-    if (csv) {
-      if (const std::string err = csv->commit(); !err.empty()) {
-        std::fprintf(stderr, "sidestep run: %s\n", err.c_str());
-        return 2;
-      }
-    }
-    if (json) {
-      json->stream() << out.dump(2) << "\n";
-      if (const std::string err = json->commit(); !err.empty()) {
-        std::fprintf(stderr, "sidestep run: %s\n", err.c_str());
-        return 2;
-      }
-    } else if (json_path == "-") {
-      std::fputs((out.dump(2) + "\n").c_str(), stdout);
-    }
+    if (json) *json << out.dump(2) << "\n";
+    outputs.commit();
     if (opt.has("--check") && !passed) {
       std::fprintf(stderr, "sidestep run: check failed (separation lost or an aircraft did "
                            "not arrive)\n");

@@ -3,14 +3,16 @@
 #include <chrono>
 #include <cstdio>
 #include <fstream>
+#include <sstream>
 #include <stdexcept>
 #include <thread>
 
 #include "commands.h"
-#include "core/atomic_file.h"
 #include "core/sweep_csv.h"
+#include "core/sweep_merge.h"
 #include "core/sweep_spec.h"
 #include "options.h"
+#include "output_files.h"
 #include "summary_output.h"
 #include "sweep_output.h"
 
@@ -33,8 +35,11 @@ options:
   --shard K/N              only runs of block K of N (1 <= K <= N); join the
                            shards' CSV files with `sidestep merge`
   --set SECTION.KEY=VALUE  override a scenario value (repeatable), as for run
-  --csv FILE               one row per run (needed by merge)
-  --json FILE              the summary as JSON ('-' for stdout)
+  --csv FILE               one row per run, under a header naming the sweep and
+                           the shard (needed by merge)
+  --json FILE              the summary as JSON ('-' is standard output for both)
+  --max-work N             accept up to N aircraft-steps (default 1e10;
+                           docs/reliability.md)
   --quiet                  no summary on stdout
   --help                   this text
 
@@ -45,14 +50,18 @@ constexpr const char* kMergeHelp = R"(usage: sidestep merge SHARD.csv... [--json
 
 Join the per-run CSV files of `sidestep sweep --shard K/N` runs into the
 whole sweep: the merged CSV and JSON equal those of the unsharded sweep exactly.
-Fails (exit 2) if the shards come from different sweeps, overlap or leave a gap.
+Fails (exit 2) if the shards come from different sweeps (spec, --set, seed,
+runs or shard count differ), a shard is given twice or missing (named by
+number), or a file is truncated.
 
 options:
   --csv FILE    the merged per-run CSV
-  --json FILE   the summary as JSON ('-' for stdout)
+  --json FILE   the summary as JSON ('-' is standard output for both)
   --quiet       no summary on stdout
   --help        this text
 )";
+
+constexpr std::int64_t kMaxShardRuns = 10'000'000;
 
 struct Shard {
   int k = 1, n = 1;
@@ -65,42 +74,44 @@ Shard parse_shard(const std::string& text) {
     std::size_t used_k = 0, used_n = 0;
     const int k = std::stoi(text.substr(0, slash), &used_k);
     const int n = std::stoi(text.substr(slash + 1), &used_n);
-    if (used_k != slash || used_n != text.size() - slash - 1 || n < 1 || k < 1 || k > n)
+    if (used_k != slash || used_n != text.size() - slash - 1 || n < 1 || k < 1 || k > n ||
+        n > kMaxShards)
       throw std::invalid_argument("");
     return {k, n};
   } catch (const std::exception&) {
-    throw UsageError{"--shard: expected K/N with 1 <= K <= N, got '" + text + "'"};
+    throw UsageError{"--shard: expected K/N with 1 <= K <= N <= " + std::to_string(kMaxShards) +
+                     ", got '" + text + "'"};
   }
 }
 
-int write_outputs(const Options& opt, const char* cmd, const SweepSummary& summary,
-                  nlohmann::json json, const std::vector<RunRecord>& records,
-                  std::size_t aircraft) {
-  if (const auto path = opt.value("--csv")) {
-    if (const std::string err = write_sweep_csv_file(*path, records, aircraft); !err.empty()) {
-      std::fprintf(stderr, "sidestep %s: %s\n", cmd, err.c_str());
-      return 2;
-    }
-  }
-  const std::string json_path = opt.value("--json").value_or("");
-  if (!opt.has("--quiet") && json_path != "-") print_sweep_summary(stdout, summary);
-  if (!json_path.empty()) {
-    if (const std::string err = write_json(json_path, json); !err.empty()) {
-      std::fprintf(stderr, "sidestep %s: %s\n", cmd, err.c_str());
-      return 2;
-    }
-  }
-  return 0;
+// --csv and --json, checked and opened before any work.
+std::vector<OutputPath> output_paths(const Options& opt) {
+  std::vector<OutputPath> paths;
+  for (const char* o : {"--csv", "--json"})
+    if (const auto path = opt.value(o)) paths.push_back({o, *path});
+  return paths;
 }
 
-// Outputs are checked writable before a long sweep, so a typo fails fast.
-void check_writable(const Options& opt) {
-  for (const char* o : {"--csv", "--json"}) {
-    const auto path = opt.value(o);
-    if (!path || *path == "-") continue;
-    AtomicFile probe(*path);  // removed again: never committed
-    if (!probe.ok()) throw UsageError{*path + ": cannot write the output file"};
+void write_outputs(const Options& opt, OutputFiles& outputs, const SweepSummary& summary,
+                   const nlohmann::json& json, const ShardHeader& header,
+                   const std::vector<RunRecord>& records, std::size_t aircraft) {
+  const std::vector<OutputPath> paths = output_paths(opt);
+  if (!opt.has("--quiet") && !outputs.any_to_stdout()) print_sweep_summary(stdout, summary);
+  for (std::size_t k = 0; k < paths.size(); ++k) {
+    if (paths[k].option == std::string("--csv"))
+      write_sweep_csv(outputs.stream(k), header, records, aircraft);
+    else
+      outputs.stream(k) << json.dump(2) << "\n";
   }
+  outputs.commit();
+}
+
+std::string read_text(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw UsageError{path + ": cannot open the sweep spec"};
+  std::stringstream buf;
+  buf << in.rdbuf();
+  return buf.str();
 }
 
 }  // namespace
@@ -108,14 +119,22 @@ void check_writable(const Options& opt) {
 int sweep_command(const Args& args) {
   try {
     const Options opt(args, {"--quiet", "--help"},
-                      {"--runs", "--seed", "--threads", "--shard", "--csv", "--json"}, {"--set"});
+                      {"--runs", "--seed", "--threads", "--shard", "--csv", "--json", "--max-work"},
+                      {"--set"});
     if (opt.has("--help")) {
       std::fputs(kSweepHelp, stdout);
       return 0;
     }
     if (opt.positionals().size() != 1)
       throw UsageError{"expected one sweep spec file (sidestep sweep --help)"};
-    SweepSpecLoad load = load_sweep_spec(opt.positionals()[0], opt.values("--set"));
+    const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+    const int threads = thread_count(opt, cores);
+    const Shard shard = parse_shard(opt.value("--shard").value_or("1/1"));
+    const WorkLimits limits = work_limits(max_work(opt));
+    check_output_paths(output_paths(opt));
+    const std::string& path = opt.positionals()[0];
+    const std::string text = read_text(path);
+    SweepSpecLoad load = parse_sweep_spec(text, path, opt.values("--set"), limits.aircraft_steps);
     if (!load.ok()) {
       std::fprintf(stderr, "sidestep sweep: %s\n", load.error.c_str());
       return 2;
@@ -124,20 +143,26 @@ int sweep_command(const Args& args) {
     if (const auto runs = opt.integer("--runs", 1)) spec.runs = *runs;
     if (const auto seed = opt.integer("--seed", 0))
       spec.seed = static_cast<unsigned long long>(*seed);
-    const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-    const int threads = static_cast<int>(opt.integer("--threads", 1).value_or(cores));
-    const Shard shard = parse_shard(opt.value("--shard").value_or("1/1"));
-    check_writable(opt);
-
     const RunBlock block = shard_block(spec.runs, shard.k, shard.n);
+    if (block.last - block.first > kMaxShardRuns)
+      throw UsageError{"--runs " + std::to_string(spec.runs) + ": at most " +
+                       std::to_string(kMaxShardRuns) +
+                       " runs per shard (each keeps its record in memory; split with --shard K/N)"};
+    // Two flights per run, each a draw of the spec's aircraft for at most its steps.
+    if (const std::string e =
+            flights_over_limit(spec.base, 2.0 * static_cast<double>(block.last - block.first), limits);
+        !e.empty())
+      throw UsageError{"--runs " + std::to_string(spec.runs) + ": " + e};
+    OutputFiles outputs(output_paths(opt));
+
     const auto t0 = std::chrono::steady_clock::now();
     const std::vector<RunRecord> records =
         run_sweep_with_progress(spec, block, threads, "sweep");
     const double seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    const SweepSummary summary = summarise(records);
+    SweepSummary summary = summarise(records);
+    summary.seed = spec.seed;  // also for an empty shard
     nlohmann::json json = sweep_json(summary);
-    json["seed"] = spec.seed;  // also for an empty shard
     if (shard.n > 1) {
       json["shard"] = std::to_string(shard.k) + "/" + std::to_string(shard.n);
       json["runs_total"] = spec.runs;
@@ -145,7 +170,11 @@ int sweep_command(const Args& args) {
     std::fprintf(stderr, "sidestep sweep: %lld runs (%lld simulations) in %.3f s on %d thread%s\n",
                  static_cast<long long>(records.size()),
                  static_cast<long long>(2 * records.size()), seconds, threads, threads == 1 ? "" : "s");
-    return write_outputs(opt, "sweep", summary, json, records, spec.base.aircraft.size());
+    ShardHeader header;
+    header.spec = path, header.spec_hash = text_hash(text), header.sets = opt.values("--set");
+    header.seed = spec.seed, header.runs = spec.runs, header.shard = shard.k, header.shards = shard.n;
+    write_outputs(opt, outputs, summary, json, header, records, spec.base.aircraft.size());
+    return 0;
   } catch (const UsageError& e) {
     std::fprintf(stderr, "sidestep sweep: %s\n", e.message.c_str());
     return 2;
@@ -165,35 +194,23 @@ int merge_command(const Args& args) {
     }
     if (opt.positionals().empty())
       throw UsageError{"expected the shards' CSV files (sidestep merge --help)"};
-    std::vector<RunRecord> all;
-    std::size_t aircraft = 0;
+    check_output_paths(output_paths(opt));
+    std::vector<ShardFile> shards;
     for (const std::string& path : opt.positionals()) {
       std::ifstream in(path, std::ios::binary);
       if (!in) throw UsageError{path + ": cannot open the shard CSV"};
       SweepCsvLoad shard = read_sweep_csv(in, path);
       if (!shard.ok()) throw UsageError{shard.error};
-      if (!all.empty() && (shard.aircraft_count != aircraft ||
-                           (!shard.records.empty() &&
-                            shard.records.front().sweep_seed != all.front().sweep_seed)))
-        throw UsageError{path + ": comes from another sweep (seed or aircraft count differ)"};
-      if (all.empty()) aircraft = shard.aircraft_count;
-      for (RunRecord& r : shard.records) {
-        if (!all.empty() && r.sweep_seed != all.front().sweep_seed)
-          throw UsageError{path + ": mixes runs of different sweep seeds"};
-        all.push_back(std::move(r));
-      }
+      shards.push_back({path, std::move(shard)});
     }
-    std::stable_sort(all.begin(), all.end(),
-                     [](const RunRecord& a, const RunRecord& b) { return a.run < b.run; });
-    for (std::size_t i = 0; i < all.size(); ++i)
-      if (all[i].run != static_cast<std::int64_t>(i))
-        throw UsageError{"run " + std::to_string(i) +
-                         (all[i].run < static_cast<std::int64_t>(i) ? " appears twice"
-                                                                    : " is missing") +
-                         " in the shards (overlapping or missing shard?)"};
-    check_writable(opt);
-    const SweepSummary summary = summarise(all);
-    return write_outputs(opt, "merge", summary, sweep_json(summary), all, aircraft);
+    const MergedSweep merged = merge_shards(shards);
+    if (!merged.ok()) throw UsageError{merged.error};
+    OutputFiles outputs(output_paths(opt));
+    SweepSummary summary = summarise(merged.records);
+    summary.seed = merged.header.seed;
+    write_outputs(opt, outputs, summary, sweep_json(summary), merged.header, merged.records,
+                  merged.aircraft_count);
+    return 0;
   } catch (const UsageError& e) {
     std::fprintf(stderr, "sidestep merge: %s\n", e.message.c_str());
     return 2;

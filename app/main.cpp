@@ -1,6 +1,7 @@
 // sidestep: the headless command line.
 #include <cstdio>
 #include <cstring>
+#include <new>
 #include <string>
 
 #include "commands.h"
@@ -52,7 +53,13 @@ int main(int argc, char** argv) {
     return 0;
   }
   for (const Command& c : kCommands) {
-    if (first == c.name) return c.handler(sidestep::app::Args(argv + 2, argv + argc));
+    if (first != c.name) continue;
+    try {
+      return c.handler(sidestep::app::Args(argv + 2, argv + argc));
+    } catch (const std::bad_alloc&) {  // a last resort: the limits should refuse first
+      std::fprintf(stderr, "sidestep %s: out of memory (docs/reliability.md, \"Limits\")\n", c.name);
+      return 2;
+    }
   }
   std::fprintf(stderr, "sidestep: unknown command '%s'\n\n", first.c_str());
   usage(stderr);

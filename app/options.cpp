@@ -5,6 +5,8 @@
 #include <cmath>
 #include <cstdlib>
 
+#include "core/work_limits.h"
+
 namespace sidestep::app {
 
 static bool contains(const std::vector<std::string>& v, const std::string& s) {
@@ -77,5 +79,17 @@ std::optional<double> Options::number(const std::string& name, double min) const
   if (out < min) throw UsageError{name + ": must be at least " + std::to_string(min)};
   return out;
 }
+
+}  // namespace sidestep::app
+
+namespace sidestep::app {
+
+int thread_count(const Options& opt, int fallback) {
+  const long long t = opt.integer("--threads", 1).value_or(fallback);
+  if (t > 256) throw UsageError{"--threads: at most 256"};
+  return static_cast<int>(t);
+}
+
+double max_work(const Options& opt) { return opt.number("--max-work", 1.0).value_or(kDefaultMaxWork); }
 
 }  // namespace sidestep::app

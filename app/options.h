@@ -29,4 +29,9 @@ class Options {
   std::vector<std::string> positionals_;
 };
 
+// --threads T: an integer from 1 to 256, or fallback when absent.
+int thread_count(const Options& opt, int fallback);
+// --max-work N: aircraft-steps a command may simulate (core/work_limits.h), at least 1.
+double max_work(const Options& opt);
+
 }  // namespace sidestep::app

@@ -6,8 +6,6 @@
 #include <sstream>
 #include <unistd.h>
 
-#include "core/scenario_io.h"
-#include "core/sweep_csv.h"
 
 namespace sidestep::app {
 
@@ -70,13 +68,6 @@ void print_sweep_summary(std::FILE* to, const SweepSummary& s) {
     std::fprintf(to, "  aircraft that never arrived: filter only %lld, opinions %lld\n",
                  static_cast<long long>(s.unarrived_filter_only),
                  static_cast<long long>(s.unarrived_with_opinion));
-}
-
-std::string write_sweep_csv_file(const std::string& path, const std::vector<RunRecord>& records,
-                                 std::size_t aircraft_count) {
-  std::ostringstream text;
-  write_sweep_csv(text, records, aircraft_count);
-  return write_file_atomically(path, text.str());
 }
 
 std::vector<RunRecord> run_sweep_with_progress(const SweepSpec& spec, RunBlock block,

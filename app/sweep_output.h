@@ -15,10 +15,6 @@ nlohmann::json sweep_json(const SweepSummary& s);
 
 void print_sweep_summary(std::FILE* to, const SweepSummary& s);
 
-// Write the per-run CSV through a temporary file; "" or an error message.
-std::string write_sweep_csv_file(const std::string& path, const std::vector<RunRecord>& records,
-                                 std::size_t aircraft_count);
-
 // Runs the sweep, drawing a progress bar on stderr when it is a terminal.
 std::vector<RunRecord> run_sweep_with_progress(const SweepSpec& spec, RunBlock block,
                                                int threads, const char* label);

@@ -20,9 +20,12 @@ add_library(sidestep_core STATIC
   simulation.cpp
   sweep.cpp
   sweep_csv.cpp
+  sweep_merge.cpp
   sweep_spec.cpp
   symmetry.cpp
   thread_pool.cpp
+  toml_bounds.cpp
+  work_limits.cpp
 )
 target_include_directories(sidestep_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(sidestep_core PRIVATE sidestep_warnings PkgConfig::TOMLPP PkgConfig::BOX2D PkgConfig::SLEEF Eigen3::Eigen

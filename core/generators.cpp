@@ -42,7 +42,10 @@ class SpacedPoints {
   void add(Vec2 p) { cells_[key(cell(p[0]), cell(p[1]))].push_back(p); }
 
  private:
-  long cell(double v) const { return static_cast<long>(std::floor(v / spacing_)); }
+  // Clamped: a far-out coordinate shares an edge cell instead of overflowing the cast.
+  long cell(double v) const {
+    return static_cast<long>(std::clamp(std::floor(v / spacing_), -1e15, 1e15));
+  }
   static std::uint64_t key(long cx, long cy) {
     return (static_cast<std::uint64_t>(cx) << 32) ^ (static_cast<std::uint64_t>(cy) & 0xffffffffULL);
   }

@@ -1,14 +1,17 @@
 #include "run.h"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
 #include "symmetry.h"
+#include "work_limits.h"
 
 namespace sidestep {
 
 std::int64_t max_steps(const Scenario& s) {
-  return static_cast<std::int64_t>(std::ceil(s.sim.duration / s.sim.dt - 1e-9));
+  // Checked scenarios have at most kMaxSteps; the clamp keeps the cast defined for any.
+  return static_cast<std::int64_t>(std::min(step_bound(s), 9e18));
 }
 
 static void add_warnings(const Scenario& s, Summary& out) {

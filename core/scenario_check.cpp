@@ -63,10 +63,59 @@ struct Rules {
   void finite(const std::string& key, double v) {
     if (!std::isfinite(v)) fail(key, "must be a finite number");
   }
+  void coordinate(const std::string& key, double v) {
+    if (!std::isfinite(v)) fail(key, "must be a finite number");
+    else if (std::abs(v) > kMaxCoordinate) fail(key, kCoordinateRule);
+  }
 };
+
+// Finite but absurd values: each rule says why (docs/scenario-format.md, "Limits").
+void check_scales(Rules& r, const Scenario& s) {
+  const double dt = s.sim.dt, duration = s.sim.duration;
+  if (dt < kMinDt)
+    r.fail("sim.dt", "must be at least 1e-6 s (a finer step only adds rounding error)");
+  else if (dt > duration)
+    r.fail("sim.dt", "must be at most sim.duration (a run needs at least one step)");
+  else if (duration / dt > kMaxSteps)
+    r.fail("sim.duration", "sim.duration / sim.dt must be at most 1e12 steps");
+  if (s.model.speed * dt > s.model.radius)
+    r.fail("model.speed", "model.speed x sim.dt must be at most model.radius (an aircraft "
+                          "that moves farther in one step can pass through another)");
+}
+
+void check_aircraft(Rules& r, const Scenario& s) {
+  const ModelParams& m = s.model;
+  if (s.aircraft.size() < 2)
+    r.fail("aircraft", "a scenario needs at least two aircraft (found " +
+                           std::to_string(s.aircraft.size()) + ")");
+  for (std::size_t i = 0; i < s.aircraft.size(); ++i) {
+    const AircraftDef& a = s.aircraft[i];
+    const std::string key = "aircraft." + std::to_string(i);
+    for (double v : {a.start[0], a.start[1]}) r.coordinate(key + ".start", v);
+    for (double v : {a.target[0], a.target[1]}) r.coordinate(key + ".target", v);
+    r.finite(key + ".bias", a.bias);
+    if (a.speed) {
+      r.positive(key + ".speed", *a.speed);
+      if (*a.speed * s.sim.dt > m.radius)
+        r.fail(key + ".speed", "speed x sim.dt must be at most model.radius (an aircraft "
+                               "that moves farther in one step can pass through another)");
+    }
+    if (a.heading) r.finite(key + ".heading", *a.heading);
+    const double to_go = std::hypot(a.target[0] - a.start[0], a.target[1] - a.start[1]);
+    if (to_go <= m.goal_tolerance)
+      r.fail(key + ".target", "must be farther than model.goal_tolerance from start");
+  }
+  // Two starts closer than r: the CBF would begin outside its safe set.
+  if (!r.problem) {
+    if (const auto clash = first_close_starts(s.aircraft, m.radius))
+      r.fail("aircraft." + std::to_string(clash->first) + ".start",
+             "starts closer than model.radius to aircraft " + std::to_string(clash->second));
+  }
+}
+
 }  // namespace
 
-std::optional<ScenarioProblem> find_problem(const Scenario& s) {
+std::optional<ScenarioProblem> find_parameter_problem(const Scenario& s) {
   Rules r;
   r.positive("sim.dt", s.sim.dt);
   r.positive("sim.duration", s.sim.duration);
@@ -91,27 +140,14 @@ std::optional<ScenarioProblem> find_problem(const Scenario& s) {
   r.positive("opinion.k2", o.k2);
   r.positive("opinion.kz", o.kz);
   r.positive("opinion.estimate_tau", o.estimate_tau, true);
-  if (s.aircraft.size() < 2)
-    r.fail("aircraft", "a scenario needs at least two aircraft (found " +
-                           std::to_string(s.aircraft.size()) + ")");
-  for (std::size_t i = 0; i < s.aircraft.size(); ++i) {
-    const AircraftDef& a = s.aircraft[i];
-    const std::string key = "aircraft." + std::to_string(i);
-    for (double v : {a.start[0], a.start[1]}) r.finite(key + ".start", v);
-    for (double v : {a.target[0], a.target[1]}) r.finite(key + ".target", v);
-    r.finite(key + ".bias", a.bias);
-    if (a.speed) r.positive(key + ".speed", *a.speed);
-    if (a.heading) r.finite(key + ".heading", *a.heading);
-    const double to_go = std::hypot(a.target[0] - a.start[0], a.target[1] - a.start[1]);
-    if (to_go <= m.goal_tolerance)
-      r.fail(key + ".target", "must be farther than model.goal_tolerance from start");
-  }
-  // Two starts closer than r: the CBF would begin outside its safe set.
-  if (!r.problem) {
-    if (const auto clash = first_close_starts(s.aircraft, m.radius))
-      r.fail("aircraft." + std::to_string(clash->first) + ".start",
-             "starts closer than model.radius to aircraft " + std::to_string(clash->second));
-  }
+  if (!r.problem) check_scales(r, s);
+  return r.problem;
+}
+
+std::optional<ScenarioProblem> find_problem(const Scenario& s) {
+  if (auto problem = find_parameter_problem(s)) return problem;
+  Rules r;
+  check_aircraft(r, s);
   return r.problem;
 }
 

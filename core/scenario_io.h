@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "params.h"
+#include "work_limits.h"
 
 namespace sidestep {
 
@@ -20,12 +21,16 @@ struct ScenarioLoad {
 // so an override is checked like the file itself and named in the error.
 // extra_tables: top-level tables the caller reads itself (e.g. "sweep"); the scenario
 // reader accepts and ignores them instead of calling them unknown.
+// max_work: the most aircraft-steps one flight may take (core/work_limits.h), checked
+// with every value before any [[generate]] crowd is made.
 ScenarioLoad load_scenario_file(const std::string& path,
                                 const std::vector<std::string>& overrides = {},
-                                const std::vector<std::string>& extra_tables = {});
+                                const std::vector<std::string>& extra_tables = {},
+                                double max_work = kDefaultMaxWork);
 ScenarioLoad parse_scenario(std::string_view text, const std::string& source_name,
                             const std::vector<std::string>& overrides = {},
-                            const std::vector<std::string>& extra_tables = {});
+                            const std::vector<std::string>& extra_tables = {},
+                            double max_work = kDefaultMaxWork);
 
 // The check that a loaded scenario is physically possible (radius > 0, dt > 0, at
 // least two aircraft, start != target, no two starts closer than the radius).

@@ -1,6 +1,8 @@
 // TOML -> Scenario, with every error naming the file (or --set), the line and the key.
 #include <charconv>
+#include <cstdio>
 #include <fstream>
+#include <functional>
 #include <map>
 #include <set>
 #include <sstream>
@@ -9,6 +11,9 @@
 #include "generators.h"
 #include "scenario_check.h"
 #include "scenario_io.h"
+#include "toml_bounds.h"
+#include "toml_number.h"
+#include "work_limits.h"
 
 namespace sidestep {
 
@@ -79,7 +84,7 @@ class Reader {
     if (!n) return;
     remember(prefix + key, *n);
     if (!n->is_number()) fail(n->source(), prefix + key, "expected a number");
-    out = n->value<double>().value();
+    out = *toml_number(*n);
   }
   void optional_number(const toml::table& t, const std::string& prefix, const std::string& key,
                        std::optional<double>& out) {
@@ -120,7 +125,7 @@ class Reader {
     const toml::array* a = n->as_array();
     if (!a || a->size() != 2 || !(*a)[0].is_number() || !(*a)[1].is_number())
       fail(n->source(), prefix + key, "expected two numbers [x, y]");
-    out = {(*a)[0].value<double>().value(), (*a)[1].value<double>().value()};
+    out = {*toml_number((*a)[0]), *toml_number((*a)[1])};
   }
 
   void remember(const std::string& key, const toml::node& n) {
@@ -201,6 +206,8 @@ std::vector<std::pair<std::string, const toml::table*>> table_array(const Reader
 
 void read_aircraft(Reader& r, const toml::table& root, std::vector<AircraftDef>& out) {
   const auto tables = table_array(r, root, "aircraft");
+  // "needs at least two aircraft" points at the last [[aircraft]], or the file's start.
+  r.remember_table("aircraft", tables.empty() ? root.source() : tables.back().second->source());
   for (std::size_t i = 0; i < tables.size(); ++i) {
     const auto& [key, t] = tables[i];
     const std::string p = key + ".";
@@ -218,12 +225,29 @@ void read_aircraft(Reader& r, const toml::table& root, std::vector<AircraftDef>&
   }
 }
 
+// One [[generate]] table, read and checked but not yet made: the whole scenario is
+// checked before a crowd of millions is built.
+struct CrowdPlan {
+  std::string key;                 // "generate.K"
+  toml::source_region at;          // the table, for errors in its aircraft
+  const toml::node* count_node = nullptr;
+  std::int64_t count = 0;
+  std::function<std::vector<AircraftDef>()> make;
+};
+
+// The largest number of points at least d apart in a w x h box: discs of diameter d
+// around them pack the box grown by d at most as densely as a hexagonal packing.
+double packing_bound(double w, double h, double d) {
+  return (w + d) * (h + d) / (std::sqrt(3.0) / 2.0 * d * d);
+}
+
 // [[generate]] tables: crowds appended after the [[aircraft]] (core/generators.h).
-void read_generate(Reader& r, const toml::table& root, Scenario& s) {
-  const auto tables = table_array(r, root, "generate");
-  if (tables.empty()) return;  // no crowd: the sensing radius stays as the file says
-  for (const auto& [key, t] : tables) {
+std::vector<CrowdPlan> read_generate(Reader& r, const toml::table& root, const Scenario& s) {
+  std::vector<CrowdPlan> plans;
+  for (const auto& [key, t] : table_array(r, root, "generate")) {
     const std::string p = key + ".";
+    CrowdPlan plan;
+    plan.key = key, plan.at = t->source();
     std::string kind;
     r.string(*t, p, "kind", kind);
     const toml::node* count_node = t->get("count");
@@ -231,9 +255,10 @@ void read_generate(Reader& r, const toml::table& root, Scenario& s) {
     const auto count = count_node->value<std::int64_t>();
     if (!count_node->is_integer() || *count < 1 || *count > 10'000'000)
       r.fail(count_node->source(), p + "count", "expected an integer from 1 to 10000000");
+    plan.count_node = count_node, plan.count = *count;
     std::string prefix = kind;
     r.string(*t, p, "name", prefix);
-    std::vector<AircraftDef> made;
+    const int n = static_cast<int>(*count);
     if (kind == "ring") {
       r.only_keys(*t, p, {"kind", "count", "name", "radius", "center"});
       double radius = 0.0;
@@ -243,7 +268,11 @@ void read_generate(Reader& r, const toml::table& root, Scenario& s) {
       if (!(radius > 0.0) || !std::isfinite(radius))
         r.fail(t->get("radius")->source(), p + "radius", "must be a finite number > 0");
       if (t->get("center")) r.point(*t, p, "center", t->source(), center);
-      made = ring_crowd(static_cast<int>(*count), radius, center, prefix);
+      if (!(std::abs(center[0]) + radius <= kMaxCoordinate &&
+            std::abs(center[1]) + radius <= kMaxCoordinate))
+        r.fail(t->get("radius")->source(), p + "radius",
+               std::string("the ring ") + kCoordinateRule);
+      plan.make = [=] { return ring_crowd(n, radius, center, prefix); };
     } else if (kind == "random") {
       r.only_keys(*t, p, {"kind", "count", "name", "box", "min_distance", "seed"});
       const toml::node* box = t->get("box");
@@ -256,12 +285,14 @@ void read_generate(Reader& r, const toml::table& root, Scenario& s) {
         const toml::array* xy = (*corners)[c].as_array();
         if (xy->size() != 2 || !(*xy)[0].is_number() || !(*xy)[1].is_number())
           r.fail(at, p + "box", "expected two corners [[x0, y0], [x1, y1]] of numbers");
-        return Vec2{(*xy)[0].value<double>().value(), (*xy)[1].value<double>().value()};
+        return Vec2{*toml_number((*xy)[0]), *toml_number((*xy)[1])};
       };
       const Vec2 lower = corner(0), upper = corner(1);
       if (!(lower[0] < upper[0] && lower[1] < upper[1]) || !std::isfinite(upper[0] - lower[0]) ||
           !std::isfinite(upper[1] - lower[1]))
         r.fail(at, p + "box", "expected finite corners with x0 < x1 and y0 < y1");
+      for (double v : {lower[0], lower[1], upper[0], upper[1]})
+        if (std::abs(v) > kMaxCoordinate) r.fail(at, p + "box", std::string("corners ") + kCoordinateRule);
       double min_distance = 2.0 * s.model.radius;
       r.number(*t, p, "min_distance", min_distance);
       if (!(min_distance >= s.model.radius) || !std::isfinite(min_distance))
@@ -273,21 +304,56 @@ void read_generate(Reader& r, const toml::table& root, Scenario& s) {
           r.fail(sn->source(), p + "seed", "expected a non-negative integer");
         seed = static_cast<std::uint64_t>(*sn->value<std::int64_t>());
       }
-      made = random_crowd(static_cast<int>(*count), lower, upper, min_distance, seed, prefix);
-      if (made.empty())
+      const double fits = packing_bound(upper[0] - lower[0], upper[1] - lower[1], min_distance);
+      if (static_cast<double>(n) > fits)
         r.fail(count_node->source(), p + "count",
-               "cannot place this many aircraft min_distance apart in the box (use a bigger "
-               "box or a smaller min_distance)");
+               "cannot place this many aircraft min_distance apart in the box: even a "
+               "hexagonal packing holds at most " + std::to_string(static_cast<long long>(fits)) +
+               " (use a bigger box or a smaller min_distance)");
+      plan.make = [=] { return random_crowd(n, lower, upper, min_distance, seed, prefix); };
     } else {
       r.fail(t->get("kind") ? t->get("kind")->source() : t->source(), p + "kind",
              "expected \"ring\" or \"random\"");
     }
+    plans.push_back(std::move(plan));
+  }
+  return plans;
+}
+
+// Estimated before any crowd is made: aircraft x steps within the work limit, naming
+// the count of the largest crowd when aircraft outnumber steps, else sim.duration.
+void check_work(const Reader& r, const Scenario& s, const std::vector<CrowdPlan>& plans,
+                double max_work) {
+  double aircraft = static_cast<double>(s.aircraft.size());
+  const CrowdPlan* largest = nullptr;
+  for (const CrowdPlan& p : plans) {
+    aircraft += static_cast<double>(p.count);
+    if (!largest || p.count > largest->count) largest = &p;
+  }
+  const double steps = step_bound(s);
+  char detail[160];
+  std::snprintf(detail, sizeof detail, "%.0f aircraft x %.0f steps", aircraft, steps);
+  const std::string problem =
+      over_limit("one flight", aircraft * steps, max_work, "aircraft-steps", detail, aircraft * steps);
+  if (problem.empty()) return;
+  if (largest && aircraft >= steps) r.fail(largest->count_node->source(), largest->key + ".count", problem);
+  throw ReadError{r.located("sim.duration", problem)};
+}
+
+void make_crowds(Reader& r, const std::vector<CrowdPlan>& plans, Scenario& s) {
+  if (plans.empty()) return;  // no crowd: the sensing radius stays as the file says
+  for (const CrowdPlan& plan : plans) {
+    const std::vector<AircraftDef> made = plan.make();
+    if (made.empty())
+      r.fail(plan.count_node->source(), plan.key + ".count",
+             "cannot place this many aircraft min_distance apart in the box (use a bigger "
+             "box or a smaller min_distance)");
     for (std::size_t k = 0; k < made.size(); ++k)
-      r.remember_table("aircraft." + std::to_string(s.aircraft.size() + k), t->source());
+      r.remember_table("aircraft." + std::to_string(s.aircraft.size() + k), plan.at);
     s.aircraft.insert(s.aircraft.end(), made.begin(), made.end());
   }
   // A crowd needs a finite sensing radius; without one, derive it from the filter's reach.
-  if (std::isinf(s.model.sensing_radius)) s.model.sensing_radius = default_sensing_radius(s);
+  if (s.model.sensing_radius == kInf) s.model.sensing_radius = default_sensing_radius(s);
 }
 
 // "model.noise_std=0" -> path {"model", "noise_std"} and the value parsed as TOML
@@ -298,6 +364,8 @@ void apply_override(toml::table& root, const std::string& text) {
     throw ReadError{"--set " + text + ": expected SECTION.KEY=VALUE"};
   const std::string path = text.substr(0, eq), value = text.substr(eq + 1);
   const std::string origin = "--set " + text;
+  if (const std::string problem = toml_bound_problem(value, origin); !problem.empty())
+    throw ReadError{problem};
   toml::table parsed;
   try {
     parsed = toml::parse("v = " + value, origin);
@@ -320,7 +388,7 @@ void apply_override(toml::table& root, const std::string& text) {
     root.insert_or_assign(key(parts[0]), std::move(v));
   } else if (parts.size() == 2) {
     toml::node* sect = root.get(parts[0]);
-    if (!sect) root.insert_or_assign(parts[0], toml::table{}), sect = root.get(parts[0]);
+    if (!sect) root.insert_or_assign(key(parts[0]), toml::table{}), sect = root.get(parts[0]);
     if (!sect->is_table())
       throw ReadError{origin + ": " + parts[0] + ": is not a table"};
     sect->as_table()->insert_or_assign(key(parts[1]), std::move(v));
@@ -344,8 +412,12 @@ void apply_override(toml::table& root, const std::string& text) {
 
 ScenarioLoad parse_scenario(std::string_view text, const std::string& source_name,
                             const std::vector<std::string>& overrides,
-                            const std::vector<std::string>& extra_tables) {
+                            const std::vector<std::string>& extra_tables, double max_work) {
   ScenarioLoad out;
+  if (std::string problem = toml_bound_problem(text, source_name); !problem.empty()) {
+    out.error = problem;
+    return out;
+  }
   toml::table root;
   try {
     root = toml::parse(text, source_name);
@@ -366,7 +438,13 @@ ScenarioLoad parse_scenario(std::string_view text, const std::string& source_nam
     read_model(r, root, s.model);
     read_opinion(r, root, s.opinion);
     read_aircraft(r, root, s.aircraft);
-    read_generate(r, root, s);
+    const std::vector<CrowdPlan> crowds = read_generate(r, root, s);
+    if (const auto problem = find_parameter_problem(s)) {
+      out.error = r.located(problem->key, problem->what);
+      return out;
+    }
+    check_work(r, s, crowds, max_work);
+    make_crowds(r, crowds, s);
     if (const auto problem = find_problem(s)) {
       out.error = r.located(problem->key, problem->what);
       return out;
@@ -380,12 +458,12 @@ ScenarioLoad parse_scenario(std::string_view text, const std::string& source_nam
 
 ScenarioLoad load_scenario_file(const std::string& path,
                                 const std::vector<std::string>& overrides,
-                                const std::vector<std::string>& extra_tables) {
+                                const std::vector<std::string>& extra_tables, double max_work) {
   std::ifstream in(path, std::ios::binary);
   if (!in) return {Scenario{}, path + ": cannot open the scenario file"};
   std::stringstream buf;
   buf << in.rdbuf();
-  return parse_scenario(buf.str(), path, overrides, extra_tables);
+  return parse_scenario(buf.str(), path, overrides, extra_tables, max_work);
 }
 
 std::string validate_scenario(const Scenario& s) {

@@ -87,20 +87,18 @@ RunRecord fly_both(const Scenario& drawn, std::int64_t run, unsigned long long s
 std::vector<RunRecord> run_sweep(const SweepSpec& spec, std::int64_t first, std::int64_t last,
                                  int threads, std::atomic<std::int64_t>* done) {
   const std::int64_t n = std::max<std::int64_t>(0, last - first);
-  std::vector<Scenario> drawn;
-  drawn.reserve(static_cast<std::size_t>(n));
-  for (std::int64_t k = first; k < last; ++k) {
-    drawn.push_back(draw_encounter(spec, k));
-    if (const std::string problem = validate_scenario(drawn.back()); !problem.empty())
+  // Every draw is checked before any is flown; each is drawn again to fly (a draw is
+  // cheap, and a million kept scenarios are not).
+  for (std::int64_t k = first; k < last; ++k)
+    if (const std::string problem = validate_scenario(draw_encounter(spec, k)); !problem.empty())
       throw std::runtime_error("run " + std::to_string(k) + " drew an impossible encounter: " +
                                problem + " (check the [sweep] ranges)");
-  }
   std::vector<RunRecord> out(static_cast<std::size_t>(n));
   std::atomic<std::int64_t> next{0};
   auto worker = [&] {
     for (std::int64_t k; (k = next.fetch_add(1)) < n;) {
       const auto i = static_cast<std::size_t>(k);
-      out[i] = fly_both(drawn[i], first + k, spec.seed);
+      out[i] = fly_both(draw_encounter(spec, first + k), first + k, spec.seed);
       if (done) done->fetch_add(1);
     }
   };
@@ -113,7 +111,11 @@ std::vector<RunRecord> run_sweep(const SweepSpec& spec, std::int64_t first, std:
 }
 
 RunBlock shard_block(std::int64_t runs, int k, int n) {
-  return {runs * (k - 1) / n, runs * k / n};
+  // runs * k / n without the overflow of runs * k: with runs = q n + r,
+  // floor(runs k / n) = q k + floor(r k / n), and r k < n^2 fits.
+  const std::int64_t q = runs / n, r = runs % n;
+  const auto at = [&](int m) { return q * m + r * m / n; };
+  return {at(k - 1), at(k)};
 }
 
 SweepSummary summarise(const std::vector<RunRecord>& records) {

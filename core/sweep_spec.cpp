@@ -7,7 +7,11 @@
 #include <sstream>
 #include <toml++/toml.h>
 
+#include "toml_number.h"
+
+#include "scenario_check.h"
 #include "scenario_io.h"
+#include "toml_bounds.h"
 
 namespace sidestep {
 
@@ -24,8 +28,9 @@ class SweepReader {
   [[noreturn]] void fail(const toml::source_region& src, const std::string& key,
                          const std::string& what) const {
     std::ostringstream out;
-    out << (src.path ? *src.path : source_);
-    if (src.begin.line > 0) out << ":" << src.begin.line;
+    const std::string path = src.path ? *src.path : source_;
+    out << path;
+    if (src.begin.line > 0 && path.rfind("--set ", 0) != 0) out << ":" << src.begin.line;
     out << ": " << key << ": " << what;
     throw SpecError{out.str()};
   }
@@ -59,9 +64,11 @@ class SweepReader {
     const toml::array* a = n->as_array();
     if (!a || a->size() != 2 || !(*a)[0].is_number() || !(*a)[1].is_number())
       fail(n->source(), prefix + key, "expected [low, high] in m");
-    const UniformRange r{(*a)[0].value<double>().value(), (*a)[1].value<double>().value()};
+    const UniformRange r{*toml_number((*a)[0]), *toml_number((*a)[1])};
     if (!std::isfinite(r.low) || !std::isfinite(r.high) || r.low > r.high)
       fail(n->source(), prefix + key, "expected finite [low, high] with low <= high");
+    if (std::abs(r.low) > kMaxCoordinate || std::abs(r.high) > kMaxCoordinate)
+      fail(n->source(), prefix + key, kCoordinateRule);
     return r;
   }
 
@@ -112,19 +119,51 @@ void read_sweep_table(const SweepReader& r, const toml::table& root, SweepSpec& 
   }
 }
 
+// --set sweep.KEY=VALUE: VALUE read as TOML into [sweep], where the [sweep] reader
+// checks it like the file's own and names the option in its errors.
+void apply_sweep_override(toml::table& root, const std::string& text) {
+  const std::string origin = "--set " + text;
+  const std::size_t eq = text.find('=');
+  const std::string key = eq == std::string::npos ? "" : text.substr(6, eq - 6);
+  if (key.empty() || key.find('.') != std::string::npos)
+    throw SpecError{origin + ": expected sweep.KEY=VALUE (KEY: seed or runs)"};
+  const std::string value = text.substr(eq + 1);
+  if (const std::string problem = toml_bound_problem(value, origin); !problem.empty())
+    throw SpecError{problem};
+  toml::table parsed;
+  try {
+    parsed = toml::parse("v = " + value, origin);
+  } catch (const toml::parse_error&) {
+    throw SpecError{origin + ": the value is not a TOML value"};
+  }
+  toml::node& v = *parsed.get("v");
+  const toml::key named(key, toml::source_region{v.source()});
+  if (!root.get("sweep")) root.insert_or_assign(toml::key("sweep", v.source()), toml::table{});
+  toml::table* sweep = root.get("sweep")->as_table();
+  if (!sweep) throw SpecError{origin + ": sweep: is not a table"};
+  sweep->insert_or_assign(named, std::move(v));
+}
+
+bool is_sweep_override(const std::string& text) { return text.rfind("sweep.", 0) == 0; }
+
 }  // namespace
 
 SweepSpecLoad parse_sweep_spec(const std::string& text, const std::string& source_name,
-                               const std::vector<std::string>& overrides) {
+                               const std::vector<std::string>& overrides, double max_work) {
   SweepSpecLoad out;
-  const ScenarioLoad scenario = parse_scenario(text, source_name, overrides, {"sweep"});
+  std::vector<std::string> scenario_overrides, sweep_overrides;
+  for (const std::string& o : overrides)
+    (is_sweep_override(o) ? sweep_overrides : scenario_overrides).push_back(o);
+  const ScenarioLoad scenario =
+      parse_scenario(text, source_name, scenario_overrides, {"sweep"}, max_work);
   if (!scenario.ok()) {
     out.error = scenario.error;
     return out;
   }
   out.spec.base = scenario.scenario;
   try {
-    const toml::table root = toml::parse(text, source_name);  // parsed fine just above
+    toml::table root = toml::parse(text, source_name);  // parsed fine just above
+    for (const std::string& o : sweep_overrides) apply_sweep_override(root, o);
     read_sweep_table(SweepReader(source_name), root, out.spec);
   } catch (const SpecError& e) {
     out.error = e.message;
@@ -134,12 +173,13 @@ SweepSpecLoad parse_sweep_spec(const std::string& text, const std::string& sourc
   return out;
 }
 
-SweepSpecLoad load_sweep_spec(const std::string& path, const std::vector<std::string>& overrides) {
+SweepSpecLoad load_sweep_spec(const std::string& path, const std::vector<std::string>& overrides,
+                              double max_work) {
   std::ifstream in(path, std::ios::binary);
   if (!in) return {SweepSpec{}, path + ": cannot open the sweep spec"};
   std::stringstream buf;
   buf << in.rdbuf();
-  return parse_sweep_spec(buf.str(), path, overrides);
+  return parse_sweep_spec(buf.str(), path, overrides, max_work);
 }
 
 }  // namespace sidestep

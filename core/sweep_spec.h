@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "params.h"
+#include "work_limits.h"
 
 namespace sidestep {
 
@@ -34,10 +35,13 @@ struct SweepSpecLoad {
   bool ok() const { return error.empty(); }
 };
 
-// overrides apply to the scenario part, as for `sidestep run --set`.
+// overrides apply as for `sidestep run --set`; sweep.KEY=VALUE ones to [sweep].
+// max_work: aircraft-steps one flight may take (parse_scenario).
 SweepSpecLoad load_sweep_spec(const std::string& path,
-                              const std::vector<std::string>& overrides = {});
+                              const std::vector<std::string>& overrides = {},
+                              double max_work = kDefaultMaxWork);
 SweepSpecLoad parse_sweep_spec(const std::string& text, const std::string& source_name,
-                               const std::vector<std::string>& overrides = {});
+                               const std::vector<std::string>& overrides = {},
+                               double max_work = kDefaultMaxWork);
 
 }  // namespace sidestep

@@ -182,11 +182,17 @@ void append_bytes(void* context, void* data, int size) {
 
 }  // namespace
 
-std::string write_png(const std::string& path, const Image& img) {
+std::string png_bytes(const Image& img) {
   std::string bytes;
   if (!stbi_write_png_to_func(append_bytes, &bytes, img.width, img.height, 3, img.rgb.data(),
                               img.width * 3))
-    return path + ": cannot encode the PNG";
+    bytes.clear();
+  return bytes;
+}
+
+std::string write_png(const std::string& path, const Image& img) {
+  const std::string bytes = png_bytes(img);
+  if (bytes.empty()) return path + ": cannot encode the PNG";
   return write_file_atomically(path, bytes);
 }
 

@@ -51,5 +51,7 @@ std::string default_font_path();
 
 // Encodes as PNG and writes through a temporary file: "" or an error message.
 std::string write_png(const std::string& path, const Image& img);
+// The PNG file's bytes; empty if the image cannot be encoded.
+std::string png_bytes(const Image& img);
 
 }  // namespace sidestep::chart

@@ -22,7 +22,7 @@ def cell(sidestep, spec, runs, noise, tau, folder):
                     "--set", f"model.noise_std={noise}", "--set", f"opinion.estimate_tau={tau}"],
                    check=True, stderr=subprocess.DEVNULL)
     with open(out) as fh:
-        rows = list(csv.DictReader(fh))
+        rows = list(csv.DictReader(line for line in fh if not line.startswith("#")))  # header lines
     arrived = blocked = 0
     blocking, flights, separation = [], [], []
     for r in rows:

@@ -33,9 +33,17 @@ std::string cat(const T&... parts) {
   return out.str();
 }
 
-std::string csv_text(const std::vector<RunRecord>& records) {
+// A header for shard k of n of a sweep of `runs` runs of the paper spec, seed 1.
+ShardHeader header_of(std::int64_t runs, int k = 1, int n = 1) {
+  ShardHeader h;
+  h.spec = "sweep-paper.toml", h.spec_hash = "0123456789abcdef", h.seed = 1;
+  h.runs = runs, h.shard = k, h.shards = n;
+  return h;
+}
+
+std::string csv_text(const std::vector<RunRecord>& records, const ShardHeader& h) {
   std::ostringstream out;
-  write_sweep_csv(out, records, 2);
+  write_sweep_csv(out, h, records, 2);
   return out.str();
 }
 
@@ -115,9 +123,9 @@ TEST(Sweep, DrawsStayInTheirBoxesAndDifferBetweenRuns) {
 
 TEST(Sweep, SameRecordsWhateverTheThreadCount) {
   const SweepSpec spec = paper_spec();
-  const std::string one = csv_text(run_sweep(spec, 0, 8, 1));
-  EXPECT_EQ(one, csv_text(run_sweep(spec, 0, 8, 3)));
-  EXPECT_EQ(one, csv_text(run_sweep(spec, 0, 8, 8)));
+  const std::string one = csv_text(run_sweep(spec, 0, 8, 1), header_of(8));
+  EXPECT_EQ(one, csv_text(run_sweep(spec, 0, 8, 3), header_of(8)));
+  EXPECT_EQ(one, csv_text(run_sweep(spec, 0, 8, 8), header_of(8)));
 }
 
 TEST(Sweep, ShardBlocksCoverEveryRunOnce) {
@@ -134,10 +142,11 @@ TEST(Sweep, ShardBlocksCoverEveryRunOnce) {
 
 TEST(Sweep, CsvReadsBackBitForBit) {
   const std::vector<RunRecord> records = run_sweep(paper_spec(), 3, 6, 2);
-  std::istringstream in(csv_text(records));
+  const ShardHeader h = header_of(6, 2, 2);  // runs 3, 4, 5
+  std::istringstream in(csv_text(records, h));
   const SweepCsvLoad back = read_sweep_csv(in, "x.csv");
   ASSERT_TRUE(back.ok()) << back.error;
-  EXPECT_EQ(csv_text(back.records), csv_text(records));
+  EXPECT_EQ(csv_text(back.records, back.header), csv_text(records, h));
   const SweepSummary a = summarise(records), b = summarise(back.records);
   EXPECT_EQ(a.mean_saving, b.mean_saving);
   EXPECT_EQ(a.median_saving, b.median_saving);
@@ -145,9 +154,10 @@ TEST(Sweep, CsvReadsBackBitForBit) {
 }
 
 TEST(Sweep, CsvErrorsNameLineAndColumn) {
-  std::istringstream in(csv_text(run_sweep(paper_spec(), 0, 1, 1)) + "1,2,x\n");
+  // Six header lines and the column names: the first run is line 8.
+  std::istringstream in(csv_text(run_sweep(paper_spec(), 0, 1, 1), header_of(2)) + "1,2,x\n");
   const SweepCsvLoad back = read_sweep_csv(in, "x.csv");
-  EXPECT_THAT(back.error, HasSubstr("x.csv:3: expected"));
+  EXPECT_THAT(back.error, HasSubstr("x.csv:9: expected"));
 }
 
 TEST(Sweep, FilterOnlyBlocksSomeRunsAndOpinionsNone) {
