@@ -6,6 +6,7 @@
 #include <unistd.h>
 
 #include "core/atomic_file.h"
+#include "core/temp_files.h"
 #include "video_encoder.h"
 
 namespace sidestep::app {
@@ -54,10 +55,11 @@ class FolderOutput : public FrameOutput {
     if (target_.filename().empty()) target_ = target_.parent_path();
     tmp_ = target_;
     tmp_ += ".tmp." + std::to_string(::getpid());
+    register_temp_path(tmp_.c_str());
   }
   ~FolderOutput() override {
     std::error_code ec;
-    if (!tmp_.empty()) fs::remove_all(tmp_, ec);
+    if (!tmp_.empty()) fs::remove_all(tmp_, ec), unregister_temp_path(tmp_.c_str());
   }
   std::string open() {
     std::error_code ec;
@@ -88,6 +90,7 @@ class FolderOutput : public FrameOutput {
     if (ec) return target_.string() + ": cannot replace the old frames (" + ec.message() + ")";
     fs::rename(tmp_, target_, ec);
     if (ec) return target_.string() + ": cannot move the frames into place (" + ec.message() + ")";
+    unregister_temp_path(tmp_.c_str());
     tmp_.clear();
     return "";
   }

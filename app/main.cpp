@@ -5,6 +5,7 @@
 #include <string>
 
 #include "commands.h"
+#include "core/temp_files.h"
 #include "keep_freed_memory.h"
 
 namespace {
@@ -39,6 +40,7 @@ void usage(std::FILE* to) {
 
 int main(int argc, char** argv) {
   sidestep::app::keep_freed_memory_mapped();
+  sidestep::remove_temps_on_signals();  // no OUT.tmp.PID left behind by Ctrl-C or a timeout
   if (argc < 2) {
     usage(stderr);
     return 2;

@@ -1,5 +1,7 @@
 #include "video_encoder.h"
 
+#include "core/temp_files.h"
+
 #include <cerrno>
 #include <cstdio>
 #include <cstdlib>
@@ -42,18 +44,21 @@ void VideoEncoder::abandon() {
     ::kill(pid_, SIGTERM);
     int status = 0;
     ::waitpid(pid_, &status, 0);
+    unregister_temp_child(pid_);
     pid_ = -1;
   }
-  if (!tmp_.empty()) std::remove(tmp_.c_str()), tmp_.clear();
+  if (!tmp_.empty()) std::remove(tmp_.c_str()), unregister_temp_path(tmp_.c_str()), tmp_.clear();
 }
 
 std::string VideoEncoder::start(const std::string& ffmpeg, const std::string& path, int width,
                                 int height, double fps) {
   path_ = path;
   tmp_ = path + ".tmp." + std::to_string(::getpid());
+  register_temp_path(tmp_.c_str());
   // Fail fast (and leave nothing) when the place cannot be written.
   const int probe = ::open(tmp_.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
   if (probe < 0) {
+    unregister_temp_path(tmp_.c_str());
     tmp_.clear();
     return path + ": cannot write the output file (" + std::strerror(errno) + ")";
   }
@@ -84,6 +89,7 @@ std::string VideoEncoder::start(const std::string& ffmpeg, const std::string& pa
     return ffmpeg + ": cannot start (" + std::strerror(rc) + ")";
   }
   pid_ = pid;
+  register_temp_child(pid_);
   pipe_ = fds[1];
   ::fcntl(pipe_, F_SETFD, FD_CLOEXEC);
   return "";
@@ -105,6 +111,7 @@ std::string VideoEncoder::finish() {
   ::close(pipe_), pipe_ = -1;
   int status = 0;
   ::waitpid(pid_, &status, 0);
+  unregister_temp_child(pid_);
   pid_ = -1;
   if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
     abandon();
@@ -114,6 +121,7 @@ std::string VideoEncoder::finish() {
     abandon();
     return path_ + ": cannot move the finished video into place";
   }
+  unregister_temp_path(tmp_.c_str());
   tmp_.clear();
   return "";
 }

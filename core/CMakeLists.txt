@@ -23,6 +23,7 @@ add_library(sidestep_core STATIC
   sweep_merge.cpp
   sweep_spec.cpp
   symmetry.cpp
+  temp_files.cpp
   thread_pool.cpp
   toml_bounds.cpp
   work_limits.cpp

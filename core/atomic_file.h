@@ -1,6 +1,7 @@
 #pragma once
 // An output file that appears whole or not at all: written to a temporary file
-// beside the target and renamed into place on commit().
+// beside the target and renamed into place on commit(). SIGINT and SIGTERM remove
+// the temporary too, where the entry point asked for it (core/temp_files.h).
 #include <fstream>
 #include <string>
 

@@ -11,6 +11,7 @@ add_executable(sidestep_tests
   test_eight.cpp
   test_filter.cpp
   test_generators.cpp
+  test_hostile_inputs.cpp
   test_lemma1.cpp
   test_multi_filter.cpp
   test_normal.cpp
