@@ -5,6 +5,7 @@ add_executable(sidestep_tests
   test_broad_phase.cpp
   test_chart.cpp
   test_cli.cpp
+  test_cli_outputs.cpp
   test_commands_repro.cpp
   test_determinism.cpp
   test_editor.cpp
@@ -23,6 +24,7 @@ add_executable(sidestep_tests
   test_render_frame.cpp
   test_scenario_errors.cpp
   test_separation_property.cpp
+  test_shards.cpp
   test_sweep.cpp
   test_symmetric.cpp
   test_tanh_by_exp.cpp
