@@ -22,6 +22,14 @@ elseif(NOT SIDESTEP_SANITIZE STREQUAL "")
   message(FATAL_ERROR "SIDESTEP_SANITIZE must be address, thread or empty")
 endif()
 
+# libFuzzer targets (tests/fuzz, scripts/fuzz): clang only; builds core and the targets.
+option(SIDESTEP_FUZZ "Build the libFuzzer targets of tests/fuzz (clang)" OFF)
+if(SIDESTEP_FUZZ)
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all
+                      -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 # Warnings are errors in our own code (not in the Debian sources we compile in).
 add_library(sidestep_warnings INTERFACE)
 target_compile_options(sidestep_warnings INTERFACE -Wall -Wextra -Wpedantic -Werror)
@@ -35,6 +43,10 @@ find_package(Threads REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 
 add_subdirectory(core)
+if(SIDESTEP_FUZZ)
+  add_subdirectory(tests/fuzz)  # nothing else: no GL, no tests
+  return()
+endif()
 add_subdirectory(render)
 add_subdirectory(app)
 

@@ -36,3 +36,8 @@ if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
   target_sources(sidestep_core PRIVATE batch_math_avx.cpp)
   set_source_files_properties(batch_math_avx.cpp PROPERTIES COMPILE_OPTIONS -mavx)
 endif()
+# GCC 12 under -fsanitize=address,undefined warns maybe-uninitialized inside <regex>'s
+# std::function members, a false positive; only this file includes <regex>.
+if(SIDESTEP_SANITIZE AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  set_source_files_properties(param_map.cpp PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)
+endif()

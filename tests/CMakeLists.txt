@@ -11,6 +11,7 @@ add_executable(sidestep_tests
   test_editor.cpp
   test_eight.cpp
   test_filter.cpp
+  test_fuzz_corpus.cpp
   test_generators.cpp
   test_hostile_inputs.cpp
   test_lemma1.cpp
@@ -31,12 +32,13 @@ add_executable(sidestep_tests
   test_threads.cpp
   test_two_aircraft_equality.cpp
 )
-target_link_libraries(sidestep_tests PRIVATE sidestep_core sidestep_chart sidestep_render
+target_link_libraries(sidestep_tests PRIVATE sidestep_core sidestep_fuzz_inputs sidestep_chart sidestep_render
                       sidestep_offscreen sidestep_warnings GTest::gtest_main GTest::gmock
                       nlohmann_json::nlohmann_json)
 target_compile_definitions(sidestep_tests PRIVATE
   SIDESTEP_SCENARIOS="${PROJECT_SOURCE_DIR}/scenarios"
   SIDESTEP_GOLDEN="${CMAKE_CURRENT_SOURCE_DIR}/golden"
+  SIDESTEP_FUZZ_CORPUS="${CMAKE_CURRENT_SOURCE_DIR}/fuzz/corpus"
   SIDESTEP_BIN="${CMAKE_BINARY_DIR}/bin")
 # The end-to-end tests run the executables: build them with the tests.
 add_dependencies(sidestep_tests sidestep sidestep-editor)
@@ -44,3 +46,8 @@ include(GoogleTest)
 gtest_discover_tests(sidestep_tests DISCOVERY_TIMEOUT 60)
 
 add_subdirectory(bench)
+add_subdirectory(fuzz)
+# GCC 12's false maybe-uninitialized inside <regex> under sanitizers (core/CMakeLists.txt).
+if(SIDESTEP_SANITIZE AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  set_source_files_properties(test_bench_cli.cpp PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)
+endif()
