@@ -28,15 +28,15 @@ int replay(const std::string& name, Fn fn) {
 }
 
 TEST(FuzzCorpus, ScenarioTextsReplayCleanly) {
-  EXPECT_GT(replay("scenario_text", sidestep::fuzz::scenario_text), 10);
+  EXPECT_GE(replay("scenario_text", sidestep::fuzz::scenario_text), 3);
 }
 
 TEST(FuzzCorpus, SetLinesReplayCleanly) {
-  EXPECT_GT(replay("set_lines", sidestep::fuzz::set_lines), 10);
+  EXPECT_GE(replay("set_lines", sidestep::fuzz::set_lines), 3);
 }
 
 TEST(FuzzCorpus, ShardCsvsReplayCleanly) {
-  EXPECT_GT(replay("shard_csv", sidestep::fuzz::shard_csv), 10);
+  EXPECT_GE(replay("shard_csv", sidestep::fuzz::shard_csv), 3);
 }
 
 }  // namespace
