@@ -114,6 +114,13 @@ TEST_F(CliOutputs, HostileNumbersOnTheCommandLineExitTwo) {
   EXPECT_TRUE(files().empty());
 }
 
+TEST_F(CliOutputs, AnEmptyShardSummarisesItsOwnSeed) {
+  const CliResult r = sidestep("sweep " + spec + " --runs 2 --shard 3/3 --seed 7 --json j.json");
+  EXPECT_EQ(r.code, 0) << r.err;
+  EXPECT_THAT(r.out, HasSubstr("sweep of 0 runs (seed 7)"));  // it said seed 0
+  EXPECT_THAT(slurp_file(dir / "j.json"), HasSubstr("\"seed\": 7"));
+}
+
 // SIGTERM and SIGINT in the middle of a long trace: the temporary goes, the signal kills.
 TEST_F(CliOutputs, ASignalLeavesNoTemporaryFile) {
   for (int sig : {SIGTERM, SIGINT}) {
