@@ -190,7 +190,8 @@ bool BroadPhase::exact_pairs(const State& st, ThreadPool* pool, int chunks) {
       const double dx = st.x[j] - st.x[i];
       const double dy = st.y[j] - st.y[i];
       pairs[found] = p;
-      found += static_cast<std::size_t>((dx * dx + dy * dy <= r2) & !st.arrived[i] & !st.arrived[j]);
+      found += static_cast<std::size_t>(dx * dx + dy * dy <= r2) &
+               static_cast<std::size_t>(!st.arrived[i]) & static_cast<std::size_t>(!st.arrived[j]);
     }
     chunk_found_[cc] = found;
   });
