@@ -20,9 +20,10 @@ GridAxis parse_grid_axis(const std::string& text, std::string& error) {
   }
   a.key = m[1];
   char* end = nullptr;
-  a.from = std::strtod(m[2].str().c_str(), &end);
+  const std::string from = m[2].str(), to = m[3].str();  // end points into them
+  a.from = std::strtod(from.c_str(), &end);
   const bool from_ok = *end == '\0';
-  a.to = std::strtod(m[3].str().c_str(), &end);
+  a.to = std::strtod(to.c_str(), &end);
   const bool to_ok = *end == '\0';
   a.count = std::atoi(m[4].str().c_str());
   if (!from_ok || !to_ok || !std::isfinite(a.from) || !std::isfinite(a.to))

@@ -295,7 +295,7 @@ void step(const Scenario& s, State& st, StepWork& w) {
       const PairState& ps = st.pairs[k];
       w.pair.dx[k] = st.x[ps.j] - st.x[ps.i], w.pair.dy[k] = st.y[ps.j] - st.y[ps.i];
     }
-    batch_atan2(&w.pair.dy[b], &w.pair.dx[b], &w.pair.bearing[b], e - b);
+    batch_atan2(w.pair.dy.data() + b, w.pair.dx.data() + b, w.pair.bearing.data() + b, e - b);
     double closest = kInf;
     for (std::size_t k = b; k < e; ++k) {
       command_pair(s, st, k, estimate_gain, w);
