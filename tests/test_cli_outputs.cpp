@@ -115,7 +115,8 @@ TEST_F(CliOutputs, HostileNumbersOnTheCommandLineExitTwo) {
 }
 
 TEST_F(CliOutputs, AnEmptyShardSummarisesItsOwnSeed) {
-  const CliResult r = sidestep("sweep " + spec + " --runs 2 --shard 3/3 --seed 7 --json j.json");
+  // 2 runs in 3 shards: [0, 0), [0, 1), [1, 2).
+  const CliResult r = sidestep("sweep " + spec + " --runs 2 --shard 1/3 --seed 7 --json j.json");
   EXPECT_EQ(r.code, 0) << r.err;
   EXPECT_THAT(r.out, HasSubstr("sweep of 0 runs (seed 7)"));  // it said seed 0
   EXPECT_THAT(slurp_file(dir / "j.json"), HasSubstr("\"seed\": 7"));

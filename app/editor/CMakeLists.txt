@@ -12,6 +12,13 @@ add_library(imgui_backends STATIC
   ${IMGUI_BACKENDS_DIR}/imgui_impl_opengl3.cpp
 )
 target_include_directories(imgui_backends SYSTEM PUBLIC /usr/include/imgui/backends)
+# imgui 1.86's GL loader fills a union of 54 pointers through its 53-entry array view
+# (ptr[53] in load_procs): in bounds of the union, out of bounds of the array for
+# UBSan. Only that check, only that file; ASan still watches its memory.
+if(SIDESTEP_SANITIZE STREQUAL "address")
+  set_source_files_properties(${IMGUI_BACKENDS_DIR}/imgui_impl_opengl3.cpp
+                              PROPERTIES COMPILE_OPTIONS -fno-sanitize=bounds)
+endif()
 target_link_libraries(imgui_backends PUBLIC PkgConfig::IMGUI PkgConfig::GLFW OpenGL::GL ${CMAKE_DL_LIBS})
 
 add_executable(sidestep-editor
