@@ -27,6 +27,8 @@ target_link_libraries(sidestep_stb PRIVATE m)
 add_library(sidestep_chart STATIC
   canvas.cpp
   chart.cpp
+  chart_parts.cpp
+  heat_map.cpp
 )
 target_include_directories(sidestep_chart PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_definitions(sidestep_chart PRIVATE

@@ -35,16 +35,25 @@ struct Range {
   double low = 0.0, high = 1.0;
 };
 
-enum class Corner { top_right, top_left, bottom_right, bottom_left };
+// Where a legend goes. outside_right (line charts) keeps it off the data: the frame
+// narrows to make room, and an equal-aspect chart widens its y range instead.
+// quietest (heat maps) is the inside corner over the cells whose values vary least.
+enum class Corner { top_right, top_left, bottom_right, bottom_left, outside_right, quietest };
 
 struct LineChart {
   std::string title, x_label, y_label;
-  std::optional<Range> x_range, y_range;  // default: the data's extent, padded
+  // Default: the data's extent, padded; with only x_range given, y fits the points
+  // whose x lies in it.
+  std::optional<Range> x_range, y_range;
   bool equal_aspect = false;              // same scale on both axes (trajectories)
   std::vector<Series> series;
   std::vector<Mark> marks;
   std::vector<double> zero_lines_y;       // thin horizontal reference lines
   Corner legend = Corner::top_right;
+  // Zoomed views drawn inside the frame, each in the free corner that hides the
+  // fewest data points; the span of x each one shows is shaded on this chart.
+  std::vector<LineChart> insets;
+  double inset_width = 0.45, inset_height = 0.5;  // fractions of the frame
 };
 
 // Values row-major: value(ix, iy) = values[iy * nx + ix]; iy = 0 is the bottom row.
@@ -55,9 +64,12 @@ struct HeatMap {
   double x0 = 0.0, x1 = 1.0, y0 = 0.0, y1 = 1.0;  // outer edges of the grid
   std::vector<double> values;
   std::optional<Range> value_range;  // default: min..max of the finite values
-  bool diverging = false;            // blue-white-red about 0 instead of viridis
+  // Blue-white-red instead of viridis, white at 0: negative values shade towards
+  // value_range.low and positive ones towards value_range.high, each side on its
+  // own scale (a -80 % corner does not wash out a +15 % region).
+  bool diverging = false;
   std::vector<Mark> marks;
-  Corner legend = Corner::top_right;
+  Corner legend = Corner::quietest;
 };
 
 Image draw_line_chart(const LineChart& c, const Font& font, int width = 900, int height = 600);

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <algorithm>
 
 #include "render/chart.h"
 
@@ -80,6 +81,88 @@ TEST(Chart, HeatMapCellsTakeTheirColours) {
   EXPECT_GT(left[2], left[1]);  // purple: more blue than green
   EXPECT_EQ(right[0], 190);
   EXPECT_EQ(right[1], 190);
+}
+
+Font test_font() {
+  std::string error;
+  Font font = Font::load(default_font_path(), error);
+  EXPECT_TRUE(error.empty()) << error;
+  return font;
+}
+
+TEST(Chart, DivergingMapGivesEachSignItsOwnEndOfTheScale) {
+  // -80 % and +15 %: a scale symmetric about 0 would make +15 a pale pink; each sign
+  // on its own scale makes it as red as -80 is blue, and 0 stays white.
+  HeatMap m;
+  m.nx = 3, m.ny = 1, m.x0 = 0, m.x1 = 3, m.y0 = 0, m.y1 = 1;
+  m.values = {-80.0, 0.0, 15.0};
+  m.diverging = true;
+  const Image img = draw_heat_map(m, test_font(), 400, 300);
+  // Frame x 82..270: cell centres at 113, 176, 239.
+  const std::uint8_t *blue = pixel(img, 113, 140), *white = pixel(img, 176, 140), *red = pixel(img, 239, 140);
+  EXPECT_EQ(blue[0], 33);
+  EXPECT_EQ(blue[2], 172);
+  EXPECT_EQ(white[0], 255);
+  EXPECT_EQ(white[1], 255);
+  EXPECT_EQ(red[0], 178);
+  EXPECT_EQ(red[1], 24);
+}
+
+// Columns and rows of pixels of one colour.
+struct Extent {
+  int x0 = 1 << 30, x1 = -1, y0 = 1 << 30, y1 = -1;
+};
+Extent extent_of(const Image& img, Rgb c, int x_max) {
+  Extent e;
+  for (int y = 0; y < img.height; ++y)
+    for (int x = 0; x < x_max; ++x) {
+      const std::uint8_t* p = pixel(img, x, y);
+      if (p[0] == c.r && p[1] == c.g && p[2] == c.b)
+        e.x0 = std::min(e.x0, x), e.x1 = std::max(e.x1, x), e.y0 = std::min(e.y0, y), e.y1 = std::max(e.y1, y);
+    }
+  return e;
+}
+
+TEST(Chart, OutsideLegendKeepsOneMetreEqualOnBothAxes) {
+  LineChart c;
+  c.equal_aspect = true;
+  c.legend = Corner::outside_right;
+  Series circle;
+  circle.label = "a long legend label that needs room";
+  circle.colour = {200, 0, 0};
+  for (int k = 0; k <= 200; ++k) circle.x.push_back(std::cos(k * 0.0314159)), circle.y.push_back(std::sin(k * 0.0314159));
+  c.series.push_back(circle);
+  const Image img = draw_line_chart(c, test_font(), 900, 600);
+  // The frame ends left of the legend box (its width: the label's + 52 px, 12 px gap).
+  const int frame_right = 900 - 24 - 12 - static_cast<int>(test_font().text_width(circle.label, 13) + 52);
+  int border = 255;
+  for (int x = frame_right - 1; x <= frame_right + 1; ++x) border = std::min<int>(border, pixel(img, x, 300)[0]);
+  EXPECT_LT(border, 150);
+  EXPECT_EQ(pixel(img, 876, 300)[0], 255);  // where the frame would end with the legend inside
+  const Extent e = extent_of(img, circle.colour, frame_right);
+  ASSERT_GT(e.x1, e.x0);
+  EXPECT_NEAR(e.x1 - e.x0, e.y1 - e.y0, 3);  // round, not stretched
+}
+
+TEST(Chart, InsetTakesTheCornerWithoutDataAndShadesItsSpan) {
+  LineChart c;
+  c.legend = Corner::outside_right;  // every inside corner is a candidate
+  Series l;  // an L: the left edge and the bottom edge; only the top right is free
+  l.x = {0, 0, 10}, l.y = {10, 0, 0};
+  c.series.push_back(l);
+  LineChart inset;
+  inset.series.push_back(l);
+  inset.x_range = Range{4, 5};
+  c.insets.push_back(inset);
+  const Image img = draw_line_chart(c, test_font(), 900, 600);
+  // Frame 82..876 x 44..536; the inset is 0.45 x 0.5 of it, 10 px in from the top right.
+  const double w = 0.45 * (876 - 82), right = 876 - 10, top = 44 + 10;
+  EXPECT_LT(pixel(img, static_cast<int>(right - w / 2), static_cast<int>(top))[0], 200);  // its border
+  // x = 4.5 in the main chart is shaded below the inset.
+  const int x45 = static_cast<int>(82 + (4.5 + 0.5) / 11.0 * (876 - 82));  // x range -0.5..10.5, padded
+  const std::uint8_t* band = pixel(img, x45, 480);
+  EXPECT_EQ(band[0], 255);
+  EXPECT_EQ(band[1], 236);
 }
 
 }  // namespace
