@@ -47,6 +47,15 @@ Scenario cell_scenario(const std::string& text, const std::string& path,
 
 }  // namespace
 
+std::string axis_label(const Scenario& s, const std::string& key) {
+  if (!is_coordinate_key(key)) return key;
+  const std::size_t dot = key.find('.'), field = key.find('.', dot + 1) + 1;  // aircraft.N.FIELD
+  const std::size_t i = std::stoul(key.substr(dot + 1, field - dot - 2));
+  std::string what = key.substr(field);  // start_x, target_y, ...
+  std::replace(what.begin(), what.end(), '_', ' ');
+  return (i < s.aircraft.size() ? s.aircraft[i].name : "aircraft " + std::to_string(i)) + " " + what + " (m)";
+}
+
 MapResult compute_map(const std::string& path, const GridAxis& x, const GridAxis& y,
                       const std::vector<std::string>& overrides, int threads) {
   const std::string text = read_file(path);
@@ -103,9 +112,9 @@ chart::HeatMap map_chart(const MapResult& m, const std::string& metric) {
   h.x0 = m.x.from - m.x.spacing() / 2, h.x1 = m.x.to + m.x.spacing() / 2;
   h.y0 = m.y.from - m.y.spacing() / 2, h.y1 = m.y.to + m.y.spacing() / 2;
   h.values = metric_values(m, metric);
+  h.x_label = axis_label(m.base, m.x.key);
+  h.y_label = axis_label(m.base, m.y.key);
   const bool coords = is_coordinate_key(m.x.key) && is_coordinate_key(m.y.key);
-  h.x_label = m.x.key + (coords ? " (m)" : "");
-  h.y_label = m.y.key + (coords ? " (m)" : "");
   if (metric == "blocking") {
     h.title = "Filter only: longest time an aircraft spends blocking";
     h.value_label = "blocking time, filter only (s)";
@@ -114,17 +123,8 @@ chart::HeatMap map_chart(const MapResult& m, const std::string& metric) {
     h.value_label = "blocking time, with opinions (s)";
   } else if (metric == "saving") {
     h.title = "Flight time saved by opinions (mean over the aircraft)";
-    h.value_label = "flight time saved (%)";
-    // Symmetric about 0, to the 98th percentile of |saving|: one short flight's
-    // large relative loss must not wash out the rest (beyond it, colours clip).
-    std::vector<double> mags;
-    for (double v : h.values)
-      if (std::isfinite(v)) mags.push_back(std::abs(v));
-    std::sort(mags.begin(), mags.end());
-    const double hi = mags.empty() ? 1.0 : std::max(1.0, mags[mags.size() * 98 / 100 == mags.size() ? mags.size() - 1 : mags.size() * 98 / 100]);
-    h.value_range = chart::Range{-hi, hi};
-    h.value_label = "flight time saved (%; colours clip beyond the bar)";
-    h.diverging = true;
+    h.value_label = "flight time saved (%; < 0: opinions cost time)";
+    h.diverging = true;  // white at 0, gains and losses each on their own scale
   } else {
     h.title = metric == "min_separation" ? "With opinions: closest approach"
                                          : "Filter only: closest approach";

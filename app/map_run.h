@@ -27,6 +27,10 @@ inline const std::vector<std::string> kMapMetrics = {
 // One value per cell (NaN where undefined); the metric must be in kMapMetrics.
 std::vector<double> metric_values(const MapResult& m, const std::string& metric);
 
+// An axis title: "A2 target x (m)" for aircraft.1.target_x (by the aircraft's
+// name in s), else the key itself.
+std::string axis_label(const Scenario& s, const std::string& key);
+
 chart::HeatMap map_chart(const MapResult& m, const std::string& metric);
 
 void write_map_csv(std::ostream& out, const MapResult& m);
