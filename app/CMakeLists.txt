@@ -1,6 +1,33 @@
-# The executables. Nothing here is reusable; nothing depends on app/.
-add_executable(sidestep
+# The executables. Nothing here is reusable; nothing depends on app/ but the tests
+# of sidestep_reproduce.
+
+# `sidestep reproduce`: its experiments, the report's text and figures, and the
+# charts it shares with `map` and `bifurcation`. A library so that the tests can
+# run the experiments in-process and feed the writer results built by hand.
+add_library(sidestep_reproduce STATIC
   bifurcation_plot.cpp
+  map_run.cpp
+  reproduce/claims.cpp
+  reproduce/experiment_bifurcation.cpp
+  reproduce/experiment_common.cpp
+  reproduce/experiment_encounters.cpp
+  reproduce/experiment_maps.cpp
+  reproduce/experiment_settings.cpp
+  reproduce/experiment_sweeps.cpp
+  reproduce/experiment_symmetric.cpp
+  reproduce/opinion_transient.cpp
+  reproduce/report_analysis.cpp
+  reproduce/report_encounters.cpp
+  reproduce/report_figures.cpp
+  reproduce/report_format.cpp
+  reproduce/report_text.cpp
+  trace_charts.cpp
+)
+target_include_directories(sidestep_reproduce PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(sidestep_reproduce PUBLIC sidestep_core sidestep_chart nlohmann_json::nlohmann_json
+                      PRIVATE sidestep_warnings)
+
+add_executable(sidestep
   cmd_bench.cpp
   cmd_bifurcation.cpp
   cmd_map.cpp
@@ -10,18 +37,16 @@ add_executable(sidestep
   cmd_sweep.cpp
   frame_output.cpp
   main.cpp
-  map_run.cpp
   options.cpp
   progress_bar.cpp
   scenario_options.cpp
   summary_output.cpp
   sweep_output.cpp
   trace_csv.cpp
-  trace_charts.cpp
   video_encoder.cpp
 )
 target_compile_definitions(sidestep PRIVATE SIDESTEP_VERSION="${PROJECT_VERSION}"
   SIDESTEP_SCENARIOS="${PROJECT_SOURCE_DIR}/scenarios")
-target_link_libraries(sidestep PRIVATE sidestep_core sidestep_chart sidestep_render sidestep_offscreen
+target_link_libraries(sidestep PRIVATE sidestep_reproduce sidestep_core sidestep_chart sidestep_render sidestep_offscreen
                       sidestep_warnings nlohmann_json::nlohmann_json)
 add_subdirectory(editor)

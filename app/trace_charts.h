@@ -12,7 +12,9 @@ namespace sidestep::app {
 struct Trace {
   std::vector<double> t;                  // s
   std::vector<std::vector<double>> x, y;  // m, per aircraft
-  std::vector<std::vector<double>> z;     // opinion steering each aircraft
+  std::vector<std::vector<double>> z;     // opinion steering each aircraft; NaN once arrived
+  std::vector<std::vector<double>> u;     // 1/s, its largest attention; NaN once arrived
+  std::vector<std::vector<Mode>> mode;    // Def. 1; the last sample repeats the one before
   Summary summary;
 };
 
@@ -20,14 +22,12 @@ struct Trace {
 Trace record_trace(const Scenario& s, int every = 5);
 
 // Paths of one or two runs of the same scenario: the filter-only run dashed, the
-// opinion-guided run solid; starts as circles, targets as squares.
+// opinion-guided run solid; starts as circles, targets as squares; one metre as
+// long on both axes, the legend outside the frame.
 chart::LineChart trajectory_chart(const Scenario& s, const std::string& title,
                                   const Trace* filter_only, const Trace* with_opinion);
 
 // z_i(t) of each aircraft in one run.
 chart::LineChart opinion_chart(const Scenario& s, const std::string& title, const Trace& trace);
-
-// The largest-magnitude opinion an aircraft held (its sign: the side it chose).
-double decisive_opinion(const Trace& trace, std::size_t aircraft);
 
 }  // namespace sidestep::app

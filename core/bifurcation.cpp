@@ -56,7 +56,7 @@ double max_real_eigenvalue(const OpinionParams& p, double u, double z1, double z
 std::vector<Equilibrium> equilibria_at(const OpinionParams& p, double u) {
   // Every equilibrium has |z_i| = u |tanh(.)| / d <= u / d: seed a grid a bit wider.
   const double reach = u / p.damping + 0.1;
-  constexpr int kSeeds = 15;
+  constexpr int kSeeds = kNewtonSeedsPerAxis;
   std::vector<Equilibrium> out;
   for (int a = 0; a < kSeeds; ++a)
     for (int b = 0; b < kSeeds; ++b) {

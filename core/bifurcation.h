@@ -28,6 +28,9 @@ struct BifurcationDiagram {
   double first_branch_u = 0.0;      // 1/s, smallest grid u with a nonzero equilibrium
 };
 
+// equilibria_at starts Newton's method from a kNewtonSeedsPerAxis^2 grid of (z1, z2).
+inline constexpr int kNewtonSeedsPerAxis = 15;
+
 // Every equilibrium at one u (duplicates removed), each with its stability.
 std::vector<Equilibrium> equilibria_at(const OpinionParams& p, double u);
 

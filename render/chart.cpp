@@ -78,6 +78,19 @@ int points_inside(const LineChart& c, const Frame& f, double x0, double y0, doub
   return n;
 }
 
+// The inside corner where a w x h box hides the fewest points; `taken` is skipped.
+Corner emptiest_corner(const LineChart& c, const Frame& f, double w, double h, double gap, Corner taken) {
+  Corner best = Corner::top_right;
+  int fewest = -1;
+  for (Corner k : kInsideCorners) {
+    if (k == taken) continue;
+    const auto [x, y] = corner_origin(f, k, w, h, gap);
+    const int n = points_inside(c, f, x, y, x + w, y + h);
+    if (fewest < 0 || n < fewest) fewest = n, best = k;
+  }
+  return best;
+}
+
 void paste(Image& dst, const Image& src, int x0, int y0) {
   for (int y = 0; y < src.height; ++y)
     for (int x = 0; x < src.width; ++x) {
@@ -87,20 +100,13 @@ void paste(Image& dst, const Image& src, int x0, int y0) {
 }
 
 // Each inset in the corner (not the legend's) that hides the fewest points, framed.
-void draw_insets(Image& img, const Frame& f, const LineChart& c, const Font& font) {
+void draw_insets(Image& img, const Frame& f, const LineChart& c, const Font& font, Corner legend) {
   constexpr double kGap = 10;  // px between the inset and the frame
   for (const LineChart& inset : c.insets) {
     const int w = static_cast<int>(c.inset_width * (f.right - f.left));
     const int h = static_cast<int>(c.inset_height * (f.bottom - f.top));
-    double best_x = 0, best_y = 0;
-    int fewest = -1;
-    for (Corner k : kInsideCorners) {
-      if (k == c.legend) continue;
-      const auto [x, y] = corner_origin(f, k, w, h, kGap);
-      const int n = points_inside(c, f, x, y, x + w, y + h);
-      if (fewest < 0 || n < fewest) fewest = n, best_x = x, best_y = y;
-    }
-    const int x = static_cast<int>(best_x), y = static_cast<int>(best_y);
+    const auto [fx, fy] = corner_origin(f, emptiest_corner(c, f, w, h, kGap, legend), w, h, kGap);
+    const int x = static_cast<int>(fx), y = static_cast<int>(fy);
     paste(img, draw_line_chart(inset, font, w, h), x, y);
     for (double t : {0.0, 1.0}) {
       draw_line(img, x, y + t * h, x + w, y + t * h, 1.0, kAxis);
@@ -163,8 +169,12 @@ Image draw_line_chart(const LineChart& c, const Font& font, int width, int heigh
     draw_shape(img, m.shape, x, y, m.size + 1.5, kAxis);
     draw_shape(img, m.shape, x, y, m.size, m.colour);
   }
-  draw_legend(img, f, font, legend, c.legend);
-  draw_insets(img, f, c, font);
+  const Corner corner = c.legend == Corner::quietest
+                            ? emptiest_corner(c, f, legend_width(font, legend), legend_height(legend), 8,
+                                              Corner::outside_right)
+                            : c.legend;
+  draw_legend(img, f, font, legend, corner);
+  draw_insets(img, f, c, font, corner);
   return img;
 }
 

@@ -37,7 +37,8 @@ struct Range {
 
 // Where a legend goes. outside_right (line charts) keeps it off the data: the frame
 // narrows to make room, and an equal-aspect chart widens its y range instead.
-// quietest (heat maps) is the inside corner over the cells whose values vary least.
+// quietest is the inside corner that hides the fewest points of a line chart, or
+// the cells whose values vary least in a heat map (never a mark while one is free).
 enum class Corner { top_right, top_left, bottom_right, bottom_left, outside_right, quietest };
 
 struct LineChart {

@@ -20,6 +20,7 @@ add_executable(sidestep_tests
   test_recording.cpp
   test_render_cli.cpp
   test_render_frame.cpp
+  test_report_text.cpp
   test_scenario_errors.cpp
   test_separation_property.cpp
   test_sweep.cpp
@@ -28,7 +29,7 @@ add_executable(sidestep_tests
   test_threads.cpp
   test_two_aircraft_equality.cpp
 )
-target_link_libraries(sidestep_tests PRIVATE sidestep_core sidestep_chart sidestep_render
+target_link_libraries(sidestep_tests PRIVATE sidestep_reproduce sidestep_core sidestep_chart sidestep_render
                       sidestep_offscreen sidestep_warnings GTest::gtest_main GTest::gmock
                       nlohmann_json::nlohmann_json)
 target_compile_definitions(sidestep_tests PRIVATE

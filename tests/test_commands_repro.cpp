@@ -1,4 +1,4 @@
-// The sweep, merge, map and bifurcation commands end to end: outputs and exit codes.
+// The sweep, merge, map, bifurcation and reproduce commands end to end: outputs and exit codes.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
@@ -6,7 +6,10 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <regex>
 #include <sstream>
+
+#include "report_reading.h"
 
 namespace {
 
@@ -71,18 +74,83 @@ TEST(ReproCommands, MapWritesOneRowPerCell) {
 
 namespace {
 
-TEST(ReproCommands, QuickReproductionWritesTheReportAndFigures) {
-  const fs::path dir = temp("repro");
-  ASSERT_EQ(exit_code("reproduce --quick --threads 2 --out " + dir.string()), 0);
-  std::ifstream in(dir / "REPORT.md");
+std::string read_text(const fs::path& file) {
+  std::ifstream in(file);
   std::stringstream text;
   text << in.rdbuf();
+  return text.str();
+}
+
+// Runs sidestep with args; its exit code, and its standard output in `out`.
+int run_capture(const std::string& args, std::string& out) {
+  const fs::path log = temp("stdout.txt");
+  const int status = std::system((kBin + " " + args + " >" + log.string() + " 2>/dev/null").c_str());
+  out = read_text(log);
+  fs::remove(log);
+  return WEXITSTATUS(status);
+}
+
+TEST(ReproCommands, QuickReproductionWritesTheReportAndFigures) {
+  const fs::path dir = temp("repro");
+  std::string out;
+  ASSERT_EQ(run_capture("reproduce --quick --threads 2 --out " + dir.string(), out), 0);
+  const std::string text = read_text(dir / "REPORT.md");
   for (const char* expected : {"22.3 %", "19.7 %", "u* = 0.500000", "## Differences from the paper"})
-    EXPECT_THAT(text.str(), ::testing::HasSubstr(expected));
-  for (const char* png : {"bifurcation.png", "blocking-trajectories.png", "map-blocking.png",
-                          "sweep-savings.png", "gains-saving.png"})
+    EXPECT_THAT(text, ::testing::HasSubstr(expected));
+  sidestep::report_reading::expect_prose_cites_its_tables(text);
+  // The report states the wall time the command measured and printed.
+  std::smatch said, wrote;
+  ASSERT_TRUE(std::regex_search(text, said, std::regex("in ([0-9.]+) s of wall time")));
+  ASSERT_TRUE(std::regex_search(out, wrote, std::regex("15 figures in .* in ([0-9.]+) s")));
+  EXPECT_NEAR(std::stod(said[1]), std::stod(wrote[1]), 0.051);
+  for (const char* png : {"bifurcation.png", "blocking-trajectories.png", "map-blocking.png", "sweep-savings.png",
+                          "gains-saving.png", "symmetric-opinions.png", "eight-trajectories.png"})
     EXPECT_GT(fs::file_size(dir / png), 10000u) << png;
   fs::remove_all(dir);
+}
+
+// The shipped scenarios with the blocking encounter on noise seed 7 and the bias of
+// the biased encounter turned to the other sign.
+fs::path perturbed_scenarios() {
+  const fs::path dir = temp("perturbed-scenarios");
+  fs::create_directories(dir);
+  for (const auto& f : fs::directory_iterator(kScenarios)) {
+    std::string text = read_text(f.path());
+    if (f.path().filename() == "blocking.toml") text = std::regex_replace(text, std::regex(R"(\nseed = 1\n)"), "\nseed = 7\n");
+    if (f.path().filename() == "biased.toml") text = std::regex_replace(text, std::regex("bias = -10.0"), "bias = 10.0");
+    std::ofstream(dir / f.path().filename()) << text;
+  }
+  return dir;
+}
+
+TEST(ReproCommands, PerturbedInputsMoveTheProseWithTheTables) {
+  const fs::path scenarios = perturbed_scenarios(), dir = temp("repro-perturbed");
+  ASSERT_EQ(exit_code("reproduce --quick --threads 2 --scenarios " + scenarios.string() + " --out " + dir.string()), 0);
+  const std::string text = read_text(dir / "REPORT.md");
+  EXPECT_THAT(text, ::testing::HasSubstr("`scenarios/blocking.toml` (seed 7)"));
+  sidestep::report_reading::expect_prose_cites_its_tables(text);
+  // b1 = +10 leaves A1 on its unbiased side: the claim follows the sign (the
+  // shipped b1 = -10 moves it to the other side, checked above on the real files).
+  const std::vector<std::string> side =
+      sidestep::report_reading::table_row(text, "A1's strongest opinion (its sign: the side)");
+  ASSERT_EQ(side.size(), 3u);
+  EXPECT_EQ(side[1][0], side[2][0]) << side[1] << " " << side[2];
+  EXPECT_THAT(text, ::testing::HasSubstr("it passes on the same side, unlike the paper"));
+  fs::remove_all(dir);
+  fs::remove_all(scenarios);
+}
+
+TEST(ReproCommands, ReproduceNamesABrokenScenarioAndExitsTwo) {
+  const fs::path scenarios = perturbed_scenarios(), dir = temp("repro-broken");
+  std::ofstream(scenarios / "eight.toml") << "[model]\nradius = -1\n";
+  const int status = std::system((kBin + " reproduce --quick --threads 2 --scenarios " + scenarios.string() +
+                                  " --out " + dir.string() + " 2>" + (dir.string() + ".err")).c_str());
+  EXPECT_EQ(WEXITSTATUS(status), 2);
+  EXPECT_THAT(read_text(dir.string() + ".err"), ::testing::HasSubstr("eight.toml"));
+  EXPECT_FALSE(fs::exists(dir / "REPORT.md"));
+  fs::remove_all(dir);
+  fs::remove(dir.string() + ".err");
+  fs::remove_all(scenarios);
 }
 
 }  // namespace
