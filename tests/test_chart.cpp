@@ -165,5 +165,26 @@ TEST(Chart, InsetTakesTheCornerWithoutDataAndShadesItsSpan) {
   EXPECT_EQ(band[1], 236);
 }
 
+TEST(Chart, HeatMapLegendTakesTheQuietestCornerFreeOfMarks) {
+  // 8 x 8 cells: the left half is uniform, the right half alternates column by
+  // column; a mark sits in the top left, which the tie order would prefer.
+  HeatMap m;
+  m.nx = m.ny = 8, m.x0 = 0, m.x1 = 8, m.y0 = 0, m.y1 = 8;
+  for (int iy = 0; iy < 8; ++iy)
+    for (int ix = 0; ix < 8; ++ix) m.values.push_back(ix < 4 ? 5.0 : 9.0 * (ix % 2));
+  m.marks.push_back({0.5, 7.5, "a start", {255, 255, 255}, Shape::circle, 6});
+  const Image img = draw_heat_map(m, test_font(), 800, 600);
+  // Frame 82..670 x 44..536. Inside the frame only the legend box is white.
+  auto white = [&](int x0, int y0) {
+    int n = 0;
+    for (int y = y0; y < y0 + 4; ++y)
+      for (int x = x0; x < x0 + 20; ++x) n += pixel(img, x, y)[0] == 255 && pixel(img, x, y)[1] == 255;
+    return n;
+  };
+  EXPECT_EQ(white(92, 502), 80);  // bottom left, just inside the box (8 px from the frame, 28 px tall)
+  EXPECT_EQ(white(92, 54), 0);    // top left: cells round the mark
+  EXPECT_EQ(white(620, 54), 0);   // top right: cells
+}
+
 }  // namespace
 }  // namespace sidestep::chart
