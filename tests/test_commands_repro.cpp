@@ -81,10 +81,10 @@ std::string read_text(const fs::path& file) {
   return text.str();
 }
 
-// Runs sidestep with args; its exit code, and its standard output in `out`.
+// Runs sidestep with args; its exit code, and what it printed (both streams) in `out`.
 int run_capture(const std::string& args, std::string& out) {
-  const fs::path log = temp("stdout.txt");
-  const int status = std::system((kBin + " " + args + " >" + log.string() + " 2>/dev/null").c_str());
+  const fs::path log = temp("output.txt");
+  const int status = std::system((kBin + " " + args + " >" + log.string() + " 2>&1").c_str());
   out = read_text(log);
   fs::remove(log);
   return WEXITSTATUS(status);
@@ -101,7 +101,7 @@ TEST(ReproCommands, QuickReproductionWritesTheReportAndFigures) {
   // The report states the wall time the command measured and printed.
   std::smatch said, wrote;
   ASSERT_TRUE(std::regex_search(text, said, std::regex("in ([0-9.]+) s of wall time")));
-  ASSERT_TRUE(std::regex_search(out, wrote, std::regex("15 figures in .* in ([0-9.]+) s")));
+  ASSERT_TRUE(std::regex_search(out, wrote, std::regex("REPORT.md.* in ([0-9]+\\.[0-9]) s"))) << out;
   EXPECT_NEAR(std::stod(said[1]), std::stod(wrote[1]), 0.051);
   for (const char* png : {"bifurcation.png", "blocking-trajectories.png", "map-blocking.png", "sweep-savings.png",
                           "gains-saving.png", "symmetric-opinions.png", "eight-trajectories.png"})

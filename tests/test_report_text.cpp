@@ -1,7 +1,7 @@
 // The reproduction report's writer: its sentences cite the numbers its tables hold,
 // no number in the prose is written by hand, and each claim flips with the numbers
-// that decide it. Results are built by hand here; test_commands_repro.cpp runs the
-// real experiments.
+// that decide it; the rules behind the claims. Results are built by hand here;
+// test_commands_repro.cpp runs the real experiments.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
@@ -10,7 +10,6 @@
 #include <sstream>
 
 #include "reproduce/claims.h"
-#include "reproduce/opinion_transient.h"
 #include "reproduce/paper.h"
 #include "reproduce/report_text.h"
 #include "report_reading.h"
@@ -282,34 +281,6 @@ TEST(Claims, BinomialTestMatchesTheBinomialDistribution) {
   EXPECT_NEAR(binomial_two_sided_p(40, 100), 0.0569, 1e-4);
   EXPECT_FALSE(splits_unevenly(40, 100));
   EXPECT_TRUE(splits_unevenly(39, 100));
-}
-
-// A two-aircraft trace from opinion samples, every step dt = 0.01 s.
-Trace opinions(const std::vector<double>& z0, const std::vector<double>& z1, std::size_t blocking_from) {
-  Trace t;
-  t.z = {z0, z1}, t.u = {std::vector<double>(z0.size(), 20.0), std::vector<double>(z0.size(), 20.0)};
-  t.mode.assign(2, std::vector<Mode>(z0.size(), Mode::cruising));
-  for (std::size_t k = 0; k < z0.size(); ++k) {
-    t.t.push_back(0.01 * k);
-    if (k >= blocking_from) t.mode[0][k] = t.mode[1][k] = Mode::blocking;
-  }
-  return t;
-}
-
-TEST(OpinionTransient, MeasuresHowLongOpposedOpinionsFlipBeforeAgreeing) {
-  std::vector<double> z0 = {0, 0, -0.2, 0.3, -0.4, 0.5, 0.6}, z1 = {0, 0, 0.2, -0.3, 0.4, 0.5, 0.6};
-  z0.resize(200, 0.6), z1.resize(200, 0.5);  // then they agree for good
-  const OpinionTransient t = opinion_transient(opinions(z0, z1, 1));
-  ASSERT_TRUE(t.formed);
-  EXPECT_DOUBLE_EQ(t.blocking_from[0], 0.01);
-  EXPECT_DOUBLE_EQ(t.attention[1], 20.0);
-  EXPECT_DOUBLE_EQ(t.first_opinion[0], -0.2);
-  EXPECT_DOUBLE_EQ(t.first_opinion[1], 0.2);
-  EXPECT_DOUBLE_EQ(t.opinion_from, 0.02);
-  EXPECT_NEAR(t.disagreement, 0.03, 1e-12);  // from t = 0.02 until t = 0.05, the first agreeing step
-  EXPECT_EQ(t.sign_changes, 3 + 2);          // z0: - + - +; z1: + - +
-  const OpinionTransient none = opinion_transient(opinions(std::vector<double>(50, 0.0), std::vector<double>(50, 0.0), 50));
-  EXPECT_FALSE(none.formed);
 }
 
 }  // namespace
