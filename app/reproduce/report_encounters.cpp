@@ -98,7 +98,7 @@ void write_symmetric(std::ostringstream& md, const ReproductionResults& r) {
     std::string caption = "Opinions in the " + std::string(run.anticlockwise ? "anticlockwise" : "clockwise") +
                           " swap, seed " + std::to_string(run.seed);
     if (run.transient.formed) caption += "; the inset enlarges the first second after the first opinion (shaded)";
-    caption += ". When the filter first activates, " + transient_sentence(run.transient, a, b, r.settings.dt) + ".";
+    caption += ". In this run " + transient_sentence(run.transient, a, b, r.settings.dt) + ".";
     figure(md, figure_files::kSymmetricOpinions, caption);
   }
 }

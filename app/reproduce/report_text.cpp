@@ -147,8 +147,8 @@ void write_differences(std::ostringstream& md, const ReproductionResults& r) {
   md << "- **Opinion signs**: in " << sym.unequal_opinion_runs << " of " << sym.seeds
      << " symmetric runs with opinions one aircraft's integral of |z| dt is less than "
      << general(100 * kUnequalOpinionRatio) << " % of the other's"
-     << (2 * sym.unequal_opinion_runs > sym.seeds ? " (most runs: the aircraft do not settle on opinions of equal "
-                                                    "size)"
+     << (2 * sym.unequal_opinion_runs > sym.seeds ? ": in most runs the aircraft do not settle on opinions of equal "
+                                                    "size"
                                                   : "")
      << "; so we judge the swap by its geometry (the turning sense of the line between the two), not by the "
         "signs of z.\n";
