@@ -65,7 +65,9 @@ inline void expect_prose_cites_its_tables(const std::string& text) {
   // The biased encounter: the side claim follows the signs in the table.
   const std::vector<std::string> side = table_row(text, "A1's strongest opinion (its sign: the side)");
   ASSERT_EQ(side.size(), 3u);
-  EXPECT_THAT(text, HasSubstr(side[1][0] != side[2][0] ? "it passes on the other side" : "it passes on the same side"));
+  auto sign = [](const std::string& cell) { return cell[0] == '-' ? -1 : cell[0] == '+' ? 1 : 0; };
+  EXPECT_THAT(text, HasSubstr(sign(side[1]) * sign(side[2]) < 0 ? "it passes on the other side"
+                                                                 : "it passes on the same side"));
 }
 
 }  // namespace sidestep::report_reading

@@ -134,7 +134,8 @@ TEST(ReproCommands, PerturbedInputsMoveTheProseWithTheTables) {
   const std::vector<std::string> side =
       sidestep::report_reading::table_row(text, "A1's strongest opinion (its sign: the side)");
   ASSERT_EQ(side.size(), 3u);
-  EXPECT_EQ(side[1][0], side[2][0]) << side[1] << " " << side[2];
+  EXPECT_EQ(side[1][0], '+') << side[1];
+  EXPECT_EQ(side[2][0], '+') << side[2];
   EXPECT_THAT(text, ::testing::HasSubstr("it passes on the same side, unlike the paper"));
   fs::remove_all(dir);
   fs::remove_all(scenarios);

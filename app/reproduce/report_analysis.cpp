@@ -161,7 +161,9 @@ void write_maps(std::ostringstream& md, const ReproductionResults& r) {
   md << ". With gamma < 0 an aircraft never arrives within " << general(g.duration) << " s in "
      << g.negative_unarrived << " of " << g.negative_cells << " cells (grey: no saving defined), and the longest "
      << "blocking with opinions there is " << seconds(g.negative_longest_blocking)
-     << (r.bifurcation.dissensus ? "; section 6 finds the stable opinions disagreeing for negative gamma (dissensus)" : "")
+     << (r.bifurcation.dissensus ? "; section 6 finds the stable opinions disagreeing for gamma = " +
+                                       general(r.bifurcation.dissensus_gamma) + " (dissensus)"
+                                 : "")
      << ".";
   if (g.zero_cells > 0) {
     md << " With gamma = 0 the largest |saving| in the column's " << g.zero_cells << " cells is "

@@ -25,6 +25,7 @@ std::string fixed(double v, int decimals) {
 
 std::string signed_fixed(double v, int decimals) {
   if (std::isnan(v)) return "-";
+  if (v == 0.0) return fixed(0.0, decimals);  // exactly zero: no sign to show
   char buf[64];
   std::snprintf(buf, sizeof buf, "%+.*f", decimals, v);
   return buf;

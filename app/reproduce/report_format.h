@@ -7,7 +7,7 @@
 namespace sidestep::app::repro {
 
 std::string fixed(double v, int decimals);       // 12.35
-std::string signed_fixed(double v, int decimals);  // +1.04
+std::string signed_fixed(double v, int decimals);  // +1.04, -0.20; 0.00 for exactly 0
 std::string general(double v);                   // shortest exact form: 0.01, 200, -4
 std::string percent(double fraction);            // 0.1234 -> "12.3 %"
 std::string seconds(double s);                   // "1.09 s"
