@@ -68,6 +68,8 @@ ColourScale scale_of(const HeatMap& m) {
     if (std::isfinite(v)) lo = std::min(lo, v), hi = std::max(hi, v);
   ColourScale s{m.value_range.value_or(Range{std::isfinite(lo) ? lo : 0.0, std::isfinite(hi) ? hi : 1.0}),
                 m.diverging};
+  if (s.diverging)  // centred on zero: white is always on the bar, even if every value has one sign
+    s.range.low = std::min(s.range.low, 0.0), s.range.high = std::max(s.range.high, 0.0);
   if (s.range.high - s.range.low < 1e-12) s.range.high = s.range.low + 1.0;
   return s;
 }

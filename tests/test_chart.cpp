@@ -106,6 +106,12 @@ TEST(Chart, DivergingMapGivesEachSignItsOwnEndOfTheScale) {
   EXPECT_EQ(white[1], 255);
   EXPECT_EQ(red[0], 178);
   EXPECT_EQ(red[1], 24);
+  // Gains only: the bar still starts at 0, white; 10 of 15 is a mid red, not the palest.
+  m.values = {10.0, 15.0, 15.0};
+  const Image gains = draw_heat_map(m, test_font(), 400, 300);
+  const std::uint8_t* bar_bottom = pixel(gains, 270 + 22 + 9, 234);  // colour bar x 292..310, frame bottom 236
+  EXPECT_GT(bar_bottom[1], 240);
+  EXPECT_LT(pixel(gains, 113, 140)[1], 120);  // 10: green well below white's 255
 }
 
 // Columns and rows of pixels of one colour.
