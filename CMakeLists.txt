@@ -23,6 +23,7 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 
 add_subdirectory(core)
 add_subdirectory(render)
+add_subdirectory(outputs)
 add_subdirectory(app)
 
 include(CTest)

@@ -35,7 +35,6 @@ add_executable(sidestep
   cmd_reproduce.cpp
   cmd_run.cpp
   cmd_sweep.cpp
-  frame_output.cpp
   main.cpp
   options.cpp
   progress_bar.cpp
@@ -43,10 +42,9 @@ add_executable(sidestep
   summary_output.cpp
   sweep_output.cpp
   trace_csv.cpp
-  video_encoder.cpp
 )
 target_compile_definitions(sidestep PRIVATE SIDESTEP_VERSION="${PROJECT_VERSION}"
   SIDESTEP_SCENARIOS="${PROJECT_SOURCE_DIR}/scenarios")
-target_link_libraries(sidestep PRIVATE sidestep_reproduce sidestep_core sidestep_chart sidestep_render sidestep_offscreen
+target_link_libraries(sidestep PRIVATE sidestep_reproduce sidestep_core sidestep_chart sidestep_outputs
                       sidestep_warnings nlohmann_json::nlohmann_json)
 add_subdirectory(editor)

@@ -9,28 +9,6 @@
 
 namespace sidestep::app {
 
-nlohmann::json bifurcation_json(const OpinionParams& p, const BifurcationDiagram& d,
-                                double u_low, double u_high) {
-  nlohmann::json branches = nlohmann::json::array();
-  for (const Branch& b : d.branches) {
-    nlohmann::json points = nlohmann::json::array();
-    for (const Equilibrium& e : b.points)
-      points.push_back({{"u", e.u}, {"z1", e.z1}, {"z2", e.z2},
-                        {"max_real_eigenvalue", e.max_real_eigenvalue}});
-    branches.push_back({{"sign_z1", b.sign1}, {"sign_z2", b.sign2}, {"stable", b.stable},
-                        {"points", points}});
-  }
-  return {{"critical_attention", d.critical_attention},
-          {"critical_attention_closed_form", critical_attention(p)},
-          {"first_branch_u", d.first_branch_u},
-          {"damping", p.damping},
-          {"self_weight", p.self_weight},
-          {"other_weight", p.other_weight},
-          {"bias", 0.0},
-          {"u_range", {u_low, u_high}},
-          {"branches", branches}};
-}
-
 chart::LineChart bifurcation_chart(const OpinionParams& p, const BifurcationDiagram& d) {
   chart::LineChart c;
   char title[160];

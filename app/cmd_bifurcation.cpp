@@ -5,8 +5,8 @@
 #include "bifurcation_plot.h"
 #include "commands.h"
 #include "core/opinion.h"
-#include "core/scenario_io.h"
 #include "options.h"
+#include "outputs/bifurcation_json.h"
 #include "summary_output.h"
 
 namespace sidestep::app {
@@ -31,21 +31,6 @@ options:
   --help                   this text
 )";
 
-// The opinion parameters after --set, checked like a scenario file's.
-OpinionParams opinion_params(const std::vector<std::string>& sets) {
-  Scenario s = default_scenario();
-  s.aircraft = {{"A1", {0, 0}, {1, 0}, 0.0, {}, {}}, {"A2", {0, 5}, {1, 5}, 0.0, {}, {}}};
-  for (const std::string& set : sets)
-    if (set.rfind("opinion.", 0) != 0)
-      throw UsageError{"--set " + set + ": only opinion.KEY=VALUE applies here"};
-  const ScenarioLoad load = parse_scenario(to_toml(s), "the defaults", sets);
-  if (!load.ok()) throw UsageError{load.error};
-  const OpinionParams& p = load.scenario.opinion;
-  if (!(p.damping > 0) || !(p.self_weight + std::abs(p.other_weight) > 0))
-    throw UsageError{"--set: need damping > 0 and self_weight + |other_weight| > 0"};
-  return p;
-}
-
 }  // namespace
 
 int bifurcation_command(const Args& args) {
@@ -57,7 +42,9 @@ int bifurcation_command(const Args& args) {
     }
     if (!opt.positionals().empty()) throw UsageError{"takes no positional arguments"};
     if (!opt.has("--json") && !opt.has("--out")) throw UsageError{"give --json and/or --out"};
-    const OpinionParams p = opinion_params(opt.values("--set"));
+    std::string params_error;
+    const OpinionParams p = outputs::bifurcation_params(opt.values("--set"), params_error);
+    if (!params_error.empty()) throw UsageError{params_error};
     const double u_max = opt.number("--u-max", 1e-9).value_or(3.0 * critical_attention(p));
     const int steps = static_cast<int>(opt.integer("--steps", 2).value_or(300));
     const BifurcationDiagram d = bifurcation_diagram(p, 0.0, u_max, steps);
@@ -69,7 +56,7 @@ int bifurcation_command(const Args& args) {
       if (!error.empty()) throw UsageError{error};
     }
     if (const auto json = opt.value("--json")) {
-      const std::string error = write_json(*json, bifurcation_json(p, d, 0.0, u_max));
+      const std::string error = write_json(*json, outputs::bifurcation_json(p, d, 0.0, u_max));
       if (!error.empty()) throw UsageError{error};
     }
     if (opt.value("--json") != "-")

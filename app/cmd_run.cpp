@@ -7,6 +7,7 @@
 #include "core/run.h"
 #include "core/scenario_io.h"
 #include "options.h"
+#include "outputs/summary_json.h"
 #include "scenario_options.h"
 #include "summary_output.h"
 #include "trace_csv.h"
@@ -95,7 +96,7 @@ int run_command(const Args& args) {
         print_summary(stdout, b), std::fputc('\n', stdout);
         print_comparison(stdout, a, b);
       }
-      out = {{"filter_only", summary_json(a)}, {"with_opinion", summary_json(b)}};
+      out = {{"filter_only", outputs::summary_json(a)}, {"with_opinion", outputs::summary_json(b)}};
       passed = check_passed(a) && check_passed(b);
     } else {
       StepObserver observer;
@@ -107,7 +108,7 @@ int run_command(const Args& args) {
       }
       const Summary s = run(load.scenario, observer, threads).summary;
       if (!quiet) print_summary(stdout, s);
-      out = summary_json(s);
+      out = outputs::summary_json(s);
       passed = check_passed(s);
     }
 

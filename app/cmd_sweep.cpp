@@ -11,6 +11,7 @@
 #include "core/sweep_csv.h"
 #include "core/sweep_spec.h"
 #include "options.h"
+#include "outputs/sweep_json.h"
 #include "summary_output.h"
 #include "sweep_output.h"
 
@@ -136,12 +137,7 @@ int sweep_command(const Args& args) {
     const double seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     const SweepSummary summary = summarise(records);
-    nlohmann::json json = sweep_json(summary);
-    json["seed"] = spec.seed;  // also for an empty shard
-    if (shard.n > 1) {
-      json["shard"] = std::to_string(shard.k) + "/" + std::to_string(shard.n);
-      json["runs_total"] = spec.runs;
-    }
+    const nlohmann::json json = outputs::sweep_shard_json(summary, spec, shard.k, shard.n);
     std::fprintf(stderr, "sidestep sweep: %lld runs (%lld simulations) in %.3f s on %d thread%s\n",
                  static_cast<long long>(records.size()),
                  static_cast<long long>(2 * records.size()), seconds, threads, threads == 1 ? "" : "s");
@@ -193,7 +189,7 @@ int merge_command(const Args& args) {
                          " in the shards (overlapping or missing shard?)"};
     check_writable(opt);
     const SweepSummary summary = summarise(all);
-    return write_outputs(opt, "merge", summary, sweep_json(summary), all, aircraft);
+    return write_outputs(opt, "merge", summary, outputs::sweep_json(summary), all, aircraft);
   } catch (const UsageError& e) {
     std::fprintf(stderr, "sidestep merge: %s\n", e.message.c_str());
     return 2;

@@ -6,39 +6,6 @@
 
 namespace sidestep::app {
 
-nlohmann::json summary_json(const Summary& s) {
-  nlohmann::json j;
-  j["scenario"] = s.scenario;
-  j["seed"] = s.seed;
-  j["opinion"] = s.opinion;
-  j["dt"] = s.dt;
-  j["steps"] = s.steps;
-  j["time"] = s.time;
-  j["radius"] = s.radius;
-  j["min_separation"] = std::isfinite(s.min_separation) ? nlohmann::json(s.min_separation)
-                                                        : nlohmann::json(nullptr);
-  j["safety_violations"] = s.safety_violations;
-  j["separation_tolerance"] = s.separation_tolerance;
-  j["infeasible_steps"] = s.infeasible_steps;
-  j["aircraft"] = nlohmann::json::array();
-  for (const AircraftSummary& a : s.aircraft) {
-    j["aircraft"].push_back({
-        {"id", a.id},
-        {"name", a.name},
-        {"arrived", a.arrived},
-        {"flight_time", a.flight_time ? nlohmann::json(*a.flight_time) : nlohmann::json(nullptr)},
-        {"path_length", a.path_length},
-        {"straight_distance", a.straight_distance},
-        {"time_cruising", a.time_cruising},
-        {"time_avoiding", a.time_avoiding},
-        {"time_blocking", a.time_blocking},
-        {"final_opinion", a.final_opinion},
-    });
-  }
-  j["warnings"] = s.warnings;
-  return j;
-}
-
 void print_summary(std::FILE* to, const Summary& s) {
   std::fprintf(to, "%s: %s, seed %llu, dt %g s, stopped at %.2f s\n", s.scenario.c_str(),
                s.opinion ? "opinion-guided filter" : "filter only", s.seed, s.dt, s.time);

@@ -1,13 +1,11 @@
 #pragma once
-// The run summary as JSON (CLI.md keys) and as a one-screen table for people.
+// The run summary as a one-screen table for people (its JSON: outputs/summary_json.h).
 #include <cstdio>
 #include <nlohmann/json.hpp>
 
 #include "core/metrics.h"
 
 namespace sidestep::app {
-
-nlohmann::json summary_json(const Summary& s);
 
 void print_summary(std::FILE* to, const Summary& s);
 

@@ -13,10 +13,6 @@ namespace sidestep::app {
 
 namespace {
 
-nlohmann::json number_or_null(double v) {
-  return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr);
-}
-
 void draw_bar(std::int64_t done, std::int64_t total, const char* label) {
   constexpr int kWidth = 40;
   const int filled = total ? static_cast<int>(kWidth * done / total) : kWidth;
@@ -27,27 +23,6 @@ void draw_bar(std::int64_t done, std::int64_t total, const char* label) {
 }
 
 }  // namespace
-
-nlohmann::json sweep_json(const SweepSummary& s) {
-  return {{"runs", s.runs},
-          {"seed", s.seed},
-          {"mean_saving", number_or_null(s.mean_saving)},
-          {"median_saving", number_or_null(s.median_saving)},
-          {"mean_saving_blocked_runs", number_or_null(s.mean_saving_blocked_runs)},
-          {"savings_counted", s.savings_counted},
-          {"blocked_after", kBlockedAfter},
-          {"blocked_runs_filter_only", s.blocked_runs_filter_only},
-          {"blocked_runs_with_opinion", s.blocked_runs_with_opinion},
-          {"max_blocking_with_opinion", s.max_blocking_with_opinion},
-          {"safety_violations", s.safety_violations},
-          {"safety_violations_filter_only", s.safety_violations_filter_only},
-          {"safety_violations_with_opinion", s.safety_violations_with_opinion},
-          {"min_separation", number_or_null(s.min_separation)},
-          {"min_separation_filter_only", number_or_null(s.min_separation_filter_only)},
-          {"min_separation_with_opinion", number_or_null(s.min_separation_with_opinion)},
-          {"unarrived_filter_only", s.unarrived_filter_only},
-          {"unarrived_with_opinion", s.unarrived_with_opinion}};
-}
 
 void print_sweep_summary(std::FILE* to, const SweepSummary& s) {
   std::fprintf(to, "sweep of %lld runs (seed %llu), each flown filter-only and with opinions\n",

@@ -1,17 +1,15 @@
 #pragma once
-// Sweep summaries as JSON (CLI.md keys) and for people; the progress bar.
+// Sweep summaries for people (their JSON: outputs/sweep_json.h), the per-run CSV
+// file, and the progress bar.
 #include <atomic>
 #include <cstdint>
 #include <cstdio>
-#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
 #include "core/sweep.h"
 
 namespace sidestep::app {
-
-nlohmann::json sweep_json(const SweepSummary& s);
 
 void print_sweep_summary(std::FILE* to, const SweepSummary& s);
 

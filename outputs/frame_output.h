@@ -6,7 +6,7 @@
 
 #include "render/image_io.h"
 
-namespace sidestep::app {
+namespace sidestep::outputs {
 
 enum class OutputKind { png, frames, mp4 };
 
@@ -21,8 +21,9 @@ class FrameOutput {
   virtual std::string finish() = 0;  // "" once the output is in place
 };
 
-// Opens the output (checks it can be written); null and error on failure.
+// Opens the output (checks it can be written); null and error on failure. An .mp4
+// needs an even width and height (H.264, yuv420p).
 std::unique_ptr<FrameOutput> open_output(OutputKind kind, const std::string& path, int width,
                                          int height, double fps, std::string& error);
 
-}  // namespace sidestep::app
+}  // namespace sidestep::outputs

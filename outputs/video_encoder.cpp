@@ -13,7 +13,7 @@
 
 extern char** environ;
 
-namespace sidestep::app {
+namespace sidestep::outputs {
 
 std::string find_ffmpeg() {
   if (const char* env = std::getenv("SIDESTEP_FFMPEG"); env && *env)
@@ -118,4 +118,4 @@ std::string VideoEncoder::finish() {
   return "";
 }
 
-}  // namespace sidestep::app
+}  // namespace sidestep::outputs

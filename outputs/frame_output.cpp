@@ -8,7 +8,7 @@
 #include "core/atomic_file.h"
 #include "video_encoder.h"
 
-namespace sidestep::app {
+namespace sidestep::outputs {
 
 namespace fs = std::filesystem;
 
@@ -16,13 +16,13 @@ OutputKind output_kind(const std::string& path, std::string& error) {
   error.clear();
   std::error_code ec;
   const fs::path p(path);
-  if (path.empty()) error = "--out: empty path";
+  if (path.empty()) error = "empty output path";
   else if (fs::is_directory(p, ec) || path.back() == '/') return OutputKind::frames;
   else if (p.extension() == ".png") return OutputKind::png;
   else if (p.extension() == ".mp4") return OutputKind::mp4;
   else if (p.extension().empty()) return OutputKind::frames;
   else
-    error = "--out " + path + ": unknown extension '" + p.extension().string() +
+    error = path + ": unknown extension '" + p.extension().string() +
             "' (use .mp4, .png, or a folder for numbered PNG frames)";
   return OutputKind::png;
 }
@@ -134,10 +134,6 @@ std::unique_ptr<FrameOutput> open_output(OutputKind kind, const std::string& pat
       return error.empty() ? std::move(out) : nullptr;
     }
     case OutputKind::mp4: {
-      if (width % 2 != 0 || height % 2 != 0) {
-        error = "--width and --height must be even for an .mp4 (H.264, yuv420p)";
-        return nullptr;
-      }
       auto out = std::make_unique<VideoOutput>();
       error = out->open(path, width, height, fps);
       return error.empty() ? std::move(out) : nullptr;
@@ -146,4 +142,4 @@ std::unique_ptr<FrameOutput> open_output(OutputKind kind, const std::string& pat
   return nullptr;
 }
 
-}  // namespace sidestep::app
+}  // namespace sidestep::outputs

@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-namespace sidestep::app {
+namespace sidestep::outputs {
 
 // The ffmpeg executable on PATH (or $SIDESTEP_FFMPEG), or "" if there is none.
 std::string find_ffmpeg();
@@ -32,4 +32,4 @@ class VideoEncoder {
   int pid_ = -1;
 };
 
-}  // namespace sidestep::app
+}  // namespace sidestep::outputs

@@ -1,0 +1,264 @@
+#include "render_file.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <memory>
+#include <vector>
+
+#include "core/recording.h"
+#include "frame_output.h"
+#include "render/frame_target.h"
+#include "render/offscreen/osmesa_context.h"
+#include "render/opinion_plot.h"
+#include "render/renderer.h"
+
+namespace sidestep::outputs {
+
+namespace {
+
+constexpr int kMaxPixels = 8192;  // px, per side
+constexpr double kMaxFps = 240.0;
+
+struct Panel {
+  Scenario scenario;
+  RecordedRun run;
+  std::string label, note;
+};
+
+// The header's second line: each flight time (or a summary of many), and the
+// longest time an aircraft spent blocking.
+std::string flight_times(const Summary& s) {
+  char buf[160];
+  std::string out;
+  double blocking = 0.0;
+  for (const AircraftSummary& a : s.aircraft) blocking = std::max(blocking, a.time_blocking);
+  if (s.aircraft.size() <= 4) {
+    for (const AircraftSummary& a : s.aircraft) {
+      const char* sep = out.empty() ? "flight time" : " \xC2\xB7";
+      if (a.flight_time)
+        std::snprintf(buf, sizeof buf, "%s %s %.1f s", sep, a.name.c_str(), *a.flight_time);
+      else
+        std::snprintf(buf, sizeof buf, "%s %s did not arrive", sep, a.name.c_str());
+      out += buf;
+    }
+  } else {
+    std::size_t arrived = 0;
+    double total = 0.0, longest = 0.0;
+    for (const AircraftSummary& a : s.aircraft)
+      if (a.flight_time) ++arrived, total += *a.flight_time, longest = std::max(longest, *a.flight_time);
+    std::snprintf(buf, sizeof buf, "arrived %zu of %zu", arrived, s.aircraft.size());
+    out = buf;
+    if (arrived > 0) {
+      std::snprintf(buf, sizeof buf, " \xC2\xB7 flight time mean %.1f s, longest %.1f s",
+                    total / static_cast<double>(arrived), longest);
+      out += buf;
+    }
+  }
+  if (blocking >= 0.05) {
+    std::snprintf(buf, sizeof buf, " \xC2\xB7 blocking up to %.1f s", blocking);
+    out += buf;
+  }
+  return out;
+}
+
+// The recording interval: every video frame, but at most ~20 M aircraft-frames kept.
+double record_interval(const Scenario& s, double wanted) {
+  const double steps = s.sim.duration / s.sim.dt;
+  const double budget = 2.0e7 / std::max<double>(1.0, static_cast<double>(s.aircraft.size()));
+  return std::max({wanted, s.sim.dt, s.sim.duration / std::max(1.0, std::min(steps, budget))});
+}
+
+struct Job {
+  std::vector<Panel> panels;
+  std::optional<RecordedRun> ghost;  // the other mode, drawn faintly behind (ghost)
+  int width = 1280, height = 720;
+  int selected = -1;
+  bool figure = false;
+};
+
+// Draws all panels side by side at time t into the bound framebuffer.
+void draw_frame(render::Renderer& r, const Job& job, double t, float pixel_ratio) {
+  r.begin_frame(job.width, job.height, pixel_ratio);
+  const int count = static_cast<int>(job.panels.size());
+  const int w = job.width / count;
+  int divider_bottom = job.height;
+  // One world scale and one plot scale for all panels, so they compare directly.
+  render::Bounds bounds;
+  double span = 0.0, zl = 0.0;
+  for (const Panel& p : job.panels) {
+    const render::Bounds b = render::run_bounds(p.scenario, &p.run.recording);
+    bounds.add(b.min_x, b.min_y), bounds.add(b.max_x, b.max_y);
+    span = std::max(span, p.run.recording.end_time());
+    zl = std::max(zl, render::opinion_limit(p.run.recording));
+  }
+  if (job.figure) {
+    for (int k = 0; k < count; ++k) {
+      const Panel& p = job.panels[static_cast<std::size_t>(k)];
+      render::FigureInput fig;
+      fig.scenario = &p.scenario;
+      fig.run = &p.run.recording;
+      fig.title = p.label;
+      fig.subtitle = p.note;
+      fig.bounds = bounds;
+      fig.time_span = span, fig.z_limit = zl;
+      r.draw_figure(fig, {k * w, 0, w, job.height});
+    }
+  } else {
+    render::DrawOptions options;
+    options.selected = job.selected;
+    options.plot_time_span = span, options.plot_z_limit = zl;
+    // Side by side, one legend strip under all panels; alone, the panel has its own.
+    const int legend_h = count > 1 ? r.legend_height(job.width, options) : 0;
+    const int panel_h = job.height - legend_h;
+    options.legend = count == 1;
+    const render::Viewport first{0, 0, w, panel_h};
+    const render::Viewport scene = r.scene_viewport(first, options);
+    if (job.ghost) {
+      const render::Bounds b = render::run_bounds(job.panels[0].scenario, &job.ghost->recording);
+      bounds.add(b.min_x, b.min_y), bounds.add(b.max_x, b.max_y);
+    }
+    const render::Camera cam = render::fit_camera(bounds, scene, render::fit_margin(scene));
+    for (int k = 0; k < count; ++k) {
+      const Panel& p = job.panels[static_cast<std::size_t>(k)];
+      render::FrameInput in;
+      in.scenario = &p.scenario;
+      in.run = &p.run.recording;
+      in.time = t;
+      in.label = p.label, in.note = p.note;
+      in.options = options;
+      if (job.ghost) in.ghost = &job.ghost->recording;
+      // The camera is relative to each panel's scene, so one camera is one world scale.
+      r.draw(in, {k * w, 0, w, panel_h}, cam);
+    }
+    if (legend_h > 0) r.draw_legend({0, panel_h, job.width, legend_h}, options);
+    divider_bottom = panel_h;
+  }
+  if (count > 1) {
+    render::DrawList& d = r.scratch();
+    d.clear();
+    for (int k = 1; k < count; ++k)
+      d.line({static_cast<float>(k * w), 0}, {static_cast<float>(k * w), static_cast<float>(divider_bottom)},
+             2.0f, render::palette::grid);
+    r.submit(d);
+    d.clear();
+  }
+}
+
+// The panels (and the ghost) of the request, each simulated and recorded.
+Job simulate(const Scenario& s, const RenderRequest& request, OutputKind kind) {
+  Job job;
+  job.width = request.width, job.height = request.height;
+  job.figure = request.figure;
+  job.selected = request.select.value_or(s.aircraft.size() <= 4 ? 0 : -1);
+  const double interval =
+      record_interval(s, kind == OutputKind::mp4 ? request.speed / request.fps : 0.02);
+  const auto add_panel = [&](bool opinion, const char* label) {
+    Panel& p = job.panels.emplace_back();
+    p.scenario = s;
+    p.scenario.opinion.enabled = opinion;
+    p.label = label;
+  };
+  if (request.compare) {
+    add_panel(false, "filter only (blocking baseline)");
+    add_panel(true, "with opinions");
+  } else {
+    add_panel(s.opinion.enabled, s.opinion.enabled ? "with opinions" : "filter only");
+  }
+  if (request.ghost) {
+    Scenario other = s;
+    other.opinion.enabled = !other.opinion.enabled;
+    job.ghost = record_run(other, interval);
+    job.panels[0].label += other.opinion.enabled ? " (grey: with opinions)" : " (grey: filter only)";
+  }
+  for (Panel& p : job.panels) {
+    p.run = record_run(p.scenario, interval);
+    p.note = flight_times(p.run.summary);
+  }
+  return job;
+}
+
+// Draws the job's frames into output; "" or an error.
+std::string draw_frames(const Job& job, const RenderRequest& request, OutputKind kind,
+                        FrameOutput& output, const RenderProgress& progress, long& frames) {
+  std::string err;
+  auto context = offscreen::OsmesaContext::create(job.width, job.height, err);
+  if (!context) return err;
+  const std::vector<unsigned char> font = render::read_default_font(err);
+  if (!err.empty()) return err;
+  auto renderer = render::Renderer::create(context->get_proc(), font, err);
+  if (!renderer) return err;
+  // Stills are supersampled 2x2; video frames are not (4x the fill on llvmpipe, and
+  // the H.264 encoder smooths edges anyway), see docs/rendering.md.
+  const int scale = request.supersample.value_or(kind == OutputKind::png) ? 2 : 1;
+  render::FrameTarget target(renderer->gl(), job.width, job.height, scale);
+  if (!target.error().empty()) return target.error();
+  target.bind();
+
+  double end = job.ghost ? job.ghost->recording.end_time() : 0.0;
+  for (const Panel& p : job.panels) end = std::max(end, p.run.recording.end_time());
+  render::Image image{job.width, job.height, {}};
+  frames = kind == OutputKind::png
+               ? 1
+               : std::max(1L, std::lround((end / request.speed + request.hold) * request.fps));
+  for (long k = 0; k < frames && err.empty(); ++k) {
+    const double t = kind == OutputKind::png
+                         ? request.time.value_or(end)
+                         : std::min(end, static_cast<double>(k) / request.fps * request.speed);
+    draw_frame(*renderer, job, t, target.scale());
+    target.read_rgba(image.rgba);
+    err = output.write(image);
+    if (progress) progress(k + 1, frames);
+  }
+  return err.empty() ? output.finish() : err;
+}
+
+}  // namespace
+
+std::string check_render_request(const RenderRequest& r, const Scenario& s,
+                                 const std::string& prefix) {
+  std::string err;
+  const OutputKind kind = output_kind(r.out, err);
+  if (!err.empty()) return err;
+  const auto named = [&](const char* field) { return prefix + field; };
+  for (const auto& [field, v] : {std::pair{"width", r.width}, {"height", r.height}})
+    if (v < 1 || v > kMaxPixels)
+      return named(field) + ": must be from 1 to " + std::to_string(kMaxPixels) + " pixels";
+  if (!(r.fps >= 1e-3 && r.fps <= kMaxFps)) return named("fps") + ": must be from 0.001 to 240";
+  if (!(r.speed >= 1e-6 && std::isfinite(r.speed)))
+    return named("speed") + ": must be a finite number of at least 1e-6";
+  if (!(r.hold >= 0.0 && std::isfinite(r.hold)))
+    return named("hold") + ": must be a finite number of at least 0 s";
+  if (r.time && !(*r.time >= 0.0 && std::isfinite(*r.time)))
+    return named("time") + ": must be a finite number of at least 0 s";
+  if (r.ghost && (r.compare || r.figure))
+    return named("ghost") + " draws one panel; it takes neither " + named("compare") +
+           " nor " + named("figure");
+  if (r.figure && kind != OutputKind::png) return named("figure") + " writes a .png";
+  if (r.time && kind != OutputKind::png)
+    return named("time") + " picks the moment of a .png frame";
+  if (kind == OutputKind::mp4 && (r.width % 2 != 0 || r.height % 2 != 0))
+    return named("width") + " and " + named("height") +
+           " must be even for an .mp4 (H.264, yuv420p)";
+  if (r.select && (*r.select < -1 || *r.select >= static_cast<int>(s.aircraft.size())))
+    return named("select") + ": the scenario has " + std::to_string(s.aircraft.size()) +
+           " aircraft (0-based; -1: none)";
+  return "";
+}
+
+RenderDone render_to_file(const Scenario& s, const RenderRequest& request,
+                          const RenderProgress& progress) {
+  RenderDone done;
+  const OutputKind kind = output_kind(request.out, done.error);
+  if (!done.error.empty()) return done;
+  done.still = kind == OutputKind::png;
+  // Open the output first: a bad path fails before any work and leaves nothing.
+  std::unique_ptr<FrameOutput> output =
+      open_output(kind, request.out, request.width, request.height, request.fps, done.error);
+  if (!output) return done;
+  const Job job = simulate(s, request, kind);
+  done.error = draw_frames(job, request, kind, *output, progress, done.frames);
+  return done;
+}
+
+}  // namespace sidestep::outputs
