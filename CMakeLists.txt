@@ -20,11 +20,25 @@ pkg_check_modules(SLEEF REQUIRED IMPORTED_TARGET sleef)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(Threads REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+# The Python module is built for, and tested with, Debian's interpreter: it sees
+# python3-numpy and python3-pytest, where a python3 that comes first on PATH (a
+# pyenv shim, say) may not. -DPython3_EXECUTABLE=... picks another one.
+if(EXISTS /usr/bin/python3)
+  set(Python3_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "The Python the module is built for")
+endif()
+find_package(Python3 3.9 REQUIRED COMPONENTS Interpreter Development.Module)
+find_package(pybind11 2.6 CONFIG REQUIRED)
+# The static libraries also go into the Python module (a shared object). GCC would
+# then assume their functions can be interposed and stop inlining them;
+# -fno-semantic-interposition keeps the code of the executables as it was.
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+add_compile_options($<$<CXX_COMPILER_ID:GNU>:-fno-semantic-interposition>)
 
 add_subdirectory(core)
 add_subdirectory(render)
 add_subdirectory(outputs)
 add_subdirectory(app)
+add_subdirectory(python)
 
 include(CTest)
 if(BUILD_TESTING)

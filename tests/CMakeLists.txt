@@ -42,4 +42,15 @@ add_dependencies(sidestep_tests sidestep sidestep-editor)
 include(GoogleTest)
 gtest_discover_tests(sidestep_tests DISCOVERY_TIMEOUT 60)
 
+# The Python module's pytest files, one CTest test each, run by the interpreter the
+# module was built for.
+file(GLOB python_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/python/test_*.py)
+foreach(test_file ${python_tests})
+  get_filename_component(name ${test_file} NAME_WE)
+  add_test(NAME python.${name}
+           COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${test_file})
+  set_tests_properties(python.${name} PROPERTIES ENVIRONMENT
+    "PYTHONPATH=${CMAKE_BINARY_DIR}/python;PYTHONDONTWRITEBYTECODE=1;SIDESTEP_BIN=${CMAKE_BINARY_DIR}/bin;SIDESTEP_SCENARIOS=${PROJECT_SOURCE_DIR}/scenarios")
+endforeach()
+
 add_subdirectory(bench)
