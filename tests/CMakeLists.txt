@@ -53,4 +53,13 @@ foreach(test_file ${python_tests})
     "PYTHONPATH=${CMAKE_BINARY_DIR}/python;PYTHONDONTWRITEBYTECODE=1;SIDESTEP_BIN=${CMAKE_BINARY_DIR}/bin;SIDESTEP_SCENARIOS=${PROJECT_SOURCE_DIR}/scenarios")
 endforeach()
 
+# Sweeps on a cluster (docs/cluster.md): 4 shards through GNU parallel, and a Slurm job
+# array on a one-node Slurm that the test starts and stops itself.
+foreach(engine parallel slurm)
+  add_test(NAME cluster.${engine}_sweep
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cluster/${engine}_sweep_test.sh $<TARGET_FILE:sidestep>
+                   ${PROJECT_SOURCE_DIR})
+endforeach()
+set_tests_properties(cluster.slurm_sweep PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
+
 add_subdirectory(bench)
