@@ -2,6 +2,8 @@
 // trace as numpy arrays (rows = recorded steps, columns = aircraft).
 #include <pybind11/stl.h>
 
+#include <algorithm>
+
 #include "bindings.h"
 #include "core/run.h"
 #include "json_to_python.h"
