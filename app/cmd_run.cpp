@@ -7,6 +7,7 @@
 #include "core/scenario_io.h"
 #include "options.h"
 #include "output_files.h"
+#include "outputs/summary_json.h"
 #include "scenario_options.h"
 #include "summary_output.h"
 #include "trace_csv.h"
@@ -84,12 +85,12 @@ int run_command(const Args& args) {
       if (const std::string e = trace_over_limit(load.scenario, limits); !e.empty())
         throw UsageError{e};
 
-    OutputFiles outputs(paths);
+    OutputFiles files(paths);
     std::ostream* csv = nullptr;
     std::ostream* json = nullptr;
     for (std::size_t k = 0; k < paths.size(); ++k)
-      (paths[k].option == "--csv" ? csv : json) = &outputs.stream(k);
-    const bool quiet = opt.has("--quiet") || outputs.any_to_stdout();
+      (paths[k].option == "--csv" ? csv : json) = &files.stream(k);
+    const bool quiet = opt.has("--quiet") || files.any_to_stdout();
 
     nlohmann::json out;
     bool passed = true;
@@ -104,7 +105,7 @@ int run_command(const Args& args) {
         print_summary(stdout, b), std::fputc('\n', stdout);
         print_comparison(stdout, a, b);
       }
-      out = {{"filter_only", summary_json(a)}, {"with_opinion", summary_json(b)}};
+      out = {{"filter_only", outputs::summary_json(a)}, {"with_opinion", outputs::summary_json(b)}};
       passed = check_passed(a) && check_passed(b);
     } else {
       StepObserver observer;
@@ -116,11 +117,11 @@ int run_command(const Args& args) {
       }
       const Summary s = run(load.scenario, observer, threads).summary;
       if (!quiet) print_summary(stdout, s);
-      out = summary_json(s);
+      out = outputs::summary_json(s);
       passed = check_passed(s);
     }
     if (json) *json << out.dump(2) << "\n";
-    outputs.commit();
+    files.commit();
     if (opt.has("--check") && !passed) {
       std::fprintf(stderr, "sidestep run: check failed (separation lost or an aircraft did "
                            "not arrive)\n");

@@ -13,6 +13,7 @@
 #include "core/sweep_spec.h"
 #include "options.h"
 #include "output_files.h"
+#include "outputs/sweep_json.h"
 #include "summary_output.h"
 #include "sweep_output.h"
 
@@ -92,18 +93,18 @@ std::vector<OutputPath> output_paths(const Options& opt) {
   return paths;
 }
 
-void write_outputs(const Options& opt, OutputFiles& outputs, const SweepSummary& summary,
+void write_outputs(const Options& opt, OutputFiles& files, const SweepSummary& summary,
                    const nlohmann::json& json, const ShardHeader& header,
                    const std::vector<RunRecord>& records, std::size_t aircraft) {
   const std::vector<OutputPath> paths = output_paths(opt);
-  if (!opt.has("--quiet") && !outputs.any_to_stdout()) print_sweep_summary(stdout, summary);
+  if (!opt.has("--quiet") && !files.any_to_stdout()) print_sweep_summary(stdout, summary);
   for (std::size_t k = 0; k < paths.size(); ++k) {
     if (paths[k].option == std::string("--csv"))
-      write_sweep_csv(outputs.stream(k), header, records, aircraft);
+      write_sweep_csv(files.stream(k), header, records, aircraft);
     else
-      outputs.stream(k) << json.dump(2) << "\n";
+      files.stream(k) << json.dump(2) << "\n";
   }
-  outputs.commit();
+  files.commit();
 }
 
 std::string read_text(const std::string& path) {
@@ -153,7 +154,7 @@ int sweep_command(const Args& args) {
             flights_over_limit(spec.base, 2.0 * static_cast<double>(block.last - block.first), limits);
         !e.empty())
       throw UsageError{"--runs " + std::to_string(spec.runs) + ": " + e};
-    OutputFiles outputs(output_paths(opt));
+    OutputFiles files(output_paths(opt));
 
     const auto t0 = std::chrono::steady_clock::now();
     const std::vector<RunRecord> records =
@@ -162,18 +163,14 @@ int sweep_command(const Args& args) {
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     SweepSummary summary = summarise(records);
     summary.seed = spec.seed;  // also for an empty shard
-    nlohmann::json json = sweep_json(summary);
-    if (shard.n > 1) {
-      json["shard"] = std::to_string(shard.k) + "/" + std::to_string(shard.n);
-      json["runs_total"] = spec.runs;
-    }
+    const nlohmann::json json = outputs::sweep_shard_json(summary, spec, shard.k, shard.n);
     std::fprintf(stderr, "sidestep sweep: %lld runs (%lld simulations) in %.3f s on %d thread%s\n",
                  static_cast<long long>(records.size()),
                  static_cast<long long>(2 * records.size()), seconds, threads, threads == 1 ? "" : "s");
     ShardHeader header;
     header.spec = path, header.spec_hash = text_hash(text), header.sets = opt.values("--set");
     header.seed = spec.seed, header.runs = spec.runs, header.shard = shard.k, header.shards = shard.n;
-    write_outputs(opt, outputs, summary, json, header, records, spec.base.aircraft.size());
+    write_outputs(opt, files, summary, json, header, records, spec.base.aircraft.size());
     return 0;
   } catch (const UsageError& e) {
     std::fprintf(stderr, "sidestep sweep: %s\n", e.message.c_str());
@@ -205,10 +202,10 @@ int merge_command(const Args& args) {
     }
     const MergedSweep merged = merge_shards(shards);
     if (!merged.ok()) throw UsageError{merged.error};
-    OutputFiles outputs(output_paths(opt));
+    OutputFiles files(output_paths(opt));
     SweepSummary summary = summarise(merged.records);
     summary.seed = merged.header.seed;
-    write_outputs(opt, outputs, summary, sweep_json(summary), merged.header, merged.records,
+    write_outputs(opt, files, summary, outputs::sweep_json(summary), merged.header, merged.records,
                   merged.aircraft_count);
     return 0;
   } catch (const UsageError& e) {

@@ -23,6 +23,8 @@ add_executable(sidestep_tests
   test_recording.cpp
   test_render_cli.cpp
   test_render_frame.cpp
+  test_report_text.cpp
+  test_reproduce_experiments.cpp
   test_scenario_errors.cpp
   test_separation_property.cpp
   test_shards.cpp
@@ -32,7 +34,7 @@ add_executable(sidestep_tests
   test_threads.cpp
   test_two_aircraft_equality.cpp
 )
-target_link_libraries(sidestep_tests PRIVATE sidestep_core sidestep_fuzz_inputs sidestep_chart sidestep_render
+target_link_libraries(sidestep_tests PRIVATE sidestep_reproduce sidestep_core sidestep_fuzz_inputs sidestep_chart sidestep_render
                       sidestep_offscreen sidestep_warnings GTest::gtest_main GTest::gmock
                       nlohmann_json::nlohmann_json)
 target_compile_definitions(sidestep_tests PRIVATE
@@ -44,6 +46,26 @@ target_compile_definitions(sidestep_tests PRIVATE
 add_dependencies(sidestep_tests sidestep sidestep-editor)
 include(GoogleTest)
 gtest_discover_tests(sidestep_tests DISCOVERY_TIMEOUT 60)
+
+# The Python module's pytest files, one CTest test each, run by the interpreter the
+# module was built for.
+file(GLOB python_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/python/test_*.py)
+foreach(test_file ${python_tests})
+  get_filename_component(name ${test_file} NAME_WE)
+  add_test(NAME python.${name}
+           COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${test_file})
+  set_tests_properties(python.${name} PROPERTIES ENVIRONMENT
+    "PYTHONPATH=${CMAKE_BINARY_DIR}/python;PYTHONDONTWRITEBYTECODE=1;SIDESTEP_BIN=${CMAKE_BINARY_DIR}/bin;SIDESTEP_SCENARIOS=${PROJECT_SOURCE_DIR}/scenarios")
+endforeach()
+
+# Sweeps on a cluster (docs/cluster.md): 4 shards through GNU parallel, and a Slurm job
+# array on a one-node Slurm that the test starts and stops itself.
+foreach(engine parallel slurm)
+  add_test(NAME cluster.${engine}_sweep
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cluster/${engine}_sweep_test.sh $<TARGET_FILE:sidestep>
+                   ${PROJECT_SOURCE_DIR})
+endforeach()
+set_tests_properties(cluster.slurm_sweep PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
 
 add_subdirectory(bench)
 add_subdirectory(fuzz)

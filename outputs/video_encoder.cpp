@@ -15,7 +15,7 @@
 
 extern char** environ;
 
-namespace sidestep::app {
+namespace sidestep::outputs {
 
 std::string find_ffmpeg() {
   if (const char* env = std::getenv("SIDESTEP_FFMPEG"); env && *env)
@@ -126,4 +126,4 @@ std::string VideoEncoder::finish() {
   return "";
 }
 
-}  // namespace sidestep::app
+}  // namespace sidestep::outputs
