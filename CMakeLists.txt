@@ -36,9 +36,7 @@ add_compile_options($<$<CXX_COMPILER_ID:GNU>:-fno-semantic-interposition>)
 
 add_subdirectory(core)
 add_subdirectory(render)
-add_subdirectory(outputs)
 add_subdirectory(app)
-add_subdirectory(python)
 
 include(CTest)
 if(BUILD_TESTING)

@@ -45,6 +45,7 @@ add_executable(sidestep
 )
 target_compile_definitions(sidestep PRIVATE SIDESTEP_VERSION="${PROJECT_VERSION}"
   SIDESTEP_SCENARIOS="${PROJECT_SOURCE_DIR}/scenarios")
-target_link_libraries(sidestep PRIVATE sidestep_reproduce sidestep_core sidestep_chart sidestep_outputs
+target_link_libraries(sidestep PRIVATE sidestep_reproduce sidestep_core sidestep_chart sidestep_export
                       sidestep_warnings nlohmann_json::nlohmann_json)
 add_subdirectory(editor)
+add_subdirectory(python)

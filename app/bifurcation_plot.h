@@ -1,5 +1,5 @@
 #pragma once
-// The bifurcation diagram as a chart (its JSON: outputs/bifurcation_json.h).
+// The bifurcation diagram as a chart (its JSON: core/bifurcation_json.h).
 
 #include "core/bifurcation.h"
 #include "render/chart.h"

@@ -6,7 +6,7 @@
 #include "commands.h"
 #include "core/opinion.h"
 #include "options.h"
-#include "outputs/bifurcation_json.h"
+#include "core/bifurcation_json.h"
 #include "summary_output.h"
 
 namespace sidestep::app {

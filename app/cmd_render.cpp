@@ -7,7 +7,7 @@
 #include "commands.h"
 #include "core/scenario_io.h"
 #include "options.h"
-#include "outputs/render_file.h"
+#include "render/export/render_file.h"
 #include "progress_bar.h"
 #include "scenario_options.h"
 

@@ -7,7 +7,7 @@
 #include "core/run.h"
 #include "core/scenario_io.h"
 #include "options.h"
-#include "outputs/summary_json.h"
+#include "core/summary_json.h"
 #include "scenario_options.h"
 #include "summary_output.h"
 #include "trace_csv.h"

@@ -11,7 +11,7 @@
 #include "core/sweep_csv.h"
 #include "core/sweep_spec.h"
 #include "options.h"
-#include "outputs/sweep_json.h"
+#include "core/sweep_json.h"
 #include "summary_output.h"
 #include "sweep_output.h"
 

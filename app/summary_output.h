@@ -1,5 +1,5 @@
 #pragma once
-// The run summary as a one-screen table for people (its JSON: outputs/summary_json.h).
+// The run summary as a one-screen table for people (its JSON: core/summary_json.h).
 #include <cstdio>
 #include <nlohmann/json.hpp>
 

@@ -1,5 +1,5 @@
 #pragma once
-// Sweep summaries for people (their JSON: outputs/sweep_json.h), the per-run CSV
+// Sweep summaries for people (their JSON: core/sweep_json.h), the per-run CSV
 // file, and the progress bar.
 #include <atomic>
 #include <cstdint>

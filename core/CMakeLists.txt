@@ -3,6 +3,7 @@ add_library(sidestep_core STATIC
   atomic_file.cpp
   batch_math.cpp
   bifurcation.cpp
+  bifurcation_json.cpp
   broad_phase.cpp
   encounters.cpp
   generators.cpp
@@ -18,15 +19,17 @@ add_library(sidestep_core STATIC
   scenario_reader.cpp
   scenario_writer.cpp
   simulation.cpp
+  summary_json.cpp
   sweep.cpp
   sweep_csv.cpp
+  sweep_json.cpp
   sweep_spec.cpp
   symmetry.cpp
   thread_pool.cpp
 )
 target_include_directories(sidestep_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(sidestep_core PRIVATE sidestep_warnings PkgConfig::TOMLPP PkgConfig::BOX2D PkgConfig::SLEEF Eigen3::Eigen
-                      PUBLIC Threads::Threads)
+                      PUBLIC Threads::Threads nlohmann_json::nlohmann_json)
 # Only this file is built for AVX; batch_math.cpp calls it after checking the CPU.
 if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
   target_sources(sidestep_core PRIVATE batch_math_avx.cpp)

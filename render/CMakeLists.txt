@@ -35,3 +35,4 @@ target_compile_definitions(sidestep_chart PRIVATE
   SIDESTEP_FONT="${PROJECT_SOURCE_DIR}/assets/fonts/DejaVuSans.ttf")
 target_link_libraries(sidestep_chart PRIVATE sidestep_core sidestep_warnings)
 add_subdirectory(offscreen)
+add_subdirectory(export)

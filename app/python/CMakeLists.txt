@@ -14,6 +14,6 @@ pybind11_add_module(sidestep_python MODULE NO_EXTRAS
 set_target_properties(sidestep_python PROPERTIES OUTPUT_NAME sidestep
                       LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/python)
 target_compile_definitions(sidestep_python PRIVATE SIDESTEP_VERSION="${PROJECT_VERSION}")
-target_link_libraries(sidestep_python PRIVATE sidestep_core sidestep_outputs sidestep_warnings
+target_link_libraries(sidestep_python PRIVATE sidestep_core sidestep_export sidestep_warnings
                       PkgConfig::TOMLPP)
 

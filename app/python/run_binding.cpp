@@ -8,7 +8,7 @@
 #include "core/run.h"
 #include "json_to_python.h"
 #include "numpy_buffer.h"
-#include "outputs/summary_json.h"
+#include "core/summary_json.h"
 #include "trace.h"
 
 namespace py = pybind11;

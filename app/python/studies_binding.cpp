@@ -13,8 +13,8 @@
 #include "core/sweep_spec.h"
 #include "json_to_python.h"
 #include "numpy_buffer.h"
-#include "outputs/bifurcation_json.h"
-#include "outputs/sweep_json.h"
+#include "core/bifurcation_json.h"
+#include "core/sweep_json.h"
 #include "overrides.h"
 
 namespace py = pybind11;

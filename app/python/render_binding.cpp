@@ -1,12 +1,12 @@
 // sidestep.render(): a scenario drawn headless to a .png, an .mp4 or a folder of
-// frames, through the same code as `sidestep render` (outputs/render_file.h).
+// frames, through the same code as `sidestep render` (render/export/render_file.h).
 #include <pybind11/stl.h>
 #include <pybind11/stl/filesystem.h>
 
 #include <filesystem>
 
 #include "bindings.h"
-#include "outputs/render_file.h"
+#include "render/export/render_file.h"
 
 namespace py = pybind11;
 using namespace pybind11::literals;
