@@ -5,10 +5,10 @@
 
 #include "bifurcation_plot.h"
 #include "commands.h"
+#include "core/bifurcation_json.h"
 #include "core/opinion.h"
 #include "options.h"
 #include "output_files.h"
-#include "outputs/bifurcation_json.h"
 #include "summary_output.h"
 
 namespace sidestep::app {

@@ -10,8 +10,8 @@
 #include "core/scenario_io.h"
 #include "options.h"
 #include "output_files.h"
-#include "outputs/render_file.h"
 #include "progress_bar.h"
+#include "render/export/render_file.h"
 #include "scenario_options.h"
 
 namespace sidestep::app {

@@ -9,11 +9,11 @@
 
 #include "commands.h"
 #include "core/sweep_csv.h"
+#include "core/sweep_json.h"
 #include "core/sweep_merge.h"
 #include "core/sweep_spec.h"
 #include "options.h"
 #include "output_files.h"
-#include "outputs/sweep_json.h"
 #include "summary_output.h"
 #include "sweep_output.h"
 

@@ -25,9 +25,12 @@ def test_a_shard_equals_the_cli_shard():
 def test_sweep_records_equal_the_cli_csv(tmp):
     csv = tmp / "runs.csv"
     cli("sweep", SPEC, "--runs", 20, "--threads", 2, "--csv", csv, "--quiet")
-    rows = np.genfromtxt(csv, delimiter=",", names=True)
+    # The table follows the shard header's '#' lines (docs/sweep-format.md, "Shards").
+    table = [line for line in csv.read_text().splitlines() if not line.startswith("#")]
+    assert table[0].startswith("run,sweep_seed,seed,")
+    rows = np.genfromtxt(table, delimiter=",", names=True)
     r = sidestep.sweep(SPEC, runs=20).records
-    seeds = np.loadtxt(csv, delimiter=",", skiprows=1, usecols=2, dtype=np.uint64)  # 64-bit exact
+    seeds = np.loadtxt(table, delimiter=",", skiprows=1, usecols=2, dtype=np.uint64)  # 64-bit exact
     assert np.array_equal(rows["run"], r["run"]) and np.array_equal(seeds, r["seed"])
     for column in ["start_x", "target_y", "flight_filter", "flight_opinion", "blocking_filter", "saving"]:
         for i in range(2):
