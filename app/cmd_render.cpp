@@ -1,7 +1,5 @@
 // sidestep render SCENARIO --out FILE: frames, videos and figures, headless (OSMesa).
 #include <chrono>
-#include <cmath>
-#include <filesystem>
 #include <csignal>
 #include <cstdio>
 #include <optional>
@@ -96,25 +94,12 @@ int render_command(const Args& args) {
       std::fprintf(stderr, "sidestep render: %s\n", load.error.c_str());
       return 2;
     }
-    const double flights = (opt.has("--compare") ? 2 : 1) + (opt.has("--ghost") ? 1 : 0);
-    if (const std::string e = flights_over_limit(load.scenario, flights, limits); !e.empty())
-      throw UsageError{e};
-    {  // frames x pixels, the frames bounded by sim.duration
-      const bool still = std::filesystem::path(*out_path).extension() == ".png";
-      const double frames =
-          still ? 1.0 : std::ceil((load.scenario.sim.duration / request.speed + request.hold) * request.fps);
-      const bool supersampled = opt.has("--supersample") || (still && !opt.has("--no-supersample"));
-      const double pixels = frames * request.width * request.height * (supersampled ? 4.0 : 1.0);
-      char detail[160];
-      std::snprintf(detail, sizeof detail, "%.0f frames of %d x %d%s", frames, request.width,
-                    request.height, supersampled ? ", supersampled 2x2" : "");
-      if (const std::string e = over_limit("--out", pixels, limits.pixels, "pixels", detail, pixels / 10);
-          !e.empty())
-        throw UsageError{e};
-    }
     if (const std::string err = outputs::check_render_request(request, load.scenario, "--");
         !err.empty())
       throw UsageError{err};
+    if (const std::string e = outputs::render_over_limit(request, load.scenario, limits, "--");
+        !e.empty())
+      throw UsageError{e};
     std::signal(SIGPIPE, SIG_IGN);  // a dying ffmpeg is an error message, not a kill
 
     const auto t0 = std::chrono::steady_clock::now();

@@ -62,8 +62,6 @@ options:
   --help        this text
 )";
 
-constexpr std::int64_t kMaxShardRuns = 10'000'000;
-
 struct Shard {
   int k = 1, n = 1;
 };
@@ -145,13 +143,7 @@ int sweep_command(const Args& args) {
     if (const auto seed = opt.integer("--seed", 0))
       spec.seed = static_cast<unsigned long long>(*seed);
     const RunBlock block = shard_block(spec.runs, shard.k, shard.n);
-    if (block.last - block.first > kMaxShardRuns)
-      throw UsageError{"--runs " + std::to_string(spec.runs) + ": at most " +
-                       std::to_string(kMaxShardRuns) +
-                       " runs per shard (each keeps its record in memory; split with --shard K/N)"};
-    // Two flights per run, each a draw of the spec's aircraft for at most its steps.
-    if (const std::string e =
-            flights_over_limit(spec.base, 2.0 * static_cast<double>(block.last - block.first), limits);
+    if (const std::string e = sweep_block_over_limit(spec.base, block.last - block.first, limits);
         !e.empty())
       throw UsageError{"--runs " + std::to_string(spec.runs) + ": " + e};
     OutputFiles files(output_paths(opt));

@@ -39,6 +39,13 @@ std::string flights_over_limit(const Scenario& s, double flights, const WorkLimi
   return over_limit("sim.duration", work, limits.aircraft_steps, "aircraft-steps", detail, work);
 }
 
+std::string sweep_block_over_limit(const Scenario& base, std::int64_t runs, const WorkLimits& limits) {
+  if (runs > kMaxShardRuns)
+    return "at most " + std::to_string(kMaxShardRuns) +
+           " runs per shard (each keeps its record in memory; split the sweep into shards)";
+  return flights_over_limit(base, 2.0 * static_cast<double>(runs), limits);
+}
+
 std::string trace_over_limit(const Scenario& s, const WorkLimits& limits) {
   const double rows = static_cast<double>(s.aircraft.size()) * step_bound(s);
   char detail[160];

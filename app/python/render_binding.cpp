@@ -30,6 +30,9 @@ long render(const Scenario& scenario, const std::filesystem::path& path, bool co
   s.opinion.enabled = opinion;
   if (const std::string err = outputs::check_render_request(request, s, ""); !err.empty())
     throw py::value_error(err);
+  // The command line's default limits (docs/reliability.md): no --max-work here.
+  if (const std::string err = outputs::render_over_limit(request, s, WorkLimits{}, ""); !err.empty())
+    throw py::value_error(err);
   outputs::RenderDone done;
   {
     py::gil_scoped_release free_python;

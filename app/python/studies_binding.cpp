@@ -10,7 +10,9 @@
 
 #include "bindings.h"
 #include "core/opinion.h"
+#include "core/sweep_csv.h"
 #include "core/sweep_spec.h"
+#include "core/work_limits.h"
 #include "json_to_python.h"
 #include "numpy_buffer.h"
 #include "core/bifurcation_json.h"
@@ -91,10 +93,15 @@ PySweepResult sweep(const std::filesystem::path& path, std::optional<int> thread
   }
   const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   const int workers = threads.value_or(cores);
-  if (workers < 1) throw py::value_error("threads: must be at least 1");
+  if (workers < 1 || workers > 256) throw py::value_error("threads: must be from 1 to 256");
   const auto [k, n] = shard.value_or(std::pair{1, 1});
-  if (n < 1 || k < 1 || k > n) throw py::value_error("shard: expected (K, N) with 1 <= K <= N");
+  if (n < 1 || k < 1 || k > n || n > kMaxShards)
+    throw py::value_error("shard: expected (K, N) with 1 <= K <= N <= " + std::to_string(kMaxShards));
   const RunBlock block = shard_block(spec.runs, k, n);
+  // The command line's default limits (docs/reliability.md): no --max-work here.
+  if (const std::string e = sweep_block_over_limit(spec.base, block.last - block.first, WorkLimits{});
+      !e.empty())
+    throw py::value_error("runs=" + std::to_string(spec.runs) + ": " + e);
   std::vector<RunRecord> records;
   SweepSummary summary;
   std::string bad_draw;

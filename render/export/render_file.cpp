@@ -246,6 +246,21 @@ std::string check_render_request(const RenderRequest& r, const Scenario& s,
   return "";
 }
 
+std::string render_over_limit(const RenderRequest& r, const Scenario& s, const WorkLimits& limits,
+                              const std::string& prefix) {
+  const double flights = (r.compare ? 2 : 1) + (r.ghost ? 1 : 0);
+  if (const std::string e = flights_over_limit(s, flights, limits); !e.empty()) return e;
+  std::string err;
+  const bool still = output_kind(r.out, err) == OutputKind::png;
+  const double frames = still ? 1.0 : std::ceil((s.sim.duration / r.speed + r.hold) * r.fps);
+  const bool supersampled = r.supersample.value_or(still);
+  const double pixels = frames * r.width * r.height * (supersampled ? 4.0 : 1.0);
+  char detail[160];
+  std::snprintf(detail, sizeof detail, "%.0f frames of %d x %d%s", frames, r.width, r.height,
+                supersampled ? ", supersampled 2x2" : "");
+  return over_limit(prefix + "out", pixels, limits.pixels, "pixels", detail, pixels / 10);
+}
+
 RenderDone render_to_file(const Scenario& s, const RenderRequest& request,
                           const RenderProgress& progress) {
   RenderDone done;

@@ -8,6 +8,7 @@
 #include <string>
 
 #include "core/params.h"
+#include "core/work_limits.h"
 
 namespace sidestep::outputs {
 
@@ -30,6 +31,12 @@ struct RenderRequest {
 // option as prefix + field ("--width" for the command line, "width" for Python).
 std::string check_render_request(const RenderRequest& request, const Scenario& s,
                                  const std::string& prefix);
+
+// "" or why a request that passed check_render_request is too much work for s
+// (docs/reliability.md, "Limits"): the flights it simulates, and the pixels it draws,
+// frames x width x height (x4 supersampled), the frames bounded by sim.duration.
+std::string render_over_limit(const RenderRequest& request, const Scenario& s,
+                              const WorkLimits& limits, const std::string& prefix);
 
 struct RenderDone {
   std::string error;   // "" once the file is in place; otherwise nothing was written

@@ -50,6 +50,19 @@ def test_sweep_errors_are_the_cli_messages():
             sidestep.sweep(SPEC, **kwargs)
 
 
+def test_sweeps_past_the_limits_are_refused_with_the_cli_message():
+    # Too many records for one process, and too many aircraft-steps (docs/reliability.md).
+    for runs, shard in [(10**9, "1/1"), (2**63 - 1, "2/2"), (4 * 10**6, "1/2")]:
+        expected = cli_error("sweep", SPEC, "--runs", runs, "--shard", shard)
+        with pytest.raises(ValueError) as e:
+            sidestep.sweep(SPEC, runs=runs, shard=tuple(map(int, shard.split("/"))))
+        assert str(e.value) == expected.replace("--runs ", "runs="), expected
+    with pytest.raises(ValueError, match="threads: must be from 1 to 256"):
+        sidestep.sweep(SPEC, runs=2, threads=100000)
+    with pytest.raises(ValueError, match="shard: expected"):
+        sidestep.sweep(SPEC, runs=2, shard=(1, 10**7))
+
+
 @pytest.mark.parametrize("sets", [{}, {"opinion.damping": 1.0, "opinion.other_weight": 1.0}])
 def test_bifurcation_equals_the_cli_json(sets):
     args = [a for k, v in sets.items() for a in ("--set", f"{k}={v}")]
