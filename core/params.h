@@ -1,8 +1,14 @@
 #pragma once
 // The scenario description: read-only parameters and aircraft (MuJoCo's mjModel).
-// Every default and its source lives here, in one place (see docs/model.md).
+// Every parameter is one row of the lists below (in the manner of MuJoCo's
+// mjxmacro.h): its type, key, default, unit, rule and meaning. The rows declare the
+// fields of the structs here and, through core/param_table.h, drive the file reader,
+// the writer, the checks, `--set`, the editor's panels and the key table of
+// docs/scenario-format.md. Adding a parameter is one row plus its use. The sources of
+// the defaults are in docs/model.md.
 #include <array>
 #include <cmath>
+#include <cstddef>
 #include <limits>
 #include <optional>
 #include <string>
@@ -14,49 +20,90 @@ using Vec2 = std::array<double, 2>;
 
 inline constexpr double kInf = std::numeric_limits<double>::infinity();
 
+// X(TYPE, KEY, DEFAULT, UNIT, RULE, HELP). UNIT "-" is dimensionless, "" a non-number.
+// RULE (core/param_rules.h): finite(), positive(), at_least(0), any(); .or_inf(example)
+// allows inf (off), .above(key) a relation, .required(), .absent(text[, value]) an
+// optional value's meaning when absent, .restarts() a value fixing the run from t = 0.
+
+// Top level of the file.
+#define SIDESTEP_SCENARIO_PARAMS(X) \
+  X(std::string, name, "unnamed", "", any(), "shown in titles and summaries")
+
+// [sim]
+#define SIDESTEP_SIM_PARAMS(X)                                                              \
+  X(double, dt, 0.01, "s", positive().restarts(), "integration step (project default)")    \
+  X(double, duration, 200.0, "s", positive(),                                              \
+    "stop even if not everyone has arrived (project default)")                             \
+  X(unsigned long long, seed, 1, "", at_least(0).restarts(), "heading-noise seed")
+
+// [model]
+#define SIDESTEP_MODEL_PARAMS(X)                                                            \
+  X(double, speed, 1.0, "m/s", positive(), "v, every aircraft's speed unless it gives one (paper)") \
+  X(double, radius, 1.0, "m", positive(), "r, the safety margin (project default)")        \
+  X(double, cbf_alpha, 1.0, "1/s", positive(), "class-K gain alpha of the CBF (project default)") \
+  X(double, heading_gain, kInf, "1/s", positive().or_inf(5.0),                             \
+    "k of E2; inf: the heading is the safe heading every step (the paper's E3)")           \
+  X(double, max_turn_rate, kInf, "rad/s", positive().or_inf(1.0), "heading-rate limit; inf: none") \
+  X(double, noise_std, 0.01, "rad per step", at_least(0),                                  \
+    "heading noise (paper); rad/sqrt(s) when noise_per_sqrt_time")                         \
+  X(bool, noise_per_sqrt_time, false, "", any(),                                           \
+    "true: the noise std scales with sqrt(dt) and noise_std is in rad/sqrt(s)")            \
+  X(double, goal_tolerance, 0.1, "m", positive(), "arrival distance (project default)")   \
+  X(double, blocking_rate_eps, 0.05, "rad/s", positive(),                                  \
+    "|beta_dot| below this counts as blocking (Def. 1)")                                   \
+  X(double, sensing_radius, kInf, "m", positive().or_inf(20.0).above("model.radius"),      \
+    "pairs farther apart do not interact; inf: every pair (a crowd's default: docs/model.md)") \
+  X(double, separation_tolerance, 0.01, "m", at_least(0),                                  \
+    "a pair closer than radius minus this is a violation (heading noise alone dips ~0.002 m)")
+
+// [opinion]
+#define SIDESTEP_OPINION_PARAMS(X)                                                          \
+  X(bool, enabled, true, "", any(), "false: the safety filter alone (the blocking baseline)") \
+  X(bool, communication, false, "", any(),                                                 \
+    "true: each aircraft knows the other's opinion; false: estimates it from its heading (E11)") \
+  X(double, damping, 3.0, "1/s", positive(), "d of E8 (paper)")                            \
+  X(double, self_weight, 1.0, "-", finite(), "a of E8, the paper's alpha (paper)")         \
+  X(double, other_weight, 4.0, "-", finite(), "gamma of E8: weight of the other's opinion (paper)") \
+  X(double, k1, 2.0, "rad/s^2", positive(), "attention gain of E9: u = k1 / (|beta_dot| + k2) (paper)") \
+  X(double, k2, 0.1, "rad/s", positive(), "attention offset of E9 (paper)")                \
+  X(double, kz, 10.0, "-", positive(), "opinion-to-heading gain of E10 (project default)") \
+  X(double, estimate_tau, 0.05, "s", at_least(0),                                          \
+    "low-pass time constant of the estimate E11; 0: raw (measured, docs/model.md)")
+
+// [[aircraft]], one table per aircraft.
+#define SIDESTEP_AIRCRAFT_PARAMS(X)                                                         \
+  X(std::string, name, "", "", any().absent("\"A1\", \"A2\", ... by position"),            \
+    "shown in plots and summaries")                                                         \
+  X(Vec2, start, {}, "m", finite().required().restarts(),                                  \
+    "[x, y] at t = 0; no two starts closer than model.radius")                             \
+  X(Vec2, target, {}, "m", finite().required(),                                            \
+    "[x, y]; farther than model.goal_tolerance from the start")                            \
+  X(double, bias, 0.0, "-", finite(), "b_i of E8: a preferred side")                       \
+  X(std::optional<double>, speed, std::nullopt, "m/s",                                     \
+    positive().absent("model.speed", aircraft_speed), "this aircraft's speed")             \
+  X(std::optional<double>, heading, std::nullopt, "rad",                                   \
+    finite().restarts().absent("towards the target", initial_heading), "initial heading")
+
+#define SIDESTEP_DECLARE_FIELD(TYPE, KEY, DEFAULT, ...) TYPE KEY = DEFAULT;
+
 struct SimParams {
-  double dt = 0.01;         // s, integration step (project default)
-  double duration = 200.0;  // s, stop even if not everyone has arrived (project default)
-  unsigned long long seed = 1;  // heading-noise seed
+  SIDESTEP_SIM_PARAMS(SIDESTEP_DECLARE_FIELD)
 };
 
 struct ModelParams {
-  double speed = 1.0;          // m/s, v (paper)
-  double radius = 1.0;         // m, r, the safety margin (project default)
-  double cbf_alpha = 1.0;      // 1/s, CBF class-K gain alpha (project default)
-  double heading_gain = kInf;  // 1/s, k of E2; inf: heading = safe heading (paper's E3)
-  double max_turn_rate = kInf; // rad/s, heading-rate limit; inf: off
-  double noise_std = 0.01;     // rad per step (or rad/sqrt(s), see below), heading noise (paper)
-  bool noise_per_sqrt_time = false;  // true: std scales with sqrt(dt), noise_std in rad/sqrt(s)
-  double goal_tolerance = 0.1;       // m, arrival distance (project default)
-  double blocking_rate_eps = 0.05;   // rad/s, |beta_dot| below this counts as blocking
-  double sensing_radius = kInf;      // m, pairs farther apart than this do not interact
-  double separation_tolerance = 0.01;  // m, a pair closer than radius - this is a violation (heading noise alone dips ~0.002 m)
+  SIDESTEP_MODEL_PARAMS(SIDESTEP_DECLARE_FIELD)
 };
 
 struct OpinionParams {
-  bool enabled = true;         // false: the filter alone (the blocking baseline)
-  bool communication = false;  // false: estimate the other's opinion (E11)
-  double damping = 3.0;        // 1/s, d (paper)
-  double self_weight = 1.0;    // a, the paper's alpha in E8 (paper)
-  double other_weight = 4.0;   // gamma (paper)
-  double k1 = 2.0;             // rad/s^2, attention gain (paper): u = k1 / (|beta_dot| + k2), 1/s
-  double k2 = 0.1;             // rad/s, attention offset k2 (paper)
-  double kz = 10.0;            // opinion-to-heading gain kz of E10 (project default)
-  double estimate_tau = 0.05;  // s, low-pass time constant of E11; 0: raw (measured, docs/model.md)
+  SIDESTEP_OPINION_PARAMS(SIDESTEP_DECLARE_FIELD)
 };
 
 struct AircraftDef {
-  std::string name;
-  Vec2 start{0.0, 0.0};   // m
-  Vec2 target{0.0, 0.0};  // m
-  double bias = 0.0;      // b_i of E8
-  std::optional<double> speed;    // m/s; default: model.speed
-  std::optional<double> heading;  // rad, initial heading; default: towards the target
+  SIDESTEP_AIRCRAFT_PARAMS(SIDESTEP_DECLARE_FIELD)
 };
 
 struct Scenario {
-  std::string name = "unnamed";
+  SIDESTEP_SCENARIO_PARAMS(SIDESTEP_DECLARE_FIELD)
   SimParams sim;
   ModelParams model;
   OpinionParams opinion;
@@ -66,8 +113,21 @@ struct Scenario {
 // Box2D-style creation: take the defaults, then change what you need.
 inline Scenario default_scenario() { return Scenario{}; }
 
+// Aircraft i (from 0) of a file before its table is read: named A1, A2, ...
+inline AircraftDef default_aircraft(std::size_t i) {
+  AircraftDef a;
+  a.name = std::string("A").append(std::to_string(i + 1));  // not "A" + ...: GCC 12's false -Wrestrict
+  return a;
+}
+
 inline double aircraft_speed(const Scenario& s, std::size_t i) {
   return s.aircraft[i].speed.value_or(s.model.speed);
+}
+
+// rad, the heading at t = 0: the given one, else towards the target.
+inline double initial_heading(const Scenario& s, std::size_t i) {
+  const AircraftDef& a = s.aircraft[i];
+  return a.heading.value_or(std::atan2(a.target[1] - a.start[1], a.target[0] - a.start[0]));
 }
 
 }  // namespace sidestep

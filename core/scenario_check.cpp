@@ -3,10 +3,12 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <sstream>
 #include <unordered_map>
 #include <utility>
 #include <vector>
-#include <sstream>
+
+#include "param_table.h"
 
 namespace sidestep {
 
@@ -50,61 +52,64 @@ struct Rules {
   void fail(const std::string& key, const std::string& what) {
     if (!problem) problem = ScenarioProblem{key, what};
   }
-  // Finite and > 0 (or >= 0 with allow_zero); `inf` only where allow_inf.
-  void positive(const std::string& key, double v, bool allow_zero = false,
-                bool allow_inf = false) {
+  // A number against its rule: finite (or inf where the rule allows it) and above the
+  // rule's bound; the bounded rules say what they got.
+  void number(const std::string& key, const Rule& rule, double v) {
+    if (rule.bound == Rule::Bound::none) {
+      if (!std::isfinite(v) && !(rule.inf_ok && v == kInf)) fail(key, "must be a finite number");
+      return;
+    }
     std::ostringstream got;
     got << " (got " << v << ")";
-    if (std::isnan(v) || (std::isinf(v) && !allow_inf))
+    const bool at_least = rule.bound == Rule::Bound::at_least;
+    if (std::isnan(v) || (std::isinf(v) && !rule.inf_ok))
       fail(key, std::string("must be a finite number") + got.str());
-    else if (allow_zero ? v < 0.0 : v <= 0.0)
-      fail(key, std::string(allow_zero ? "must be >= 0" : "must be > 0") + got.str());
+    else if (at_least ? v < rule.low : v <= rule.low)
+      fail(key, std::string(at_least ? "must be >= " : "must be > ") + bound_text(rule.low) +
+                    got.str());
   }
-  void finite(const std::string& key, double v) {
-    if (!std::isfinite(v)) fail(key, "must be a finite number");
+  static std::string bound_text(double v) {
+    std::ostringstream out;
+    out << v;
+    return out.str();
+  }
+  // Every value of one section (aircraft i's for aircraft keys), then their relations.
+  void section(const Scenario& s, Section section, std::size_t i = 0) {
+    for (const Param& p : params_of(section)) {
+      const std::string key = p.dotted(i);
+      const ConstFieldRef field = p.const_field(s, i);
+      if (const auto* v = std::get_if<const double*>(&field)) number(key, p.rule, **v);
+      if (const auto* v = std::get_if<const std::optional<double>*>(&field); v && **v)
+        number(key, p.rule, ***v);
+      if (const auto* v = std::get_if<const Vec2*>(&field))
+        for (double c : **v) number(key, p.rule, c);
+    }
+    for (const Param& p : params_of(section)) {
+      if (p.rule.greater_than.empty()) continue;
+      const ConstFieldRef mine = p.const_field(s, i);
+      const ConstFieldRef theirs = find_param(p.rule.greater_than)->param->const_field(s, i);
+      if (!(*std::get<const double*>(mine) > *std::get<const double*>(theirs)))
+        fail(p.dotted(i), "must be larger than " + std::string(p.rule.greater_than));
+    }
   }
 };
 }  // namespace
 
 std::optional<ScenarioProblem> find_problem(const Scenario& s) {
   Rules r;
-  r.positive("sim.dt", s.sim.dt);
-  r.positive("sim.duration", s.sim.duration);
-  const ModelParams& m = s.model;
-  r.positive("model.speed", m.speed);
-  r.positive("model.radius", m.radius);
-  r.positive("model.cbf_alpha", m.cbf_alpha);
-  r.positive("model.heading_gain", m.heading_gain, false, true);
-  r.positive("model.max_turn_rate", m.max_turn_rate, false, true);
-  r.positive("model.noise_std", m.noise_std, true);
-  r.positive("model.goal_tolerance", m.goal_tolerance);
-  r.positive("model.blocking_rate_eps", m.blocking_rate_eps);
-  r.positive("model.sensing_radius", m.sensing_radius, false, true);
-  r.positive("model.separation_tolerance", m.separation_tolerance, true);
-  if (m.sensing_radius <= m.radius)
-    r.fail("model.sensing_radius", "must be larger than model.radius");
-  const OpinionParams& o = s.opinion;
-  r.positive("opinion.damping", o.damping);
-  r.finite("opinion.self_weight", o.self_weight);
-  r.finite("opinion.other_weight", o.other_weight);
-  r.positive("opinion.k1", o.k1);
-  r.positive("opinion.k2", o.k2);
-  r.positive("opinion.kz", o.kz);
-  r.positive("opinion.estimate_tau", o.estimate_tau, true);
+  for (Section section : {Section::top, Section::sim, Section::model, Section::opinion})
+    r.section(s, section);
   if (s.aircraft.size() < 2)
     r.fail("aircraft", "a scenario needs at least two aircraft (found " +
                            std::to_string(s.aircraft.size()) + ")");
+  const ModelParams& m = s.model;
   for (std::size_t i = 0; i < s.aircraft.size(); ++i) {
     const AircraftDef& a = s.aircraft[i];
-    const std::string key = "aircraft." + std::to_string(i);
-    for (double v : {a.start[0], a.start[1]}) r.finite(key + ".start", v);
-    for (double v : {a.target[0], a.target[1]}) r.finite(key + ".target", v);
-    r.finite(key + ".bias", a.bias);
-    if (a.speed) r.positive(key + ".speed", *a.speed);
-    if (a.heading) r.finite(key + ".heading", *a.heading);
+    r.section(s, Section::aircraft, i);
     const double to_go = std::hypot(a.target[0] - a.start[0], a.target[1] - a.start[1]);
     if (to_go <= m.goal_tolerance)
-      r.fail(key + ".target", "must be farther than model.goal_tolerance from start");
+      r.fail("aircraft." + std::to_string(i) + ".target",
+             "must be farther than model.goal_tolerance from start");
   }
   // Two starts closer than r: the CBF would begin outside its safe set.
   if (!r.problem) {

@@ -3,10 +3,14 @@
 #include <fstream>
 #include <map>
 #include <set>
+#include <span>
+#include <variant>
 #include <sstream>
 #include <toml++/toml.h>
 
 #include "generators.h"
+#include "param_io.h"
+#include "param_table.h"
 #include "scenario_check.h"
 #include "scenario_io.h"
 
@@ -25,6 +29,27 @@ std::string where(const toml::source_region& src, const std::string& fallback) {
   out << path;
   if (src.begin.line > 0 && path.rfind("--set ", 0) != 0) out << ":" << src.begin.line;
   return out.str();
+}
+
+bool from_option(const toml::source_region& src) {
+  return src.path && src.path->rfind("--set ", 0) == 0;
+}
+
+// Where a value came from: a point whose coordinate came from --set is named by the option.
+const toml::source_region& origin(const toml::node& n) {
+  if (const toml::array* a = n.as_array())
+    for (const toml::node& e : *a)
+      if (from_option(e.source()) && !from_option(n.source())) return e.source();
+  return n.source();
+}
+
+// What a missing required key should have been: "[x, y] in m".
+std::string expectation(const Param& p) {
+  const char* what[] = {"a number", "a number", "an integer", "true or false", "a string",
+                        "[x, y]", "a string"};
+  std::string out = what[static_cast<int>(p.kind)];
+  if (!p.unit.empty() && p.unit != "-") out.append(" in ").append(p.unit);
+  return out;
 }
 
 std::string toml_string_literal(const std::string& s) {
@@ -73,58 +98,18 @@ class Reader {
     return n->as_table();
   }
 
-  void number(const toml::table& t, const std::string& prefix, const std::string& key,
-              double& out) {
+  // t[key] into the field, nothing when absent; an error names the key and its line.
+  void read(const toml::table& t, const std::string& prefix, const std::string& key,
+            FieldRef field, std::span<const std::string_view> choices = {}) {
     const toml::node* n = t.get(key);
     if (!n) return;
     remember(prefix + key, *n);
-    if (!n->is_number()) fail(n->source(), prefix + key, "expected a number");
-    out = n->value<double>().value();
-  }
-  void optional_number(const toml::table& t, const std::string& prefix, const std::string& key,
-                       std::optional<double>& out) {
-    if (!t.get(key)) return;
-    double v = 0.0;
-    number(t, prefix, key, v);
-    out = v;
-  }
-  void boolean(const toml::table& t, const std::string& prefix, const std::string& key,
-               bool& out) {
-    const toml::node* n = t.get(key);
-    if (!n) return;
-    remember(prefix + key, *n);
-    if (!n->is_boolean()) fail(n->source(), prefix + key, "expected true or false");
-    out = n->value<bool>().value();
-  }
-  void string(const toml::table& t, const std::string& prefix, const std::string& key,
-              std::string& out) {
-    const toml::node* n = t.get(key);
-    if (!n) return;
-    remember(prefix + key, *n);
-    if (!n->is_string()) fail(n->source(), prefix + key, "expected a string");
-    out = n->value<std::string>().value();
-  }
-  void seed(const toml::table& t, unsigned long long& out) {
-    const toml::node* n = t.get("seed");
-    if (!n) return;
-    remember("sim.seed", *n);
-    if (!n->is_integer() || n->value<std::int64_t>().value() < 0)
-      fail(n->source(), "sim.seed", "expected a non-negative integer");
-    out = static_cast<unsigned long long>(n->value<std::int64_t>().value());
-  }
-  void point(const toml::table& t, const std::string& prefix, const std::string& key,
-             const toml::source_region& owner, Vec2& out) {
-    const toml::node* n = t.get(key);
-    if (!n) fail(owner, prefix + key, "missing required key (expected [x, y] in m)");
-    remember(prefix + key, *n);
-    const toml::array* a = n->as_array();
-    if (!a || a->size() != 2 || !(*a)[0].is_number() || !(*a)[1].is_number())
-      fail(n->source(), prefix + key, "expected two numbers [x, y]");
-    out = {(*a)[0].value<double>().value(), (*a)[1].value<double>().value()};
+    if (const std::string e = read_value(*n, field, choices); !e.empty())
+      fail(origin(*n), prefix + key, e);
   }
 
   void remember(const std::string& key, const toml::node& n) {
-    places_[key] = where(n.source(), source_);
+    places_[key] = where(origin(n), source_);
   }
   void remember_table(const std::string& key, const toml::source_region& src) {
     places_[key] = where(src, source_);
@@ -135,50 +120,31 @@ class Reader {
   std::map<std::string, std::string> places_;
 };
 
-void read_sim(Reader& r, const toml::table& root, SimParams& sim) {
-  const toml::table* t = r.table(root, "sim");
-  if (!t) return;
-  r.only_keys(*t, "sim.", {"dt", "duration", "seed"});
-  r.number(*t, "sim.", "dt", sim.dt);
-  r.number(*t, "sim.", "duration", sim.duration);
-  r.seed(*t, sim.seed);
+// The keys of one section (or one [[aircraft]] table) into their fields, as the
+// parameter table says: each key checked for its kind, its place remembered.
+void read_section(Reader& r, const toml::table& t, Section section, const std::string& prefix,
+                  Scenario& s, std::size_t aircraft = 0) {
+  for (const Param& p : params_of(section)) {
+    const std::string key(p.key);
+    if (p.rule.is_required && !t.get(key))
+      r.fail(t.source(), prefix + key, "missing required key (expected " + expectation(p) + ")");
+    r.read(t, prefix, key, p.field(s, aircraft), p.rule.choices);
+  }
 }
 
-void read_model(Reader& r, const toml::table& root, ModelParams& m) {
-  const toml::table* t = r.table(root, "model");
-  if (!t) return;
-  const std::string p = "model.";
-  r.only_keys(*t, p, {"speed", "radius", "cbf_alpha", "heading_gain", "max_turn_rate",
-                      "noise_std", "noise_per_sqrt_time", "goal_tolerance", "blocking_rate_eps",
-                      "sensing_radius", "separation_tolerance"});
-  r.number(*t, p, "speed", m.speed);
-  r.number(*t, p, "radius", m.radius);
-  r.number(*t, p, "cbf_alpha", m.cbf_alpha);
-  r.number(*t, p, "heading_gain", m.heading_gain);
-  r.number(*t, p, "max_turn_rate", m.max_turn_rate);
-  r.number(*t, p, "noise_std", m.noise_std);
-  r.boolean(*t, p, "noise_per_sqrt_time", m.noise_per_sqrt_time);
-  r.number(*t, p, "goal_tolerance", m.goal_tolerance);
-  r.number(*t, p, "blocking_rate_eps", m.blocking_rate_eps);
-  r.number(*t, p, "sensing_radius", m.sensing_radius);
-  r.number(*t, p, "separation_tolerance", m.separation_tolerance);
+// A section's keys for only_keys.
+std::set<std::string> keys_of(Section section) {
+  std::set<std::string> out;
+  for (const Param& p : params_of(section)) out.emplace(p.key);
+  return out;
 }
 
-void read_opinion(Reader& r, const toml::table& root, OpinionParams& o) {
-  const toml::table* t = r.table(root, "opinion");
+void read_table(Reader& r, const toml::table& root, Section section, Scenario& s) {
+  const std::string name(section_name(section));
+  const toml::table* t = r.table(root, name);
   if (!t) return;
-  const std::string p = "opinion.";
-  r.only_keys(*t, p, {"enabled", "communication", "damping", "self_weight", "other_weight",
-                      "k1", "k2", "kz", "estimate_tau"});
-  r.boolean(*t, p, "enabled", o.enabled);
-  r.boolean(*t, p, "communication", o.communication);
-  r.number(*t, p, "damping", o.damping);
-  r.number(*t, p, "self_weight", o.self_weight);
-  r.number(*t, p, "other_weight", o.other_weight);
-  r.number(*t, p, "k1", o.k1);
-  r.number(*t, p, "k2", o.k2);
-  r.number(*t, p, "kz", o.kz);
-  r.number(*t, p, "estimate_tau", o.estimate_tau);
+  r.only_keys(*t, name + ".", keys_of(section));
+  read_section(r, *t, section, name + ".", s);
 }
 
 // The tables of an array of tables [[name]], each with its key "name.N"; absent: none.
@@ -199,22 +165,14 @@ std::vector<std::pair<std::string, const toml::table*>> table_array(const Reader
   return out;
 }
 
-void read_aircraft(Reader& r, const toml::table& root, std::vector<AircraftDef>& out) {
+void read_aircraft(Reader& r, const toml::table& root, Scenario& s) {
   const auto tables = table_array(r, root, "aircraft");
   for (std::size_t i = 0; i < tables.size(); ++i) {
     const auto& [key, t] = tables[i];
-    const std::string p = key + ".";
     r.remember_table(key, t->source());
-    r.only_keys(*t, p, {"name", "start", "target", "bias", "speed", "heading"});
-    AircraftDef a;
-    a.name = std::string("A").append(std::to_string(i + 1));
-    r.string(*t, p, "name", a.name);
-    r.point(*t, p, "start", t->source(), a.start);
-    r.point(*t, p, "target", t->source(), a.target);
-    r.number(*t, p, "bias", a.bias);
-    r.optional_number(*t, p, "speed", a.speed);
-    r.optional_number(*t, p, "heading", a.heading);
-    out.push_back(a);
+    r.only_keys(*t, key + ".", keys_of(Section::aircraft));
+    s.aircraft.push_back(default_aircraft(i));
+    read_section(r, *t, Section::aircraft, key + ".", s, i);
   }
 }
 
@@ -225,24 +183,24 @@ void read_generate(Reader& r, const toml::table& root, Scenario& s) {
   for (const auto& [key, t] : tables) {
     const std::string p = key + ".";
     std::string kind;
-    r.string(*t, p, "kind", kind);
+    r.read(*t, p, "kind", &kind);
     const toml::node* count_node = t->get("count");
     if (!count_node) r.fail(t->source(), p + "count", "missing required key (number of aircraft)");
     const auto count = count_node->value<std::int64_t>();
     if (!count_node->is_integer() || *count < 1 || *count > 10'000'000)
       r.fail(count_node->source(), p + "count", "expected an integer from 1 to 10000000");
     std::string prefix = kind;
-    r.string(*t, p, "name", prefix);
+    r.read(*t, p, "name", &prefix);
     std::vector<AircraftDef> made;
     if (kind == "ring") {
       r.only_keys(*t, p, {"kind", "count", "name", "radius", "center"});
       double radius = 0.0;
       Vec2 center{0.0, 0.0};
       if (!t->get("radius")) r.fail(t->source(), p + "radius", "missing required key (m)");
-      r.number(*t, p, "radius", radius);
+      r.read(*t, p, "radius", &radius);
       if (!(radius > 0.0) || !std::isfinite(radius))
         r.fail(t->get("radius")->source(), p + "radius", "must be a finite number > 0");
-      if (t->get("center")) r.point(*t, p, "center", t->source(), center);
+      r.read(*t, p, "center", &center);
       made = ring_crowd(static_cast<int>(*count), radius, center, prefix);
     } else if (kind == "random") {
       r.only_keys(*t, p, {"kind", "count", "name", "box", "min_distance", "seed"});
@@ -256,14 +214,14 @@ void read_generate(Reader& r, const toml::table& root, Scenario& s) {
         const toml::array* xy = (*corners)[c].as_array();
         if (xy->size() != 2 || !(*xy)[0].is_number() || !(*xy)[1].is_number())
           r.fail(at, p + "box", "expected two corners [[x0, y0], [x1, y1]] of numbers");
-        return Vec2{(*xy)[0].value<double>().value(), (*xy)[1].value<double>().value()};
+        return Vec2{number_of((*xy)[0]), number_of((*xy)[1])};
       };
       const Vec2 lower = corner(0), upper = corner(1);
       if (!(lower[0] < upper[0] && lower[1] < upper[1]) || !std::isfinite(upper[0] - lower[0]) ||
           !std::isfinite(upper[1] - lower[1]))
         r.fail(at, p + "box", "expected finite corners with x0 < x1 and y0 < y1");
       double min_distance = 2.0 * s.model.radius;
-      r.number(*t, p, "min_distance", min_distance);
+      r.read(*t, p, "min_distance", &min_distance);
       if (!(min_distance >= s.model.radius) || !std::isfinite(min_distance))
         r.fail(t->get("min_distance") ? t->get("min_distance")->source() : t->source(),
                p + "min_distance", "must be finite and at least model.radius");
@@ -288,6 +246,19 @@ void read_generate(Reader& r, const toml::table& root, Scenario& s) {
   }
   // A crowd needs a finite sensing radius; without one, derive it from the filter's reach.
   if (std::isinf(s.model.sensing_radius)) s.model.sensing_radius = default_sensing_radius(s);
+}
+
+// t[key] = v, where `path` is the whole --set key; a coordinate KEY_x or KEY_y of a
+// point [x, y] (aircraft.1.start_x) replaces that number of the point. A point that is
+// missing or malformed is left for the reader to report.
+void assign(toml::table& t, const std::string& path, toml::key key, toml::node& v) {
+  if (const auto p = find_param(path); p && p->component >= 0) {
+    toml::node* point = t.get(std::string(p->param->key));
+    toml::array* xy = point ? point->as_array() : nullptr;
+    if (xy && xy->size() == 2) xy->replace(xy->cbegin() + p->component, std::move(v));
+    return;
+  }
+  t.insert_or_assign(std::move(key), std::move(v));
 }
 
 // "model.noise_std=0" -> path {"model", "noise_std"} and the value parsed as TOML
@@ -317,13 +288,13 @@ void apply_override(toml::table& root, const std::string& text) {
     return toml::key(name, toml::source_region{v.source()});
   };
   if (parts.size() == 1) {
-    root.insert_or_assign(key(parts[0]), std::move(v));
+    assign(root, path, key(parts[0]), v);
   } else if (parts.size() == 2) {
     toml::node* sect = root.get(parts[0]);
-    if (!sect) root.insert_or_assign(parts[0], toml::table{}), sect = root.get(parts[0]);
+    if (!sect) root.insert_or_assign(key(parts[0]), toml::table{}), sect = root.get(parts[0]);
     if (!sect->is_table())
       throw ReadError{origin + ": " + parts[0] + ": is not a table"};
-    sect->as_table()->insert_or_assign(key(parts[1]), std::move(v));
+    assign(*sect->as_table(), path, key(parts[1]), v);
   } else if (parts.size() == 3 && parts[0] == "aircraft") {
     toml::array* list = root.get("aircraft") ? root.get("aircraft")->as_array() : nullptr;
     std::size_t index = 0;
@@ -334,7 +305,7 @@ void apply_override(toml::table& root, const std::string& text) {
     if (!list || index >= list->size() || !(*list)[index].is_table())
       throw ReadError{origin + ": aircraft." + parts[1] + ": no such aircraft (the file has " +
                       std::to_string(list ? list->size() : 0) + ")"};
-    (*list)[index].as_table()->insert_or_assign(key(parts[2]), std::move(v));
+    assign(*(*list)[index].as_table(), path, key(parts[2]), v);
   } else {
     throw ReadError{origin + ": expected SECTION.KEY=VALUE or aircraft.N.KEY=VALUE"};
   }
@@ -357,15 +328,15 @@ ScenarioLoad parse_scenario(std::string_view text, const std::string& source_nam
   Reader r(source_name);
   try {
     for (const std::string& o : overrides) apply_override(root, o);
-    std::set<std::string> top_level{"name", "sim", "model", "opinion", "aircraft", "generate"};
+    std::set<std::string> top_level = keys_of(Section::top);
+    top_level.insert({"sim", "model", "opinion", "aircraft", "generate"});
     top_level.insert(extra_tables.begin(), extra_tables.end());
     r.only_keys(root, "", top_level);
     Scenario s = default_scenario();
-    r.string(root, "", "name", s.name);
-    read_sim(r, root, s.sim);
-    read_model(r, root, s.model);
-    read_opinion(r, root, s.opinion);
-    read_aircraft(r, root, s.aircraft);
+    read_section(r, root, Section::top, "", s);
+    for (Section section : {Section::sim, Section::model, Section::opinion})
+      read_table(r, root, section, s);
+    read_aircraft(r, root, s);
     read_generate(r, root, s);
     if (const auto problem = find_problem(s)) {
       out.error = r.located(problem->key, problem->what);
