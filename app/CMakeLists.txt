@@ -30,6 +30,7 @@ target_link_libraries(sidestep_reproduce PUBLIC sidestep_core sidestep_chart nlo
 add_executable(sidestep
   cmd_bench.cpp
   cmd_bifurcation.cpp
+  cmd_keys.cpp
   cmd_map.cpp
   cmd_render.cpp
   cmd_reproduce.cpp

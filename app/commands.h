@@ -16,5 +16,6 @@ int merge_command(const Args& args);
 int bifurcation_command(const Args& args);
 int map_command(const Args& args);
 int reproduce_command(const Args& args);
+int keys_command(const Args& args);
 
 }  // namespace sidestep::app

@@ -23,6 +23,7 @@ constexpr Command kCommands[] = {
     {"reproduce", sidestep::app::reproduce_command, "rerun the paper's experiments, write a report"},
     {"bifurcation", sidestep::app::bifurcation_command, "equilibria of the opinion dynamics vs attention"},
     {"bench", sidestep::app::bench_command, "time the step on a dense crowd"},
+    {"keys", sidestep::app::keys_command, "every scenario key: unit, default, rule, meaning"},
 };
 
 void usage(std::FILE* to) {

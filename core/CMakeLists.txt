@@ -11,6 +11,7 @@ add_library(sidestep_core STATIC
   metrics.cpp
   opinion.cpp
   pair_update.cpp
+  param_doc.cpp
   param_io.cpp
   param_table.cpp
   param_map.cpp

@@ -36,6 +36,7 @@ target_link_libraries(sidestep_tests PRIVATE sidestep_reproduce sidestep_core si
                       nlohmann_json::nlohmann_json)
 target_compile_definitions(sidestep_tests PRIVATE
   SIDESTEP_SCENARIOS="${PROJECT_SOURCE_DIR}/scenarios"
+  SIDESTEP_DOCS="${PROJECT_SOURCE_DIR}/docs"
   SIDESTEP_GOLDEN="${CMAKE_CURRENT_SOURCE_DIR}/golden"
   SIDESTEP_BIN="${CMAKE_BINARY_DIR}/bin")
 # The end-to-end tests run the executables: build them with the tests.

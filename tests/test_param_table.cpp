@@ -1,5 +1,5 @@
 // The one table of parameters (core/params.h): every key reads, writes back, checks and
-// clamps as its row says.
+// clamps as its row says; the documented key table is the generated one.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
@@ -9,6 +9,7 @@
 #include <set>
 #include <sstream>
 
+#include "core/param_doc.h"
 #include "core/param_io.h"
 #include "core/param_table.h"
 #include "core/scenario_check.h"
@@ -197,6 +198,33 @@ TEST(ParamTable, OverridesSetCoordinates) {
               HasSubstr("--set aircraft.0.start_z=1: aircraft.0.start_z: unknown key"));
   EXPECT_THAT(load_scenario_file(path, {"weather.wind=3"}).error,
               HasSubstr("--set weather.wind=3: weather: unknown key"));
+}
+
+TEST(ParamTable, KeysListTheTable) {
+  const std::string md = params_markdown();
+  EXPECT_THAT(md, HasSubstr("| `model.sensing_radius` | m | inf | > 0, > `model.radius` or `inf` |"));
+  EXPECT_THAT(md, HasSubstr("| [[aircraft]] `speed` | m/s | model.speed | > 0 |"));
+  EXPECT_THAT(md, HasSubstr("| [[aircraft]] `start` | [m, m] | required | finite |"));
+  EXPECT_THAT(md, HasSubstr("| `sim.seed` | integer | 1 | >= 0 |"));
+  EXPECT_THAT(md, HasSubstr("u = k1 / (\\|beta_dot\\| + k2)"));
+  EXPECT_THAT(params_listing(), HasSubstr("[[aircraft]] heading"));
+}
+
+// Regenerate with: build-dev/bin/sidestep keys --update docs/scenario-format.md
+TEST(ParamTable, TheDocumentedKeyTableIsTheGeneratedOne) {
+  std::ifstream in(std::string(SIDESTEP_DOCS) + "/scenario-format.md");
+  std::stringstream doc;
+  doc << in.rdbuf();
+  const auto part = generated_part(doc.str());
+  ASSERT_TRUE(part) << "docs/scenario-format.md lacks the marker lines of the generated table";
+  EXPECT_EQ(*part, params_markdown())
+      << "docs/scenario-format.md differs from core/params.h: run "
+         "`sidestep keys --update docs/scenario-format.md`";
+  const auto replaced = with_generated_part("a\n" + std::string(kGeneratedBegin) + "\nold\n" +
+                                                std::string(kGeneratedEnd) + "\nb\n",
+                                            "new\n");
+  EXPECT_EQ(replaced, "a\n" + std::string(kGeneratedBegin) + "\nnew\n" + std::string(kGeneratedEnd) + "\nb\n");
+  EXPECT_FALSE(with_generated_part("no markers", "x"));
 }
 
 }  // namespace
