@@ -30,6 +30,7 @@ add_executable(sidestep-editor
   panel_params.cpp
   panel_plots.cpp
   panel_run.cpp
+  param_widget.cpp
   screenshot.cpp
   script.cpp
   shortcuts.cpp

@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 
+#include "core/param_table.h"
 #include "core/run.h"
 #include "core/scenario_io.h"
 #include "live_recording.h"
@@ -15,13 +16,15 @@ namespace {
 // Keep the history within about this many aircraft-frames (~70 bytes each, both runs).
 constexpr double kMaxEntries = 2.0e6;
 
+// Whether a live run of a can go on as one of b: the same aircraft and every value
+// that fixes the run from t = 0 (the rows marked restarts() in core/params.h) equal.
 bool same_geometry(const Scenario& a, const Scenario& b) {
-  if (a.aircraft.size() != b.aircraft.size() || a.sim.dt != b.sim.dt || a.sim.seed != b.sim.seed)
-    return false;
-  for (std::size_t i = 0; i < a.aircraft.size(); ++i) {
-    if (a.aircraft[i].start != b.aircraft[i].start ||
-        a.aircraft[i].heading != b.aircraft[i].heading)
-      return false;
+  if (a.aircraft.size() != b.aircraft.size()) return false;
+  for (const Param& p : all_params()) {
+    if (!p.rule.is_restarting) continue;
+    const std::size_t n = p.section == Section::aircraft ? a.aircraft.size() : 1;
+    for (std::size_t i = 0; i < n; ++i)
+      if (!same_value(p, a, b, i)) return false;
   }
   return true;
 }

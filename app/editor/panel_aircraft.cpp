@@ -1,10 +1,11 @@
 // Tools, the aircraft list and the properties of the selected aircraft.
-#include <cmath>
+#include <algorithm>
+#include <cstdio>
 
 #include "editing.h"
 #include "imgui.h"
-#include "imgui_stdlib.h"
 #include "panels.h"
+#include "param_widget.h"
 #include "widgets.h"
 
 namespace sidestep::editor {
@@ -57,18 +58,8 @@ void draw_aircraft_panel(EditorState& e) {
     ImGui::TextDisabled("select an aircraft to edit it");
     return;
   }
-  AircraftDef& a = s.aircraft[static_cast<std::size_t>(e.selected)];
-  Document& d = e.doc;
   ImGui::PushItemWidth(170);
-  if (ImGui::InputText("name", &a.name)) note_change(d);
-  edit_point(d, "start", a.start, 0.05, "x, y of the start (restarts the run)");
-  edit_point(d, "target", a.target, 0.05, "x, y of the target");
-  edit_number(d, "bias b", a.bias, 0.01, -100.0, 100.0, "%.3f", "b_i of E8: a preferred side");
-  edit_optional(d, "speed", a.speed, s.model.speed, 0.01, 0.01, 1e4, "%.3f m/s",
-                "this aircraft's speed");
-  edit_optional(d, "heading", a.heading,
-                std::atan2(a.target[1] - a.start[1], a.target[0] - a.start[0]), 0.01, -10.0, 10.0,
-                "%.3f rad", "initial heading (restarts the run)");
+  edit_section(e.doc, Section::aircraft, static_cast<std::size_t>(e.selected));
   ImGui::PopItemWidth();
 }
 
