@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "core/param_map.h"
+#include "core/map_grid.h"
 #include "render/chart.h"
 
 namespace sidestep::app {

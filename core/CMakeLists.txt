@@ -8,13 +8,13 @@ add_library(sidestep_core STATIC
   encounters.cpp
   generators.cpp
   hash.cpp
+  map_grid.cpp
   metrics.cpp
   opinion.cpp
   pair_update.cpp
   param_doc.cpp
   param_io.cpp
   param_table.cpp
-  param_map.cpp
   recording.cpp
   run.cpp
   safety_filter.cpp

@@ -12,12 +12,12 @@ add_executable(sidestep_tests
   test_filter.cpp
   test_generators.cpp
   test_lemma1.cpp
+  test_map_grid.cpp
   test_multi_filter.cpp
   test_normal.cpp
   test_opinion.cpp
   test_pair_update.cpp
   test_param_table.cpp
-  test_param_map.cpp
   test_recording.cpp
   test_render_cli.cpp
   test_render_frame.cpp

@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "core/param_map.h"
+#include "core/map_grid.h"
 #include "core/sweep_spec.h"
 #include "results.h"
 

@@ -1,4 +1,4 @@
-#include "param_map.h"
+#include "map_grid.h"
 
 #include <algorithm>
 #include <atomic>

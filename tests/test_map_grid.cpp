@@ -1,12 +1,12 @@
-// Map axes and coordinate keys.
+// The axes of `sidestep map` and their coordinate keys.
 #include <gtest/gtest.h>
 
-#include "core/param_map.h"
+#include "core/map_grid.h"
 
 namespace sidestep {
 namespace {
 
-TEST(ParamMap, ParsesAnAxis) {
+TEST(MapGrid, ParsesAnAxis) {
   std::string error;
   const GridAxis a = parse_grid_axis("opinion.k1=0.5:4:8", error);
   ASSERT_EQ(error, "");
@@ -17,7 +17,7 @@ TEST(ParamMap, ParsesAnAxis) {
   EXPECT_DOUBLE_EQ(a.spacing(), 0.5);
 }
 
-TEST(ParamMap, RejectsBadAxes) {
+TEST(MapGrid, RejectsBadAxes) {
   std::string error;
   for (const char* bad : {"k1=1:2", "k1=a:2:3", "k1=1:2:1", "k1=1:1:4", "=1:2:3"}) {
     parse_grid_axis(bad, error);
@@ -26,7 +26,7 @@ TEST(ParamMap, RejectsBadAxes) {
   }
 }
 
-TEST(ParamMap, SetsCoordinatesByKey) {
+TEST(MapGrid, SetsCoordinatesByKey) {
   Scenario s = default_scenario();
   s.aircraft.resize(2);
   EXPECT_TRUE(is_coordinate_key("aircraft.1.target_y"));
