@@ -55,6 +55,8 @@ int map_command(const Args& args) {
     if (!error.empty()) throw UsageError{"--x " + error};
     const GridAxis y = parse_grid_axis(*opt.value("--y"), error);
     if (!error.empty()) throw UsageError{"--y " + error};
+    if (same_axis_key(x.key, y.key))
+      throw UsageError{"--x and --y both vary " + x.key + " (give two different keys)"};
     std::vector<std::pair<std::string, std::string>> pngs;
     for (const std::string& p : opt.values("--png")) {
       const auto eq = p.find('=');

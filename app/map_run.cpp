@@ -28,7 +28,9 @@ std::string number_text(double v) {
 }
 
 // A cell's scenario: overrides for parameter keys go through the scenario reader
-// (so they are checked and named like --set), coordinates are set directly.
+// (so they are checked and named like --set, and a bad value fails the map);
+// coordinates are set after reading, so that a cell whose geometry breaks a rule (a
+// target on a start) is a cell without data.
 Scenario cell_scenario(const std::string& text, const std::string& path,
                        std::vector<std::string> overrides, const GridAxis& x, double xv,
                        const GridAxis& y, double yv) {

@@ -1,8 +1,7 @@
 #pragma once
-// Maps over a grid of two parameters: each cell is one encounter flown filter-only
-// and with opinions (as a sweep run), to see where blocking happens and where
-// opinions help.
-#include <optional>
+// The grid of `sidestep map`: two parameter axes, each cell one encounter flown
+// filter-only and with opinions (as a sweep run), to see where blocking happens and
+// where opinions help.
 #include <string>
 #include <vector>
 
@@ -13,7 +12,7 @@ namespace sidestep {
 
 // "KEY=FROM:TO:COUNT": COUNT values from FROM to TO inclusive.
 struct GridAxis {
-  std::string key;   // a --set key (opinion.k1) or aircraft.N.{start,target}_{x,y}
+  std::string key;   // a --set key: opinion.k1, or a coordinate aircraft.N.start_x (m)
   double from = 0.0, to = 1.0;
   int count = 2;
   double value(int i) const { return count > 1 ? from + (to - from) * i / (count - 1) : from; }
@@ -23,9 +22,14 @@ struct GridAxis {
 // Empty error on success.
 GridAxis parse_grid_axis(const std::string& text, std::string& error);
 
-// True for aircraft.N.start_x, start_y, target_x or target_y, which set_coordinate handles.
+// Whether two axis keys name the same value (aircraft.01.start_x is aircraft.1.start_x).
+bool same_axis_key(const std::string& a, const std::string& b);
+
+// True for aircraft.N.start_x, start_y, target_x or target_y: an axis in metres.
 bool is_coordinate_key(const std::string& key);
-// Sets such a coordinate (m); an error message if N is no aircraft, else "".
+// Sets such a coordinate (m) after reading, so that a cell whose geometry breaks a
+// rule (a target on a start) can be left without data instead of failing the map; an
+// error message if N is no aircraft, else "".
 std::string set_coordinate(Scenario& s, const std::string& key, double value);
 
 // Flies every scenario both ways on `threads` threads; records in input order.
