@@ -82,7 +82,10 @@ inline constexpr double kInf = std::numeric_limits<double>::infinity();
   X(std::optional<double>, speed, std::nullopt, "m/s",                                     \
     positive().absent("model.speed", aircraft_speed), "this aircraft's speed")             \
   X(std::optional<double>, heading, std::nullopt, "rad",                                   \
-    finite().restarts().absent("towards the target", initial_heading), "initial heading")
+    finite().restarts().absent("towards the target", initial_heading), "initial heading")  \
+  X(bool, opinion, true, "", any(),                                                        \
+    "false: flies the filter alone (opinions stay 0, nominal heading = desired heading) "  \
+    "while the others keep theirs: a non-cooperative intruder")
 
 #define SIDESTEP_DECLARE_FIELD(TYPE, KEY, DEFAULT, ...) TYPE KEY = DEFAULT;
 

@@ -110,6 +110,8 @@ static void command_pair(const Scenario& s, const State& st, std::size_t k, doub
                                                s.aircraft[i].bias);
   pc.z_next_j[k] = ps.z[1] + dt * opinion_rate(op, ps.z[1], other_j, pc.attention_j[k],
                                                s.aircraft[j].bias);
+  if (!s.aircraft[i].opinion) pc.attention_i[k] = pc.z_next_i[k] = 0.0;  // flies the filter alone
+  if (!s.aircraft[j].opinion) pc.attention_j[k] = pc.z_next_j[k] = 0.0;
 }
 
 // Phase 1b: one aircraft's nominal and safe heading and its mode. With several
@@ -138,7 +140,7 @@ static void command_aircraft(const Scenario& s, const State& st, std::size_t i,
     const UnsafeArc& arc = first ? w.pair.arc_i[k] : w.pair.arc_j[k];
     last_arc = &arc;
     if (end - begin > 1) arcs.push_back(arc);
-    if (op.enabled) {
+    if (op.enabled && s.aircraft[i].opinion) {
       // |tanh(kz z)| grows with |z|: compare |z| and take tanh once, for the winner.
       const double z = st.pairs[k].z[first ? 0 : 1];
       if (std::abs(z) > strength) strength = std::abs(z), opinion = z, steering_bearing = arc.bearing;

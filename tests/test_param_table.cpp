@@ -12,6 +12,7 @@
 #include "core/param_doc.h"
 #include "core/param_io.h"
 #include "core/param_table.h"
+#include "core/run.h"
 #include "core/scenario_check.h"
 #include "core/scenario_io.h"
 #include "scenario_fixture.h"
@@ -62,7 +63,7 @@ TEST(ParamTable, EveryRowIsComplete) {
     ASSERT_TRUE(found) << key;
     EXPECT_EQ(found->param, &p);
   }
-  EXPECT_EQ(params_of(Section::aircraft).size(), 6u);
+  EXPECT_EQ(params_of(Section::aircraft).size(), 7u);
 }
 
 TEST(ParamTable, FindsKeysAndCoordinates) {
@@ -196,6 +197,8 @@ TEST(ParamTable, OverridesSetCoordinates) {
               HasSubstr("--set aircraft.0.start_x=far: aircraft.0.start: expected two numbers"));
   EXPECT_THAT(load_scenario_file(path, {"aircraft.0.start_z=1"}).error,
               HasSubstr("--set aircraft.0.start_z=1: aircraft.0.start_z: unknown key"));
+  EXPECT_THAT(load_scenario_file(path, {"aircraft.1.opinion=maybe"}).error,
+              HasSubstr("aircraft.1.opinion: expected true or false"));
   EXPECT_THAT(load_scenario_file(path, {"weather.wind=3"}).error,
               HasSubstr("--set weather.wind=3: weather: unknown key"));
 }
@@ -207,7 +210,7 @@ TEST(ParamTable, KeysListTheTable) {
   EXPECT_THAT(md, HasSubstr("| [[aircraft]] `start` | [m, m] | required | finite |"));
   EXPECT_THAT(md, HasSubstr("| `sim.seed` | integer | 1 | >= 0 |"));
   EXPECT_THAT(md, HasSubstr("u = k1 / (\\|beta_dot\\| + k2)"));
-  EXPECT_THAT(params_listing(), HasSubstr("[[aircraft]] heading"));
+  EXPECT_THAT(params_listing(), HasSubstr("[[aircraft]] opinion"));
 }
 
 // Regenerate with: build-dev/bin/sidestep keys --update docs/scenario-format.md
@@ -225,6 +228,37 @@ TEST(ParamTable, TheDocumentedKeyTableIsTheGeneratedOne) {
                                             "new\n");
   EXPECT_EQ(replaced, "a\n" + std::string(kGeneratedBegin) + "\nnew\n" + std::string(kGeneratedEnd) + "\nb\n");
   EXPECT_FALSE(with_generated_part("no markers", "x"));
+}
+
+// The demonstration row: an aircraft with opinion = false flies the filter alone
+// while the other keeps its opinions.
+TEST(AircraftOpinion, ANonCooperativeAircraftFliesTheFilterAlone) {
+  const Scenario s = testing::shipped("symmetric.toml", {"aircraft.1.opinion=false"});
+  ASSERT_FALSE(s.aircraft[1].opinion);
+  ASSERT_TRUE(s.aircraft[0].opinion);
+  double strongest_other = 0.0;
+  int steps = 0;
+  const RunResult r = run(s, [&](const State& before, const StepWork& w) {
+    ++steps;
+    EXPECT_EQ(w.commands.opinion[1], 0.0);
+    EXPECT_EQ(w.commands.attention[1], 0.0);
+    EXPECT_EQ(w.commands.nominal[1], w.commands.desired[1]);
+    for (const PairState& p : before.pairs) EXPECT_EQ(p.z[p.i == 1 ? 0 : 1], 0.0);
+    strongest_other = std::max(strongest_other, std::abs(w.commands.opinion[0]));
+  });
+  EXPECT_GT(steps, 100);
+  EXPECT_GT(strongest_other, 0.1) << "aircraft 0 keeps its opinions";
+  EXPECT_TRUE(r.summary.aircraft[0].arrived);
+  EXPECT_GE(r.summary.min_separation, s.model.radius - s.model.separation_tolerance);
+}
+
+TEST(AircraftOpinion, AllTrueIsTheDefaultAndChangesNothing) {
+  const Scenario s = testing::shipped("blocking.toml");
+  const Scenario t = testing::shipped("blocking.toml", {"aircraft.0.opinion=true", "aircraft.1.opinion=true"});
+  for (const AircraftDef& a : s.aircraft) EXPECT_TRUE(a.opinion);
+  const RunResult a = run(s), b = run(t);
+  EXPECT_EQ(a.final_state.x, b.final_state.x);
+  EXPECT_EQ(a.final_state.heading, b.final_state.heading);
 }
 
 }  // namespace
