@@ -34,6 +34,27 @@ find_package(pybind11 2.6 CONFIG REQUIRED)
 set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 add_compile_options($<$<CXX_COMPILER_ID:GNU>:-fno-semantic-interposition>)
 
+# The interactive editor needs GLFW, Dear ImGui and its example backends; without them
+# the rest (and the core tests) still builds.
+option(SIDESTEP_EDITOR "Build sidestep-editor (GLFW + Dear ImGui)" ON)
+set(IMGUI_BACKENDS_DIR /usr/share/doc/libimgui-dev/examples/backends
+    CACHE PATH "Folder holding imgui_impl_glfw.cpp and imgui_impl_opengl3.cpp")
+set(IMGUI_BACKENDS_INCLUDE_DIR /usr/include/imgui/backends
+    CACHE PATH "Folder holding imgui_impl_glfw.h and imgui_impl_opengl3.h")
+if(SIDESTEP_EDITOR)
+  pkg_check_modules(IMGUI IMPORTED_TARGET imgui)
+  pkg_check_modules(GLFW IMPORTED_TARGET glfw3)
+  find_package(OpenGL)
+  if(NOT IMGUI_FOUND OR NOT GLFW_FOUND OR NOT OpenGL_FOUND
+     OR NOT EXISTS ${IMGUI_BACKENDS_DIR}/imgui_impl_glfw.cpp
+     OR NOT EXISTS ${IMGUI_BACKENDS_INCLUDE_DIR}/imgui_impl_glfw.h)
+    message(WARNING "sidestep-editor and its tests are not built: GLFW, Dear ImGui, OpenGL or "
+                    "the ImGui backends (IMGUI_BACKENDS_DIR, IMGUI_BACKENDS_INCLUDE_DIR) are "
+                    "missing; scripts/setup installs them, -DSIDESTEP_EDITOR=OFF silences this")
+    set(SIDESTEP_EDITOR OFF)
+  endif()
+endif()
+
 add_subdirectory(core)
 add_subdirectory(render)
 add_subdirectory(app)

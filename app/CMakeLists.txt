@@ -1,6 +1,11 @@
 # The executables. Nothing here is reusable; nothing depends on app/ but the tests
 # of sidestep_reproduce.
 
+# What both executables share: the command-line reader.
+add_library(sidestep_app STATIC options.cpp)
+target_include_directories(sidestep_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(sidestep_app PRIVATE sidestep_warnings)
+
 # `sidestep reproduce`: its experiments, the report's text and figures, and the
 # charts it shares with `map` and `bifurcation`. A library so that the tests can
 # run the experiments in-process and feed the writer results built by hand.
@@ -37,7 +42,6 @@ add_executable(sidestep
   cmd_run.cpp
   cmd_sweep.cpp
   main.cpp
-  options.cpp
   progress_bar.cpp
   scenario_options.cpp
   summary_output.cpp
@@ -46,7 +50,9 @@ add_executable(sidestep
 )
 target_compile_definitions(sidestep PRIVATE SIDESTEP_VERSION="${PROJECT_VERSION}"
   SIDESTEP_SCENARIOS="${PROJECT_SOURCE_DIR}/scenarios")
-target_link_libraries(sidestep PRIVATE sidestep_reproduce sidestep_core sidestep_chart sidestep_export
-                      sidestep_warnings nlohmann_json::nlohmann_json)
-add_subdirectory(editor)
+target_link_libraries(sidestep PRIVATE sidestep_app sidestep_reproduce sidestep_core sidestep_chart
+                      sidestep_export sidestep_warnings nlohmann_json::nlohmann_json)
+if(SIDESTEP_EDITOR)
+  add_subdirectory(editor)
+endif()
 add_subdirectory(python)

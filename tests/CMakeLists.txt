@@ -7,7 +7,6 @@ add_executable(sidestep_tests
   test_cli.cpp
   test_commands_repro.cpp
   test_determinism.cpp
-  test_editor.cpp
   test_eight.cpp
   test_filter.cpp
   test_generators.cpp
@@ -31,18 +30,31 @@ add_executable(sidestep_tests
   test_threads.cpp
   test_two_aircraft_equality.cpp
 )
-target_link_libraries(sidestep_tests PRIVATE sidestep_reproduce sidestep_core sidestep_chart sidestep_render
-                      sidestep_offscreen sidestep_warnings GTest::gtest_main GTest::gmock
-                      nlohmann_json::nlohmann_json)
-target_compile_definitions(sidestep_tests PRIVATE
-  SIDESTEP_SCENARIOS="${PROJECT_SOURCE_DIR}/scenarios"
-  SIDESTEP_DOCS="${PROJECT_SOURCE_DIR}/docs"
-  SIDESTEP_GOLDEN="${CMAKE_CURRENT_SOURCE_DIR}/golden"
-  SIDESTEP_BIN="${CMAKE_BINARY_DIR}/bin")
-# The end-to-end tests run the executables: build them with the tests.
-add_dependencies(sidestep_tests sidestep sidestep-editor)
 include(GoogleTest)
-gtest_discover_tests(sidestep_tests DISCOVERY_TIMEOUT 60)
+# What every test executable links and knows.
+function(sidestep_test_setup target)
+  target_link_libraries(${target} PRIVATE sidestep_core sidestep_chart sidestep_render
+                        sidestep_offscreen sidestep_warnings GTest::gtest_main GTest::gmock
+                        nlohmann_json::nlohmann_json)
+  target_compile_definitions(${target} PRIVATE
+    SIDESTEP_SCENARIOS="${PROJECT_SOURCE_DIR}/scenarios"
+    SIDESTEP_DOCS="${PROJECT_SOURCE_DIR}/docs"
+    SIDESTEP_GOLDEN="${CMAKE_CURRENT_SOURCE_DIR}/golden"
+    SIDESTEP_BIN="${CMAKE_BINARY_DIR}/bin")
+  gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+sidestep_test_setup(sidestep_tests)
+target_link_libraries(sidestep_tests PRIVATE sidestep_reproduce)  # reproduce's experiments in-process
+# The end-to-end tests run the executable: build it with the tests.
+add_dependencies(sidestep_tests sidestep)
+
+# The editor's tests (under Xvfb), only where the editor is built.
+if(SIDESTEP_EDITOR)
+  add_executable(sidestep_editor_tests test_editor.cpp)
+  sidestep_test_setup(sidestep_editor_tests)
+  add_dependencies(sidestep_editor_tests sidestep-editor)
+endif()
 
 # The Python module's pytest files, one CTest test each, run by the interpreter the
 # module was built for.
