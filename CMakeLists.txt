@@ -34,6 +34,10 @@ find_package(pybind11 2.6 CONFIG REQUIRED)
 set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 add_compile_options($<$<CXX_COMPILER_ID:GNU>:-fno-semantic-interposition>)
 
+# The one font of charts, videos and the editor (fonts-dejavu-core).
+set(SIDESTEP_FONT_FILE /usr/share/fonts/truetype/dejavu/DejaVuSans.ttf
+    CACHE FILEPATH "The TrueType font sidestep draws text with")
+
 # The interactive editor needs GLFW, Dear ImGui and its example backends; without them
 # the rest (and the core tests) still builds.
 option(SIDESTEP_EDITOR "Build sidestep-editor (GLFW + Dear ImGui)" ON)

@@ -15,7 +15,7 @@ add_library(sidestep_render STATIC
   scene_painter.cpp
 )
 target_include_directories(sidestep_render PUBLIC ${PROJECT_SOURCE_DIR})
-target_compile_definitions(sidestep_render PRIVATE SIDESTEP_ASSET_DIR="${PROJECT_SOURCE_DIR}/assets")
+target_compile_definitions(sidestep_render PRIVATE SIDESTEP_FONT="${SIDESTEP_FONT_FILE}")
 target_link_libraries(sidestep_render PUBLIC sidestep_core PRIVATE sidestep_warnings sidestep_stb)
 
 # The stb implementations (Debian's libstb-dev headers), without our warning flags.
@@ -32,7 +32,7 @@ add_library(sidestep_chart STATIC
 )
 target_include_directories(sidestep_chart PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_definitions(sidestep_chart PRIVATE
-  SIDESTEP_FONT="${PROJECT_SOURCE_DIR}/assets/fonts/DejaVuSans.ttf")
+  SIDESTEP_FONT="${SIDESTEP_FONT_FILE}")
 target_link_libraries(sidestep_chart PRIVATE sidestep_core sidestep_warnings)
 add_subdirectory(offscreen)
 add_subdirectory(export)

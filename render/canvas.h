@@ -46,7 +46,7 @@ class Font {
   int offset_ = 0;
 };
 
-// The project's font (assets/fonts/DejaVuSans.ttf); SIDESTEP_FONT overrides the path.
+// The font of CMake's SIDESTEP_FONT_FILE (Debian's DejaVu Sans); $SIDESTEP_FONT overrides it.
 std::string default_font_path();
 
 // Encodes as PNG and writes through a temporary file: "" or an error message.

@@ -128,9 +128,8 @@ float FontAtlas::ascent(int size) const {
 }
 
 std::vector<unsigned char> read_default_font(std::string& error) {
-  std::string dir = SIDESTEP_ASSET_DIR;
-  if (const char* env = std::getenv("SIDESTEP_ASSETS"); env && *env) dir = env;
-  const std::string path = dir + "/fonts/DejaVuSans.ttf";
+  std::string path = SIDESTEP_FONT;
+  if (const char* env = std::getenv("SIDESTEP_FONT"); env && *env) path = env;
   std::ifstream in(path, std::ios::binary);
   std::vector<unsigned char> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   error = bytes.empty() ? path + ": cannot read the font" : "";

@@ -1,5 +1,5 @@
 #pragma once
-// A TrueType font (DejaVu Sans, assets/) rasterised with stb_truetype at a few pixel
+// A TrueType font (DejaVu Sans) rasterised with stb_truetype at a few pixel
 // sizes into one 8-bit coverage atlas, plus a white texel for untextured shapes.
 #include <cstdint>
 #include <span>
@@ -48,8 +48,7 @@ float text_width(const FontAtlas& font, std::string_view utf8, int size);
 // Decode one UTF-8 code point from s at i, advancing i (U+FFFD on bad input).
 char32_t next_code_point(std::string_view s, std::size_t& i);
 
-// The font file shipped in assets/fonts/ (read from the source tree's assets/, or
-// from $SIDESTEP_ASSETS).
+// The font of CMake's SIDESTEP_FONT_FILE (Debian's DejaVu Sans), or $SIDESTEP_FONT.
 std::vector<unsigned char> read_default_font(std::string& error);
 
 }  // namespace sidestep::render
