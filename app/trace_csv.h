@@ -1,5 +1,5 @@
 #pragma once
-// The per-step trace: one CSV row per aircraft per step (CLI.md columns).
+// The per-step trace: one CSV row per aircraft per step (columns: docs/outputs.md).
 #include <ostream>
 
 #include "core/simulation.h"

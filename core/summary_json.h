@@ -1,6 +1,6 @@
 #pragma once
-// A run's summary as JSON: what `sidestep run --json` writes (docs: README,
-// "sidestep run") and the Python module's RunResult.summary.
+// A run's summary as JSON: what `sidestep run --json` writes (keys: docs/outputs.md)
+// and the Python module's RunResult.summary.
 #include <nlohmann/json.hpp>
 
 #include "core/metrics.h"

@@ -14,7 +14,7 @@
 namespace sidestep {
 
 // A run counts as blocked when any aircraft spends at least this long in blocking mode.
-inline constexpr double kBlockedAfter = 1.0;  // s (CLI.md)
+inline constexpr double kBlockedAfter = 1.0;  // s (docs/sweep-format.md)
 
 // One aircraft of one run, in both modes. Flight times are NaN for no arrival.
 struct AircraftOutcome {

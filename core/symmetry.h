@@ -1,6 +1,6 @@
 #pragma once
 // Exact mirror symmetry: a pair that is the mirror image of itself and has no noise
-// cannot be separated by any symmetric deterministic rule (MODEL.md pitfalls).
+// cannot be separated by any symmetric deterministic rule (docs/model.md, "Exact symmetry").
 #include "params.h"
 
 namespace sidestep {

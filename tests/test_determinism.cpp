@@ -47,7 +47,7 @@ TEST(Determinism, AircraftOrderDoesNotChangeTheOutcome) {
 }
 
 TEST(Determinism, NoiseFreeAsymmetricCrossingIsInsensitiveToDt) {
-  // MODEL.md: noise-free asymmetric crossings are deterministic and insensitive to dt.
+  // docs/model.md (sim.dt): noise-free asymmetric crossings are deterministic and insensitive to dt.
   Scenario coarse = testing::shipped("blocking.toml", {"model.noise_std=0"});
   Scenario fine = coarse;
   fine.sim.dt = 0.001;

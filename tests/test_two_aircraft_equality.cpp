@@ -40,7 +40,7 @@ Reference reference_start(const Scenario& s) {
   return r;
 }
 
-// One step of the two-aircraft model, in the order MODEL.md gives the equations.
+// One step of the two-aircraft model, in the order of the equations in docs/model.md.
 void reference_step(const Scenario& s, Reference& r) {
   const ModelParams& m = s.model;
   const OpinionParams& op = s.opinion;
