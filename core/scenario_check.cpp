@@ -52,37 +52,36 @@ struct Rules {
   void fail(const std::string& key, const std::string& what) {
     if (!problem) problem = ScenarioProblem{key, what};
   }
-  // A number against its rule: finite (or inf where the rule allows it) and above the
-  // rule's bound; the bounded rules say what they got.
-  void number(const std::string& key, const Rule& rule, double v) {
+  // A number against p's rule: finite (or inf where the rule allows it) and above the
+  // rule's bound; the bounded rules say what they got. The key is made only on failure.
+  void number(const Param& p, std::size_t i, double v) {
+    const Rule& rule = p.rule;
     if (rule.bound == Rule::Bound::none) {
-      if (!std::isfinite(v) && !(rule.inf_ok && v == kInf)) fail(key, "must be a finite number");
+      if (!std::isfinite(v) && !(rule.inf_ok && v == kInf)) fail(p.dotted(i), "must be a finite number");
       return;
     }
-    std::ostringstream got;
-    got << " (got " << v << ")";
     const bool at_least = rule.bound == Rule::Bound::at_least;
     if (std::isnan(v) || (std::isinf(v) && !rule.inf_ok))
-      fail(key, std::string("must be a finite number") + got.str());
+      fail(p.dotted(i), "must be a finite number" + got(v));
     else if (at_least ? v < rule.low : v <= rule.low)
-      fail(key, std::string(at_least ? "must be >= " : "must be > ") + bound_text(rule.low) +
-                    got.str());
+      fail(p.dotted(i), (at_least ? "must be >= " : "must be > ") + text(rule.low) + got(v));
   }
-  static std::string bound_text(double v) {
+  static std::string text(double v) {
     std::ostringstream out;
     out << v;
     return out.str();
   }
+  static std::string got(double v) { return " (got " + text(v) + ")"; }
   // Every value of one section (aircraft i's for aircraft keys), then their relations.
   void section(const Scenario& s, Section section, std::size_t i = 0) {
+    if (problem) return;  // the first problem is the one reported
     for (const Param& p : params_of(section)) {
-      const std::string key = p.dotted(i);
       const ConstFieldRef field = p.const_field(s, i);
-      if (const auto* v = std::get_if<const double*>(&field)) number(key, p.rule, **v);
+      if (const auto* v = std::get_if<const double*>(&field)) number(p, i, **v);
       if (const auto* v = std::get_if<const std::optional<double>*>(&field); v && **v)
-        number(key, p.rule, ***v);
+        number(p, i, ***v);
       if (const auto* v = std::get_if<const Vec2*>(&field))
-        for (double c : **v) number(key, p.rule, c);
+        for (double c : **v) number(p, i, c);
     }
     for (const Param& p : params_of(section)) {
       if (p.rule.greater_than.empty()) continue;
