@@ -4,7 +4,6 @@
 #include <map>
 #include <set>
 #include <span>
-#include <variant>
 #include <sstream>
 #include <toml++/toml.h>
 
