@@ -1,22 +1,6 @@
 #include "hash.h"
 
-#include <cstring>
-
 namespace sidestep {
-
-namespace {
-struct Fnv1a {
-  std::uint64_t h = 0xcbf29ce484222325ULL;
-  void bytes(const void* p, std::size_t n) {
-    const auto* c = static_cast<const unsigned char*>(p);
-    for (std::size_t k = 0; k < n; ++k) h = (h ^ c[k]) * 0x100000001b3ULL;
-  }
-  template <class T>
-  void value(const T& v) { bytes(&v, sizeof v); }
-  template <class T>
-  void array(const std::vector<T>& v) { value(v.size()), bytes(v.data(), v.size() * sizeof(T)); }
-};
-}  // namespace
 
 std::uint64_t state_hash(const State& st) {
   Fnv1a f;

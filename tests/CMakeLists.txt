@@ -10,6 +10,7 @@ add_executable(sidestep_tests
   test_eight.cpp
   test_filter.cpp
   test_generators.cpp
+  test_golden_hashes.cpp
   test_lemma1.cpp
   test_map_grid.cpp
   test_multi_filter.cpp

@@ -1,0 +1,124 @@
+// Golden hashes (Box2D's test_determinism): the state after N steps, and every step's
+// outputs (commands, modes, pair arcs, closest pair, infeasible count), pinned as
+// constants for the shipped encounters and two crowds, at 1, 2 and 3 threads, with
+// opinions and with the filter alone. A change of the step that is meant to keep the
+// results (a refactor, a faster path) must keep these constants. If a change is meant
+// to change results, say so in its commit and update the constants with it.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cinttypes>
+#include <cstdint>
+#include <cstdio>
+#include <string>
+
+#include "core/generators.h"
+#include "core/hash.h"
+#include "core/run.h"
+#include "core/simulation.h"
+#include "scenario_fixture.h"
+
+namespace sidestep {
+namespace {
+
+struct Hashes {
+  std::uint64_t state = 0;    // state_hash after the steps
+  std::uint64_t outputs = 0;  // FNV-1a over every step's outputs, in step order
+};
+
+void add_outputs(const StepWork& w, Fnv1a& f) {
+  const Commands& c = w.commands;
+  for (const auto* v : {&c.desired, &c.nominal, &c.safe, &c.opinion, &c.attention}) f.array(*v);
+  f.array(c.mode), f.array(c.infeasible);
+  const PairCommands& p = w.pair;
+  f.array(p.arc_i), f.array(p.arc_j);
+  for (const auto* v : {&p.attention_i, &p.attention_j, &p.bearing_rate, &p.distance}) f.array(*v);
+  f.value(w.min_distance), f.value(w.infeasible_count);
+}
+
+// Steps until `steps` steps are done or everyone has arrived.
+Hashes hashes(const Scenario& s, std::int64_t steps, int threads) {
+  State st = initial_state(s);
+  StepWork work(threads);
+  Fnv1a f;
+  for (std::int64_t k = 0; k < steps && !all_arrived(st); ++k) {
+    step(s, st, work);
+    add_outputs(work, f);
+  }
+  return {state_hash(st), f.h};
+}
+
+std::string hex(std::uint64_t v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "0x%016" PRIx64 "ULL", v);
+  return buf;
+}
+
+// Scenario under test and its pinned hashes, with opinions and with the filter alone.
+struct Case {
+  std::string name;
+  Scenario scenario;
+  std::int64_t steps;  // at most; a whole run stops at max_steps or when all arrived
+  Hashes opinion, filter;
+};
+
+void expect_pinned(const Case& c) {
+  for (const bool enabled : {true, false}) {
+    Scenario s = c.scenario;
+    s.opinion.enabled = enabled;
+    const Hashes want = enabled ? c.opinion : c.filter;
+    for (int threads : {1, 2, 3}) {
+      const Hashes got = hashes(s, std::min(c.steps, max_steps(s)), threads);
+      const std::string what = c.name + (enabled ? ", opinions" : ", filter only") + ", " +
+                               std::to_string(threads) + " thread(s)";
+      EXPECT_EQ(got.state, want.state) << what << ": state " << hex(got.state);
+      EXPECT_EQ(got.outputs, want.outputs) << what << ": outputs " << hex(got.outputs);
+    }
+  }
+}
+
+constexpr std::int64_t kWholeRun = INT64_MAX;
+
+// Whole runs of the shipped two-aircraft encounters and of the eight-aircraft swap
+// (pairs found within a finite sensing radius, several pairs per aircraft).
+TEST(GoldenHashes, ShippedEncounters) {
+  expect_pinned({"symmetric.toml", testing::shipped("symmetric.toml"), kWholeRun,
+                 {0x2577c417aeb49684ULL, 0x2955ef818068f42fULL},
+                 {0x8fb26768bbdd29fdULL, 0x9e60dbcaf1d58456ULL}});
+  expect_pinned({"blocking.toml", testing::shipped("blocking.toml"), kWholeRun,
+                 {0xed6c5375afa0ce77ULL, 0xab1c189f72cded14ULL},
+                 {0xb96e9388b17f658eULL, 0x24982eb86952bc02ULL}});
+  expect_pinned({"eight.toml", testing::shipped("eight.toml"), kWholeRun,
+                 {0x6f46b2495f975960ULL, 0x961bfa04f91a668fULL},
+                 {0xb259db9dc22ae025ULL, 0xa0579a2fa71734c6ULL}});
+}
+
+// Dense random crowds through the broad phase: 2,000 aircraft (every loop on one
+// chunk) and 7,000 (the loops split into chunks at 2 and 3 threads).
+TEST(GoldenHashes, RandomCrowds) {
+  expect_pinned({"benchmark_crowd(2000)", benchmark_crowd(2000), 300,
+                 {0x762559066ba3769dULL, 0x3c2e1484b8f9f266ULL},
+                 {0xcc100e648fa94cf8ULL, 0xd346628af2243bacULL}});
+  expect_pinned({"benchmark_crowd(7000, 3)", benchmark_crowd(7000, 3), 100,
+                 {0xb178d78caba18239ULL, 0x85ec4177661b99e3ULL},
+                 {0x60efeaa26b650aaaULL, 0x3f5fafd7b6e32eabULL}});
+}
+
+// A ring converging on its centre: many arcs per aircraft, infeasible aircraft and
+// the least-violating heading; once through the broad phase and once all-pairs.
+TEST(GoldenHashes, RingCrowd) {
+  Scenario ring = default_scenario();
+  ring.name = "ring of 16";
+  ring.aircraft = ring_crowd(16, 8.0, {0.0, 0.0}, "R");
+  ring.model.sensing_radius = default_sensing_radius(ring);
+  expect_pinned({"ring of 16, sensing radius", ring, 1200,
+                 {0xf3dea2df4c0b5fa6ULL, 0xd53ba838f176a7e0ULL},
+                 {0x3be0b9b3fe3dd735ULL, 0x69d2b922f82cbb61ULL}});
+  ring.model.sensing_radius = kInf;
+  expect_pinned({"ring of 16, all pairs", ring, 1200,
+                 {0xfb980289ae4d1f46ULL, 0x28af6c9799587058ULL},
+                 {0xd47abdec5bade8d9ULL, 0xbb5d523c6e35c248ULL}});
+}
+
+}  // namespace
+}  // namespace sidestep
