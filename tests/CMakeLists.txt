@@ -25,6 +25,7 @@ add_executable(sidestep_tests
   test_reproduce_experiments.cpp
   test_scenario_errors.cpp
   test_separation_property.cpp
+  test_step_without_pairs.cpp
   test_sweep.cpp
   test_symmetric.cpp
   test_tanh_by_exp.cpp
