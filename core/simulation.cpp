@@ -276,7 +276,8 @@ void step(const Scenario& s, State& st, StepWork& w) {
       const Vec2 g = s.aircraft[i].target;
       w.to_target_x[i] = g[0] - st.x[i], w.to_target_y[i] = g[1] - st.y[i];
     }
-    batch_atan2(&w.to_target_y[b], &w.to_target_x[b], &w.commands.desired[b], e - b);
+    batch_atan2(w.to_target_y.data() + b, w.to_target_x.data() + b, w.commands.desired.data() + b,
+                e - b);
     for (std::size_t i = b; i < e; ++i) {
       const double gx = w.to_target_x[i], gy = w.to_target_y[i];
       const double len = std::sqrt(gx * gx + gy * gy);
@@ -297,7 +298,8 @@ void step(const Scenario& s, State& st, StepWork& w) {
       const PairState& ps = st.pairs[k];
       w.pair.dx[k] = st.x[ps.j] - st.x[ps.i], w.pair.dy[k] = st.y[ps.j] - st.y[ps.i];
     }
-    batch_atan2(&w.pair.dy[b], &w.pair.dx[b], &w.pair.bearing[b], e - b);
+    // data() + b, not &v[b]: with no pairs the vectors are empty (v[0] would be UB)
+    batch_atan2(w.pair.dy.data() + b, w.pair.dx.data() + b, w.pair.bearing.data() + b, e - b);
     double closest = kInf;
     for (std::size_t k = b; k < e; ++k) {
       command_pair(s, st, k, estimate_gain, w);
@@ -324,7 +326,7 @@ void step(const Scenario& s, State& st, StepWork& w) {
   const Flight f = flight(s);
   for_chunks(w, n, kAircraftGrain, [&](int, std::size_t b, std::size_t e) {
     for (std::size_t i = b; i < e; ++i) turn_aircraft(s, f, st, i, w);
-    batch_sincos(&st.heading[b], &w.sin_heading[b], &w.cos_heading[b], e - b);
+    batch_sincos(st.heading.data() + b, w.sin_heading.data() + b, w.cos_heading.data() + b, e - b);
     for (std::size_t i = b; i < e; ++i) fly_aircraft(s, f, st, i, w);
   });
   for_chunks(w, np, kPairGrain, [&](int, std::size_t b, std::size_t e) {
