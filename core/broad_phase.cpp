@@ -47,13 +47,6 @@ struct Collector {
   }
 };
 
-// fn(chunk, begin, end) over [0, n): on the pool, or inline.
-template <class Fn>
-void chunked(ThreadPool* pool, std::size_t n, std::size_t grain, const Fn& fn) {
-  if (pool) pool->for_chunks(n, fn, grain);
-  else fn(0, std::size_t{0}, n);
-}
-
 constexpr std::size_t kGrain = 1024;  // aircraft per chunk at least
 
 }  // namespace
@@ -98,7 +91,7 @@ void BroadPhase::fill_trees(const State& st, ThreadPool* pool) {
   const std::size_t tiles = tile_keys_.size(), old_tiles = old_tile_start_.size() - 1;
   std::vector<std::unique_ptr<b2DynamicTree>>& slot = trees_->slot;
   while (slot.size() < tiles) slot.push_back(std::make_unique<b2DynamicTree>());
-  chunked(pool, std::max(tiles, old_tiles), 64, [&](int, std::size_t b, std::size_t e) {
+  for_chunks(pool, std::max(tiles, old_tiles), 64, [&](int, std::size_t b, std::size_t e) {
     for (std::size_t s = b; s < e; ++s) {
       b2DynamicTree& tree = *slot[s];
       if (s < old_tiles)
@@ -120,7 +113,7 @@ void BroadPhase::query(const State& st, ThreadPool* pool, int chunks) {
   const std::size_t n = st.x.size();
   chunk_candidates_.resize(static_cast<std::size_t>(chunks));
   const double reach = radius_ + skin_;
-  chunked(pool, n, kGrain, [&](int c, std::size_t b, std::size_t e) {
+  for_chunks(pool, n, kGrain, [&](int c, std::size_t b, std::size_t e) {
     std::vector<AircraftPair>& out = chunk_candidates_[static_cast<std::size_t>(c)].list;
     out.clear();
     std::vector<int> near;
@@ -172,7 +165,7 @@ bool BroadPhase::exact_pairs(const State& st, ThreadPool* pool, int chunks) {
   chunk_pairs_.resize(static_cast<std::size_t>(chunks));
   chunk_found_.assign(static_cast<std::size_t>(chunks), 0);
   std::vector<char> far(static_cast<std::size_t>(chunks), 0);
-  chunked(pool, n, kGrain, [&](int c, std::size_t b, std::size_t e) {
+  for_chunks(pool, n, kGrain, [&](int c, std::size_t b, std::size_t e) {
     const std::size_t cc = static_cast<std::size_t>(c);
     for (std::size_t i = b; i < e; ++i) {
       const double dx = st.x[i] - anchor_x_[i], dy = st.y[i] - anchor_y_[i];
@@ -201,7 +194,7 @@ void BroadPhase::find_pieces(const State& st, double radius, ThreadPool* pool,
                              FoundPairs& out) {
   const std::size_t n = st.x.size();
   if (!trees_ || radius != radius_) reset(radius);
-  const int chunks = pool ? pool->chunks(n, kGrain) : 1;
+  const int chunks = chunk_count(pool, n, kGrain);
   if (!exact_pairs(st, pool, chunks)) {
     rebuild(st, pool, chunks);
     exact_pairs(st, pool, chunks);

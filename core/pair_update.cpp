@@ -6,14 +6,12 @@ namespace sidestep {
 
 namespace {
 
-// fn(piece) for every piece, one piece per chunk of the pool, or inline.
+// fn(piece) for every piece, spread over the pool's threads.
 template <class Fn>
 void for_pieces(ThreadPool* pool, std::size_t pieces, const Fn& fn) {
-  auto run = [&](int, std::size_t b, std::size_t e) {
+  for_chunks(pool, pieces, 1, [&](int, std::size_t b, std::size_t e) {
     for (std::size_t c = b; c < e; ++c) fn(c);
-  };
-  if (pool && pieces > 1) pool->for_chunks(pieces, run, 1);
-  else run(0, 0, pieces);
+  });
 }
 
 // The first position in a list sorted by i whose i is at least `aircraft`.

@@ -224,17 +224,6 @@ StepWork::StepWork(int threads) {
   if (threads > 1) pool = std::make_unique<ThreadPool>(threads);
 }
 
-// fn(chunk, begin, end) over [0, n): on the pool's threads, or inline.
-template <class Fn>
-static void for_chunks(StepWork& w, std::size_t n, std::size_t min_chunk, const Fn& fn) {
-  if (w.pool) w.pool->for_chunks(n, fn, min_chunk);
-  else fn(0, std::size_t{0}, n);
-}
-
-static int chunk_count(const StepWork& w, std::size_t n, std::size_t min_chunk) {
-  return w.pool ? w.pool->chunks(n, min_chunk) : 1;
-}
-
 // 0 * a is 0 for finite a and NaN otherwise, so the sum is NaN iff one is not finite.
 static bool all_finite(const std::vector<double>& v) {
   double zero = 0.0;
@@ -261,7 +250,7 @@ static void find_all_pairs(const Scenario& s, const State& st, StepWork& w) {
   find_pairs(s, st, w.pairs);
   if (finite) w.pairs_arrived = st.arrived;
   else w.pairs_arrived.clear();
-  split_pairs(w.pairs, n, chunk_count(w, n, kAircraftGrain), w.found);
+  split_pairs(w.pairs, n, chunk_count(w.pool.get(), n, kAircraftGrain), w.found);
 }
 
 void step(const Scenario& s, State& st, StepWork& w) {
@@ -271,7 +260,7 @@ void step(const Scenario& s, State& st, StepWork& w) {
   const std::size_t np = st.pairs.size();
   resize_work(s, n, np, w);
 
-  for_chunks(w, n, kAircraftGrain, [&](int, std::size_t b, std::size_t e) {
+  for_chunks(w.pool.get(), n, kAircraftGrain, [&](int, std::size_t b, std::size_t e) {
     for (std::size_t i = b; i < e; ++i) {  // to_target holds the offset until normalised
       const Vec2 g = s.aircraft[i].target;
       w.to_target_x[i] = g[0] - st.x[i], w.to_target_y[i] = g[1] - st.y[i];
@@ -292,8 +281,8 @@ void step(const Scenario& s, State& st, StepWork& w) {
     w.gain_tau = s.opinion.estimate_tau, w.gain_dt = s.sim.dt;
   }
   const double estimate_gain = w.estimate_gain;
-  w.chunk_min.resize(static_cast<std::size_t>(chunk_count(w, np, kPairGrain)));
-  for_chunks(w, np, kPairGrain, [&](int c, std::size_t b, std::size_t e) {
+  w.chunk_min.resize(static_cast<std::size_t>(chunk_count(w.pool.get(), np, kPairGrain)));
+  for_chunks(w.pool.get(), np, kPairGrain, [&](int c, std::size_t b, std::size_t e) {
     for (std::size_t k = b; k < e; ++k) {
       const PairState& ps = st.pairs[k];
       w.pair.dx[k] = st.x[ps.j] - st.x[ps.i], w.pair.dy[k] = st.y[ps.j] - st.y[ps.i];
@@ -308,11 +297,11 @@ void step(const Scenario& s, State& st, StepWork& w) {
     w.chunk_min[static_cast<std::size_t>(c)] = closest;
   });
   w.min_distance = *std::min_element(w.chunk_min.begin(), w.chunk_min.end());
-  const int aircraft_chunks = chunk_count(w, n, kAircraftGrain);
+  const int aircraft_chunks = chunk_count(w.pool.get(), n, kAircraftGrain);
   w.chunk_infeasible.resize(static_cast<std::size_t>(aircraft_chunks));
   if (w.chunk_arcs.size() < static_cast<std::size_t>(aircraft_chunks))
     w.chunk_arcs.resize(static_cast<std::size_t>(aircraft_chunks));
-  for_chunks(w, n, kAircraftGrain, [&](int c, std::size_t b, std::size_t e) {
+  for_chunks(w.pool.get(), n, kAircraftGrain, [&](int c, std::size_t b, std::size_t e) {
     int infeasible = 0;
     for (std::size_t i = b; i < e; ++i) {
       command_aircraft(s, st, i, w.chunk_arcs[static_cast<std::size_t>(c)].arcs, w);
@@ -324,12 +313,12 @@ void step(const Scenario& s, State& st, StepWork& w) {
   for (int f : w.chunk_infeasible) w.infeasible_count += f;
   // Phase 2: integrate.
   const Flight f = flight(s);
-  for_chunks(w, n, kAircraftGrain, [&](int, std::size_t b, std::size_t e) {
+  for_chunks(w.pool.get(), n, kAircraftGrain, [&](int, std::size_t b, std::size_t e) {
     for (std::size_t i = b; i < e; ++i) turn_aircraft(s, f, st, i, w);
     batch_sincos(st.heading.data() + b, w.sin_heading.data() + b, w.cos_heading.data() + b, e - b);
     for (std::size_t i = b; i < e; ++i) fly_aircraft(s, f, st, i, w);
   });
-  for_chunks(w, np, kPairGrain, [&](int, std::size_t b, std::size_t e) {
+  for_chunks(w.pool.get(), np, kPairGrain, [&](int, std::size_t b, std::size_t e) {
     for (std::size_t k = b; k < e; ++k) {
       PairState& ps = st.pairs[k];
       ps.z[0] = w.pair.z_next_i[k], ps.z[1] = w.pair.z_next_j[k];

@@ -54,4 +54,17 @@ inline std::size_t chunk_begin(std::size_t n, int t, int chunks) {
   return n * static_cast<std::size_t>(t) / static_cast<std::size_t>(chunks);
 }
 
+// How many chunks for_chunks(pool, n, min_chunk, ...) uses; 1 without a pool.
+inline int chunk_count(const ThreadPool* pool, std::size_t n, std::size_t min_chunk) {
+  return pool ? pool->chunks(n, min_chunk) : 1;
+}
+
+// fn(chunk, begin, end) over [0, n): on the pool's threads when it splits n into
+// several chunks, else at once on the calling thread (pool may be null).
+template <class Fn>
+void for_chunks(ThreadPool* pool, std::size_t n, std::size_t min_chunk, const Fn& fn) {
+  if (chunk_count(pool, n, min_chunk) > 1) pool->for_chunks(n, fn, min_chunk);
+  else fn(0, std::size_t{0}, n);
+}
+
 }  // namespace sidestep
