@@ -82,7 +82,7 @@ int bench_command(const Args& args) {
     std::printf("%.0f aircraft-steps/s\n", aircraft_steps / seconds);
     std::printf("%.1f ns per aircraft-step\n", 1e9 * seconds / aircraft_steps);
     std::printf("%zu pairs at the end (%.2f per aircraft), %d infeasible\n", st.pairs.size(),
-                static_cast<double>(st.pairs.size()) / n, work.infeasible_count);
+                static_cast<double>(st.pairs.size()) / n, work.output.infeasible_count);
     std::printf("peak memory %.1f MB (getrusage), %.0f bytes per aircraft above the %.1f MB "
                 "at start\n", peak, (peak - base_mb) * 1024.0 * 1024.0 / n, base_mb);
     return 0;

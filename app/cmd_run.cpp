@@ -102,8 +102,8 @@ int run_command(const Args& args) {
       StepObserver observer;
       if (csv) {
         write_trace_header(csv->stream());
-        observer = [&](const State& before, const StepWork& w) {
-          write_trace_rows(csv->stream(), before, w.commands);
+        observer = [&](const State& before, const StepOutput& out) {
+          write_trace_rows(csv->stream(), before, out.commands);
         };
       }
       const Summary s = run(load.scenario, observer, threads).summary;

@@ -21,8 +21,8 @@ Trace record_trace(const Scenario& s, int every) {
       tr.mode[i].push_back(c ? c->mode[i] : last);  // the final state has no command
     }
   };
-  RunResult r = run(s, [&](const State& before, const StepWork& w) {
-    if (k++ % every == 0) keep(before, &w.commands);
+  RunResult r = run(s, [&](const State& before, const StepOutput& out) {
+    if (k++ % every == 0) keep(before, &out.commands);
   });
   keep(r.final_state, nullptr);
   tr.summary = r.summary;

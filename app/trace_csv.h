@@ -2,8 +2,8 @@
 // The per-step trace: one CSV row per aircraft per step (columns: docs/outputs.md).
 #include <ostream>
 
-#include "core/simulation.h"
 #include "core/state.h"
+#include "core/step_output.h"
 
 namespace sidestep::app {
 

@@ -24,9 +24,9 @@ Summary start_summary(const Scenario& s) {
   return out;
 }
 
-void accumulate(const Scenario& s, const StepWork& w, Summary& out) {
+void accumulate(const Scenario& s, const StepOutput& step, Summary& out) {
   const double dt = s.sim.dt;
-  const Commands& c = w.commands;
+  const Commands& c = step.commands;
   for (std::size_t i = 0; i < out.aircraft.size(); ++i) {
     AircraftSummary& a = out.aircraft[i];
     switch (c.mode[i]) {
@@ -38,9 +38,9 @@ void accumulate(const Scenario& s, const StepWork& w, Summary& out) {
     a.path_length += aircraft_speed(s, i) * dt;
     a.final_opinion = c.opinion[i];
   }
-  out.min_separation = std::min(out.min_separation, w.min_distance);
-  if (w.min_distance < s.model.radius - s.model.separation_tolerance) ++out.safety_violations;
-  out.infeasible_steps += w.infeasible_count;
+  out.min_separation = std::min(out.min_separation, step.min_distance);
+  if (step.min_distance < s.model.radius - s.model.separation_tolerance) ++out.safety_violations;
+  out.infeasible_steps += step.infeasible_count;
   ++out.steps;
 }
 

@@ -6,8 +6,8 @@
 #include <vector>
 
 #include "params.h"
-#include "simulation.h"
 #include "state.h"
+#include "step_output.h"
 
 namespace sidestep {
 
@@ -40,8 +40,8 @@ struct Summary {
 
 Summary start_summary(const Scenario& s);
 
-// Add one step: w holds the commands and modes decided at the start of the step.
-void accumulate(const Scenario& s, const StepWork& w, Summary& out);
+// Add one step: what it decided from the state at its start.
+void accumulate(const Scenario& s, const StepOutput& step, Summary& out);
 
 // Arrival times and the final closest approach, from the state at the end.
 void finish_summary(const State& st, Summary& out);

@@ -18,9 +18,9 @@ Recorder::Recorder(const Scenario& s, double interval)
   rec_.pair_begin.push_back(0);
 }
 
-void Recorder::observe(const State& before, const StepWork& work) {
+void Recorder::observe(const State& before, const StepOutput& step) {
   if (finished_ || before.time + 1e-9 < next_time_) return;
-  append_frame(rec_, before, &work);
+  append_frame(rec_, before, &step);
   // Keep the sample times on the grid k * interval even when dt does not divide it.
   while (next_time_ <= before.time + 1e-9) next_time_ += interval_ > 0.0 ? interval_ : 1e-300;
 }
@@ -31,7 +31,7 @@ void Recorder::finish(const State& final_state) {
   finished_ = true;
 }
 
-void append_frame(Recording& r, const State& st, const StepWork* work, PairsKept kept) {
+void append_frame(Recording& r, const State& st, const StepOutput* step, PairsKept kept) {
   if (r.pair_begin.empty()) r.pair_begin.push_back(0);
   const std::size_t n = r.aircraft;
   const std::size_t prev = r.frames() == 0 ? 0 : r.at(r.frames() - 1, 0);
@@ -41,8 +41,8 @@ void append_frame(Recording& r, const State& st, const StepWork* work, PairsKept
     r.x.push_back(static_cast<float>(st.x[i]));
     r.y.push_back(static_cast<float>(st.y[i]));
     r.heading.push_back(static_cast<float>(st.heading[i]));
-    if (work) {
-      const Commands& c = work->commands;
+    if (step) {
+      const Commands& c = step->commands;
       r.desired.push_back(static_cast<float>(c.desired[i]));
       r.nominal.push_back(static_cast<float>(c.nominal[i]));
       r.safe.push_back(static_cast<float>(c.safe[i]));
@@ -58,15 +58,16 @@ void append_frame(Recording& r, const State& st, const StepWork* work, PairsKept
                                      : have_prev ? r.mode[prev + i] : Mode::cruising);
     }
   }
-  if (work) {
-    // work.found (and work.pair) are this step's pairs; their opinions are the ones
-    // in `st` when the pair already existed, neutral when it is new.
-    const PairCommands& pc = work->pair;
-    auto keep = [&](std::size_t k, const AircraftPair& pair) {
+  if (step) {
+    // The step's pairs; their opinions are the ones in `st` when the pair already
+    // existed, neutral when it is new.
+    const PairCommands& pc = step->pair;
+    for (std::size_t k = 0; k < pc.aircraft.size(); ++k) {
+      const AircraftPair& pair = pc.aircraft[k];
       RecordedPair p;
       p.i = pair.first, p.j = pair.second;
       p.opinion_active = pc.attention_i[k] > 0.0 || pc.attention_j[k] > 0.0;
-      if (kept == PairsKept::opinion_active && !p.opinion_active) return;
+      if (kept == PairsKept::opinion_active && !p.opinion_active) continue;
       const auto it = std::lower_bound(
           st.pairs.begin(), st.pairs.end(), pair,
           [](const PairState& a, const AircraftPair& b) { return std::pair(a.i, a.j) < b; });
@@ -74,10 +75,7 @@ void append_frame(Recording& r, const State& st, const StepWork* work, PairsKept
         p.z_i = static_cast<float>(it->z[0]), p.z_j = static_cast<float>(it->z[1]);
       p.arc_i = pc.arc_i[k], p.arc_j = pc.arc_j[k];
       r.pairs.push_back(p);
-    };
-    std::size_t k = 0;
-    for (const auto& piece : work->found.piece)
-      for (const AircraftPair& pair : piece) keep(k++, pair);
+    }
   } else if (kept == PairsKept::all) {
     for (const PairState& ps : st.pairs) {
       RecordedPair p;
@@ -91,7 +89,7 @@ void append_frame(Recording& r, const State& st, const StepWork* work, PairsKept
 
 RecordedRun record_run(const Scenario& s, double interval) {
   Recorder rec(s, interval);
-  RunResult result = run(s, [&](const State& before, const StepWork& w) { rec.observe(before, w); });
+  RunResult result = run(s, [&](const State& before, const StepOutput& o) { rec.observe(before, o); });
   rec.finish(result.final_state);
   return {std::move(rec.recording()), std::move(result.summary)};
 }

@@ -8,8 +8,8 @@
 
 #include "metrics.h"
 #include "params.h"
-#include "simulation.h"
 #include "state.h"
+#include "step_output.h"
 
 namespace sidestep {
 
@@ -41,19 +41,19 @@ struct Recording {
 
 enum class PairsKept { all, opinion_active };
 
-// Append one frame: the state st and, when work is given, the commands decided from
-// it; without work (a final or not yet stepped state) the last commands are repeated.
+// Append one frame: the state st and, when step is given, what was decided from it;
+// without step (a final or not yet stepped state) the last commands are repeated.
 // PairsKept::opinion_active stores only pairs whose opinions are active (crowds).
-void append_frame(Recording& r, const State& st, const StepWork* work,
+void append_frame(Recording& r, const State& st, const StepOutput* step,
                   PairsKept kept = PairsKept::all);
 
-// Builds a recording step by step: feed it every step's (before, work) from a run's
+// Builds a recording step by step: feed it every step's (before, output) from a run's
 // observer, then finish() with the final state. Frames are kept every interval
 // seconds (0: every step).
 class Recorder {
  public:
   Recorder(const Scenario& s, double interval);
-  void observe(const State& before, const StepWork& work);
+  void observe(const State& before, const StepOutput& step);
   void finish(const State& final_state);
   Recording& recording() { return rec_; }
 

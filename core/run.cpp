@@ -3,6 +3,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "simulation.h"
 #include "symmetry.h"
 
 namespace sidestep {
@@ -35,8 +36,8 @@ RunResult run(const Scenario& s, const StepObserver& observer, int threads) {
   for (std::int64_t k = 0; k < n && !all_arrived(st); ++k) {
     if (observer) before = st;
     step(s, st, work);
-    accumulate(s, work, r.summary);
-    if (observer) observer(before, work);
+    accumulate(s, work.output, r.summary);
+    if (observer) observer(before, work.output);
   }
   finish_summary(st, r.summary);
   add_warnings(s, r.summary);

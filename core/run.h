@@ -4,13 +4,13 @@
 
 #include "metrics.h"
 #include "params.h"
-#include "simulation.h"
 #include "state.h"
+#include "step_output.h"
 
 namespace sidestep {
 
-// Called after each step with the state before it and the commands it decided.
-using StepObserver = std::function<void(const State& before, const StepWork& work)>;
+// Called after each step with the state before it and what the step decided.
+using StepObserver = std::function<void(const State& before, const StepOutput& out)>;
 
 struct RunResult {
   Summary summary;

@@ -7,6 +7,7 @@
 #include "batch_math.h"
 #include "opinion.h"
 #include "rng.h"
+#include "step_scratch.h"
 #include "tanh_by_exp.h"
 
 namespace sidestep {
@@ -41,39 +42,118 @@ bool all_arrived(const State& st) {
   return std::all_of(st.arrived.begin(), st.arrived.end(), [](auto a) { return a != 0; });
 }
 
-static void resize_work(const Scenario& s, std::size_t n, std::size_t pairs, StepWork& w) {
+StepScratch::StepScratch(int threads) {
+  if (threads > 1) pool = std::make_unique<ThreadPool>(threads);
+}
+
+StepWork::StepWork(int threads) : scratch(std::make_unique<StepScratch>(threads)) {}
+StepWork::~StepWork() = default;
+StepWork::StepWork(StepWork&&) noexcept = default;
+StepWork& StepWork::operator=(StepWork&&) noexcept = default;
+
+namespace {
+
+// Grains: below these many items per thread a loop stays on one thread.
+constexpr std::size_t kAircraftGrain = 2048, kPairGrain = 1024;
+
+// ---------------------------------------------------------------------------------
+// Stage 1: who interacts. st.pairs becomes this step's pairs (opinions carried over
+// for pairs that persist) with its per-aircraft index.
+
+// 0 * a is 0 for finite a and NaN otherwise, so the sum is NaN iff one is not finite.
+bool all_finite(const std::vector<double>& v) {
+  double zero = 0.0;
+  for (double a : v) zero += 0.0 * a;
+  return zero == 0.0;
+}
+
+// Fills w.found. With an infinite sensing radius the pairs of aircraft at finite
+// positions depend only on who has arrived, so they are found again only when that
+// changes.
+void find_interacting(const Scenario& s, const State& st, StepScratch& w) {
+  if (!std::isinf(s.model.sensing_radius)) {
+    w.broad_phase.find_pieces(st, s.model.sensing_radius, w.pool.get(), w.found);
+    return;
+  }
+  const bool finite = all_finite(st.x) && all_finite(st.y);
+  const std::size_t n = st.x.size();
+  if (finite && w.pairs_arrived == st.arrived && !w.found.begin.empty() &&
+      w.found.begin.back() == n)
+    return;
+  find_pairs(s, st, w.pairs);
+  if (finite) w.pairs_arrived = st.arrived;
+  else w.pairs_arrived.clear();
+  split_pairs(w.pairs, n, chunk_count(w.pool.get(), n, kAircraftGrain), w.found);
+}
+
+void pair_up(const Scenario& s, State& st, StepScratch& w) {
+  find_interacting(s, st, w);
+  update_pairs(w.found, st, w.pair_offsets, w.pair_index, w.pair_update, w.pool.get());
+}
+
+// Sizes the per-aircraft and per-pair arrays; refreshes what is cached per scenario.
+void size_arrays(const Scenario& s, const State& st, StepScratch& w, StepOutput& out) {
+  const std::size_t n = st.x.size(), pairs = st.pairs.size();
   if (w.noise_key.size() != n || w.noise_seed != s.sim.seed) {
     w.noise_key.resize(n);
     for (std::size_t i = 0; i < n; ++i) w.noise_key[i] = stream_key(s.sim.seed, i);
     w.noise_seed = s.sim.seed;
   }
-  Commands& c = w.commands;
-  if (c.desired.size() == n && w.pair.distance.size() == pairs) return;
+  if (w.gain_tau != s.opinion.estimate_tau || w.gain_dt != s.sim.dt) {
+    w.estimate_gain = low_pass_gain(s.opinion.estimate_tau, s.sim.dt);
+    w.gain_tau = s.opinion.estimate_tau, w.gain_dt = s.sim.dt;
+  }
+  Commands& c = out.commands;
+  PairCommands& p = out.pair;
+  if (c.desired.size() == n && p.distance.size() == pairs) return;
   for (auto* v : {&c.desired, &c.nominal, &c.safe, &c.opinion, &c.attention, &w.to_target_x,
                   &w.to_target_y, &w.sin_heading, &w.cos_heading})
     v->resize(n);
   c.mode.resize(n), c.infeasible.resize(n);
-  PairCommands& p = w.pair;
-  p.arc_i.resize(pairs), p.arc_j.resize(pairs);
-  for (auto* v : {&p.attention_i, &p.attention_j, &p.bearing_rate, &p.distance, &p.dx, &p.dy,
-                  &p.bearing, &p.z_next_i, &p.z_next_j, &p.zhat_next_i, &p.zhat_next_j})
+  p.aircraft.resize(pairs), p.arc_i.resize(pairs), p.arc_j.resize(pairs);
+  for (auto* v : {&p.attention_i, &p.attention_j, &p.bearing_rate, &p.distance, &w.dx, &w.dy,
+                  &w.bearing, &w.z_next_i, &w.z_next_j, &w.zhat_next_i, &w.zhat_next_j})
     v->resize(pairs);
 }
 
-// Phase 1a: geometry, attention and the next opinions of one pair.
-static void command_pair(const Scenario& s, const State& st, std::size_t k, double estimate_gain,
-                         StepWork& w) {
+// ---------------------------------------------------------------------------------
+// Stage 2, per aircraft: the desired heading theta* and the unit vector to the target.
+
+void desired_headings(const Scenario& s, const State& st, StepScratch& w, StepOutput& out) {
+  for_chunks(w.pool.get(), st.x.size(), kAircraftGrain, [&](int, std::size_t b, std::size_t e) {
+    for (std::size_t i = b; i < e; ++i) {  // to_target holds the offset until normalised
+      const Vec2 g = s.aircraft[i].target;
+      w.to_target_x[i] = g[0] - st.x[i], w.to_target_y[i] = g[1] - st.y[i];
+    }
+    batch_atan2(w.to_target_y.data() + b, w.to_target_x.data() + b,
+                out.commands.desired.data() + b, e - b);
+    for (std::size_t i = b; i < e; ++i) {
+      const double gx = w.to_target_x[i], gy = w.to_target_y[i];
+      const double len = std::sqrt(gx * gx + gy * gy);
+      if (st.arrived[i]) out.commands.desired[i] = st.heading[i];
+      w.to_target_x[i] = len > 0.0 ? gx / len : 0.0;
+      w.to_target_y[i] = len > 0.0 ? gy / len : 0.0;
+    }
+  });
+}
+
+// ---------------------------------------------------------------------------------
+// Stage 3, per pair, from the state before the step: geometry and unsafe arcs, then
+// attention and the opinions after the step.
+
+// Distance, bearing rate (E7) and both unsafe arcs (E4-E6) of pair k, whose offset
+// and bearing from i to j are in w.dx, w.dy and w.bearing. Returns h (E4), m^2.
+double pair_geometry(const Scenario& s, const State& st, std::size_t k, StepScratch& w,
+                   PairCommands& pc) {
   const PairState& ps = st.pairs[k];
   const int i = ps.i, j = ps.j;
   const double vi = aircraft_speed(s, i), vj = aircraft_speed(s, j);
   const ModelParams& m = s.model;
-  const OpinionParams& op = s.opinion;
-  PairCommands& pc = w.pair;
-
-  const double rx = pc.dx[k], ry = pc.dy[k], bearing = pc.bearing[k];  // from i to j
+  const double rx = w.dx[k], ry = w.dy[k], bearing = w.bearing[k];
   const double rvx = st.vx[j] - st.vx[i], rvy = st.vy[j] - st.vy[i];
   const double d2 = rx * rx + ry * ry;
   const double dist = std::sqrt(d2), h = d2 - m.radius * m.radius;  // E4
+  pc.aircraft[k] = {i, j};
   pc.distance[k] = dist;
   pc.bearing_rate[k] = d2 > 0.0 ? (rx * rvy - ry * rvx) / d2 : 0.0;  // E7
   pc.arc_i[k] = unsafe_arc_from(bearing, dist, h, vi, m.cbf_alpha);
@@ -82,13 +162,25 @@ static void command_pair(const Scenario& s, const State& st, std::size_t k, doub
   } else {
     pc.arc_j[k] = unsafe_arc_from(wrap(bearing + kPi), dist, h, vj, m.cbf_alpha);
   }
+  return h;
+}
 
+// Attention (E9, on E5 at the desired headings) and the next opinions and estimates
+// (E8, E11) of pair k, whose h (E4, m^2) pair_geometry returned; zero without opinions.
+void pair_opinions(const Scenario& s, const State& st, std::size_t k, double h, StepScratch& w,
+                   PairCommands& pc) {
+  const OpinionParams& op = s.opinion;
   if (!op.enabled) {
     pc.attention_i[k] = pc.attention_j[k] = 0.0;
-    pc.z_next_i[k] = pc.z_next_j[k] = 0.0;
-    pc.zhat_next_i[k] = pc.zhat_next_j[k] = 0.0;
+    w.z_next_i[k] = w.z_next_j[k] = 0.0;
+    w.zhat_next_i[k] = w.zhat_next_j[k] = 0.0;
     return;
   }
+  const PairState& ps = st.pairs[k];
+  const int i = ps.i, j = ps.j;
+  const ModelParams& m = s.model;
+  const double rx = w.dx[k], ry = w.dy[k];  // from i to j
+  const double vi = aircraft_speed(s, i), vj = aircraft_speed(s, j);
   // E5 on the desired headings: g = alpha/2 h + 2 v (p_i - p_j) . direction.
   const double g_i =
       0.5 * m.cbf_alpha * h - 2.0 * vi * (rx * w.to_target_x[i] + ry * w.to_target_y[i]);
@@ -100,26 +192,51 @@ static void command_pair(const Scenario& s, const State& st, std::size_t k, doub
   // E11: each reads the other's opinion from its heading relative to its bearing.
   const double raw_i = estimated_opinion(st.heading[j], pc.arc_j[k].bearing);
   const double raw_j = estimated_opinion(st.heading[i], pc.arc_i[k].bearing);
-  pc.zhat_next_i[k] = ps.estimate_started ? low_pass(ps.zhat[0], raw_i, estimate_gain) : raw_i;
-  pc.zhat_next_j[k] = ps.estimate_started ? low_pass(ps.zhat[1], raw_j, estimate_gain) : raw_j;
+  const double gain = w.estimate_gain;
+  w.zhat_next_i[k] = ps.estimate_started ? low_pass(ps.zhat[0], raw_i, gain) : raw_i;
+  w.zhat_next_j[k] = ps.estimate_started ? low_pass(ps.zhat[1], raw_j, gain) : raw_j;
 
   const double dt = s.sim.dt;
-  const double other_i = op.communication ? ps.z[1] : pc.zhat_next_i[k];
-  const double other_j = op.communication ? ps.z[0] : pc.zhat_next_j[k];
-  pc.z_next_i[k] = ps.z[0] + dt * opinion_rate(op, ps.z[0], other_i, pc.attention_i[k],
-                                               s.aircraft[i].bias);
-  pc.z_next_j[k] = ps.z[1] + dt * opinion_rate(op, ps.z[1], other_j, pc.attention_j[k],
-                                               s.aircraft[j].bias);
-  if (!s.aircraft[i].opinion) pc.attention_i[k] = pc.z_next_i[k] = 0.0;  // flies the filter alone
-  if (!s.aircraft[j].opinion) pc.attention_j[k] = pc.z_next_j[k] = 0.0;
+  const double other_i = op.communication ? ps.z[1] : w.zhat_next_i[k];
+  const double other_j = op.communication ? ps.z[0] : w.zhat_next_j[k];
+  w.z_next_i[k] = ps.z[0] + dt * opinion_rate(op, ps.z[0], other_i, pc.attention_i[k],
+                                              s.aircraft[i].bias);
+  w.z_next_j[k] = ps.z[1] + dt * opinion_rate(op, ps.z[1], other_j, pc.attention_j[k],
+                                              s.aircraft[j].bias);
+  if (!s.aircraft[i].opinion) pc.attention_i[k] = w.z_next_i[k] = 0.0;  // flies the filter alone
+  if (!s.aircraft[j].opinion) pc.attention_j[k] = w.z_next_j[k] = 0.0;
 }
 
-// Phase 1b: one aircraft's nominal and safe heading and its mode. With several
-// pairs, the pair with the strongest opinion |tanh(kz z)| (the largest |z|, the first
-// pair on a tie) steers the nominal heading and the filter avoids the union of all unsafe arcs.
-static void command_aircraft(const Scenario& s, const State& st, std::size_t i,
-                             std::vector<UnsafeArc>& arcs, StepWork& w) {
-  Commands& c = w.commands;
+void pair_stage(const Scenario& s, const State& st, StepScratch& w, StepOutput& out) {
+  const std::size_t np = st.pairs.size();
+  w.chunk_min.resize(static_cast<std::size_t>(chunk_count(w.pool.get(), np, kPairGrain)));
+  for_chunks(w.pool.get(), np, kPairGrain, [&](int c, std::size_t b, std::size_t e) {
+    for (std::size_t k = b; k < e; ++k) {
+      const PairState& ps = st.pairs[k];
+      w.dx[k] = st.x[ps.j] - st.x[ps.i], w.dy[k] = st.y[ps.j] - st.y[ps.i];
+    }
+    batch_atan2(w.dy.data() + b, w.dx.data() + b, w.bearing.data() + b, e - b);
+    double closest = kInf;
+    for (std::size_t k = b; k < e; ++k) {
+      const double h = pair_geometry(s, st, k, w, out.pair);
+      pair_opinions(s, st, k, h, w, out.pair);
+      closest = std::min(closest, out.pair.distance[k]);
+    }
+    w.chunk_min[static_cast<std::size_t>(c)] = closest;
+  });
+  out.min_distance = *std::min_element(w.chunk_min.begin(), w.chunk_min.end());
+}
+
+// ---------------------------------------------------------------------------------
+// Stage 4, per aircraft: the nominal heading (opinion-guided, E10), the safe heading
+// (the filter over the union of its unsafe arcs) and the mode (Def. 1).
+
+// With several pairs, the pair with the strongest opinion |tanh(kz z)| (the largest
+// |z|, the first pair on a tie) steers the nominal heading.
+void decide_aircraft(const Scenario& s, const State& st, std::size_t i,
+                     std::vector<UnsafeArc>& arcs, const StepScratch& w, StepOutput& out) {
+  Commands& c = out.commands;
+  const PairCommands& pc = out.pair;
   if (st.arrived[i]) {
     c.nominal[i] = c.safe[i] = c.desired[i];
     c.opinion[i] = c.attention[i] = 0.0;
@@ -137,18 +254,18 @@ static void command_aircraft(const Scenario& s, const State& st, std::size_t i,
   for (int q = begin; q < end; ++q) {
     const int k = w.pair_index[q];
     const bool first = st.pairs[k].i == static_cast<int>(i);
-    const UnsafeArc& arc = first ? w.pair.arc_i[k] : w.pair.arc_j[k];
+    const UnsafeArc& arc = first ? pc.arc_i[k] : pc.arc_j[k];
     last_arc = &arc;
     if (end - begin > 1) arcs.push_back(arc);
     if (op.enabled && s.aircraft[i].opinion) {
       // |tanh(kz z)| grows with |z|: compare |z| and take tanh once, for the winner.
       const double z = st.pairs[k].z[first ? 0 : 1];
       if (std::abs(z) > strength) strength = std::abs(z), opinion = z, steering_bearing = arc.bearing;
-      att = std::max(att, first ? w.pair.attention_i[k] : w.pair.attention_j[k]);
+      att = std::max(att, first ? pc.attention_i[k] : pc.attention_j[k]);
     }
     if (inside(arc, desired)) {
       desired_unsafe = true;
-      if (std::abs(w.pair.bearing_rate[k]) < s.model.blocking_rate_eps) blocking = true;
+      if (std::abs(pc.bearing_rate[k]) < s.model.blocking_rate_eps) blocking = true;
     }
   }
   double nominal = desired;
@@ -168,7 +285,27 @@ static void command_aircraft(const Scenario& s, const State& st, std::size_t i,
   c.mode[i] = !desired_unsafe ? Mode::cruising : blocking ? Mode::blocking : Mode::avoiding;
 }
 
-// What phase 2 needs from the parameters, the same for every aircraft of a step.
+void decide(const Scenario& s, const State& st, StepScratch& w, StepOutput& out) {
+  const std::size_t n = st.x.size();
+  const std::size_t chunks = static_cast<std::size_t>(chunk_count(w.pool.get(), n, kAircraftGrain));
+  w.chunk_infeasible.resize(chunks);
+  if (w.chunk_arcs.size() < chunks) w.chunk_arcs.resize(chunks);
+  for_chunks(w.pool.get(), n, kAircraftGrain, [&](int c, std::size_t b, std::size_t e) {
+    int infeasible = 0;
+    for (std::size_t i = b; i < e; ++i) {
+      decide_aircraft(s, st, i, w.chunk_arcs[static_cast<std::size_t>(c)].arcs, w, out);
+      infeasible += out.commands.infeasible[i];
+    }
+    w.chunk_infeasible[static_cast<std::size_t>(c)] = infeasible;
+  });
+  out.infeasible_count = 0;
+  for (int f : w.chunk_infeasible) out.infeasible_count += f;
+}
+
+// ---------------------------------------------------------------------------------
+// Stage 5, per aircraft: track the safe heading, add noise, fly and arrive.
+
+// What the integration needs from the parameters, the same for every aircraft of a step.
 struct Flight {
   double dt = 0.0;          // s
   double decay = 0.0;       // exp(-heading_gain dt), used when heading_gain is finite
@@ -177,7 +314,7 @@ struct Flight {
   double goal_tolerance2 = 0.0;  // m^2
 };
 
-static Flight flight(const Scenario& s) {
+Flight flight(const Scenario& s) {
   const ModelParams& m = s.model;
   Flight f;
   f.dt = s.sim.dt;
@@ -188,12 +325,12 @@ static Flight flight(const Scenario& s) {
   return f;
 }
 
-// Phase 2a for one aircraft: track the safe heading (E2/E3) and add noise.
-static void turn_aircraft(const Scenario& s, const Flight& f, State& st, std::size_t i,
-                          const StepWork& w) {
+// The new heading: track the safe heading (E2/E3) and add noise.
+void turn_aircraft(const Scenario& s, const Flight& f, State& st, std::size_t i,
+                   const StepScratch& w, const Commands& c) {
   if (st.arrived[i]) return;
   const ModelParams& m = s.model;
-  const double safe = w.commands.safe[i], previous = st.heading[i];
+  const double safe = c.safe[i], previous = st.heading[i];
   double h = safe;
   if (std::isfinite(m.heading_gain))  // exact decay of the tracking error: no overshoot
     h = safe + wrap(previous - safe) * f.decay;
@@ -204,9 +341,9 @@ static void turn_aircraft(const Scenario& s, const Flight& f, State& st, std::si
   st.heading[i] = wrap(h);
 }
 
-// Phase 2b for one aircraft, with the sine and cosine of its new heading: fly (E1).
-static void fly_aircraft(const Scenario& s, const Flight& f, State& st, std::size_t i,
-                         const StepWork& w) {
+// Fly one step on the new heading, whose sine and cosine are in w (E1).
+void fly_aircraft(const Scenario& s, const Flight& f, State& st, std::size_t i,
+                  const StepScratch& w) {
   if (st.arrived[i]) return;
   const double dt = f.dt, v = aircraft_speed(s, i);
   st.vx[i] = v * w.cos_heading[i], st.vy[i] = v * w.sin_heading[i];
@@ -220,112 +357,43 @@ static void fly_aircraft(const Scenario& s, const Flight& f, State& st, std::siz
   }
 }
 
-StepWork::StepWork(int threads) {
-  if (threads > 1) pool = std::make_unique<ThreadPool>(threads);
-}
-
-// 0 * a is 0 for finite a and NaN otherwise, so the sum is NaN iff one is not finite.
-static bool all_finite(const std::vector<double>& v) {
-  double zero = 0.0;
-  for (double a : v) zero += 0.0 * a;
-  return zero == 0.0;
-}
-
-// Grains: below these many items per thread a loop stays on one thread.
-constexpr std::size_t kAircraftGrain = 2048, kPairGrain = 1024;
-
-// Fills w.found. With an infinite sensing radius the pairs of aircraft at finite
-// positions depend only on who has arrived, so they are found again only when that
-// changes.
-static void find_all_pairs(const Scenario& s, const State& st, StepWork& w) {
-  if (!std::isinf(s.model.sensing_radius)) {
-    w.broad_phase.find_pieces(st, s.model.sensing_radius, w.pool.get(), w.found);
-    return;
-  }
-  const bool finite = all_finite(st.x) && all_finite(st.y);
-  const std::size_t n = st.x.size();
-  if (finite && w.pairs_arrived == st.arrived && !w.found.begin.empty() &&
-      w.found.begin.back() == n)
-    return;
-  find_pairs(s, st, w.pairs);
-  if (finite) w.pairs_arrived = st.arrived;
-  else w.pairs_arrived.clear();
-  split_pairs(w.pairs, n, chunk_count(w.pool.get(), n, kAircraftGrain), w.found);
-}
-
-void step(const Scenario& s, State& st, StepWork& w) {
-  const std::size_t n = st.x.size();
-  find_all_pairs(s, st, w);
-  update_pairs(w.found, st, w.pair_offsets, w.pair_index, w.pair_update, w.pool.get());
-  const std::size_t np = st.pairs.size();
-  resize_work(s, n, np, w);
-
-  for_chunks(w.pool.get(), n, kAircraftGrain, [&](int, std::size_t b, std::size_t e) {
-    for (std::size_t i = b; i < e; ++i) {  // to_target holds the offset until normalised
-      const Vec2 g = s.aircraft[i].target;
-      w.to_target_x[i] = g[0] - st.x[i], w.to_target_y[i] = g[1] - st.y[i];
-    }
-    batch_atan2(w.to_target_y.data() + b, w.to_target_x.data() + b, w.commands.desired.data() + b,
-                e - b);
-    for (std::size_t i = b; i < e; ++i) {
-      const double gx = w.to_target_x[i], gy = w.to_target_y[i];
-      const double len = std::sqrt(gx * gx + gy * gy);
-      if (st.arrived[i]) w.commands.desired[i] = st.heading[i];
-      w.to_target_x[i] = len > 0.0 ? gx / len : 0.0;
-      w.to_target_y[i] = len > 0.0 ? gy / len : 0.0;
-    }
-  });
-  // Phase 1: commands from the previous state only.
-  if (w.gain_tau != s.opinion.estimate_tau || w.gain_dt != s.sim.dt) {
-    w.estimate_gain = low_pass_gain(s.opinion.estimate_tau, s.sim.dt);
-    w.gain_tau = s.opinion.estimate_tau, w.gain_dt = s.sim.dt;
-  }
-  const double estimate_gain = w.estimate_gain;
-  w.chunk_min.resize(static_cast<std::size_t>(chunk_count(w.pool.get(), np, kPairGrain)));
-  for_chunks(w.pool.get(), np, kPairGrain, [&](int c, std::size_t b, std::size_t e) {
-    for (std::size_t k = b; k < e; ++k) {
-      const PairState& ps = st.pairs[k];
-      w.pair.dx[k] = st.x[ps.j] - st.x[ps.i], w.pair.dy[k] = st.y[ps.j] - st.y[ps.i];
-    }
-    // data() + b, not &v[b]: with no pairs the vectors are empty (v[0] would be UB)
-    batch_atan2(w.pair.dy.data() + b, w.pair.dx.data() + b, w.pair.bearing.data() + b, e - b);
-    double closest = kInf;
-    for (std::size_t k = b; k < e; ++k) {
-      command_pair(s, st, k, estimate_gain, w);
-      closest = std::min(closest, w.pair.distance[k]);
-    }
-    w.chunk_min[static_cast<std::size_t>(c)] = closest;
-  });
-  w.min_distance = *std::min_element(w.chunk_min.begin(), w.chunk_min.end());
-  const int aircraft_chunks = chunk_count(w.pool.get(), n, kAircraftGrain);
-  w.chunk_infeasible.resize(static_cast<std::size_t>(aircraft_chunks));
-  if (w.chunk_arcs.size() < static_cast<std::size_t>(aircraft_chunks))
-    w.chunk_arcs.resize(static_cast<std::size_t>(aircraft_chunks));
-  for_chunks(w.pool.get(), n, kAircraftGrain, [&](int c, std::size_t b, std::size_t e) {
-    int infeasible = 0;
-    for (std::size_t i = b; i < e; ++i) {
-      command_aircraft(s, st, i, w.chunk_arcs[static_cast<std::size_t>(c)].arcs, w);
-      infeasible += w.commands.infeasible[i];
-    }
-    w.chunk_infeasible[static_cast<std::size_t>(c)] = infeasible;
-  });
-  w.infeasible_count = 0;
-  for (int f : w.chunk_infeasible) w.infeasible_count += f;
-  // Phase 2: integrate.
+void integrate(const Scenario& s, State& st, StepScratch& w, const StepOutput& out) {
   const Flight f = flight(s);
-  for_chunks(w.pool.get(), n, kAircraftGrain, [&](int, std::size_t b, std::size_t e) {
-    for (std::size_t i = b; i < e; ++i) turn_aircraft(s, f, st, i, w);
+  for_chunks(w.pool.get(), st.x.size(), kAircraftGrain, [&](int, std::size_t b, std::size_t e) {
+    for (std::size_t i = b; i < e; ++i) turn_aircraft(s, f, st, i, w, out.commands);
     batch_sincos(st.heading.data() + b, w.sin_heading.data() + b, w.cos_heading.data() + b, e - b);
     for (std::size_t i = b; i < e; ++i) fly_aircraft(s, f, st, i, w);
   });
-  for_chunks(w.pool.get(), np, kPairGrain, [&](int, std::size_t b, std::size_t e) {
+}
+
+// ---------------------------------------------------------------------------------
+// Stage 6, per pair: the opinions computed in stage 3 become the state.
+
+void update_opinions(const Scenario& s, State& st, const StepScratch& w) {
+  for_chunks(w.pool.get(), st.pairs.size(), kPairGrain, [&](int, std::size_t b, std::size_t e) {
     for (std::size_t k = b; k < e; ++k) {
       PairState& ps = st.pairs[k];
-      ps.z[0] = w.pair.z_next_i[k], ps.z[1] = w.pair.z_next_j[k];
-      ps.zhat[0] = w.pair.zhat_next_i[k], ps.zhat[1] = w.pair.zhat_next_j[k];
+      ps.z[0] = w.z_next_i[k], ps.z[1] = w.z_next_j[k];
+      ps.zhat[0] = w.zhat_next_i[k], ps.zhat[1] = w.zhat_next_j[k];
       ps.estimate_started = s.opinion.enabled;
     }
   });
+}
+
+}  // namespace
+
+// The stages in order (Box2D's b2World_Step, MuJoCo's mj_step); stages 2-4 decide
+// from the state before the step only, 5 and 6 write the new state (RVO2's doStep).
+void step(const Scenario& s, State& st, StepWork& work) {
+  StepScratch& w = *work.scratch;
+  StepOutput& out = work.output;
+  pair_up(s, st, w);                // 1. st.pairs: this step's pairs, and their index
+  size_arrays(s, st, w, out);
+  desired_headings(s, st, w, out);  // 2. per aircraft: theta*
+  pair_stage(s, st, w, out);        // 3. per pair: geometry, arcs, attention, next opinions
+  decide(s, st, w, out);            // 4. per aircraft: nominal and safe heading, mode
+  integrate(s, st, w, out);         // 5. per aircraft: turn, fly, arrive
+  update_opinions(s, st, w);        // 6. per pair: the new opinions
   ++st.step;
   st.time = static_cast<double>(st.step) * s.sim.dt;
 }

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <vector>
 
-#include "core/simulation.h"
+#include "core/step_output.h"
 
 namespace sidestep::render {
 

@@ -2,7 +2,7 @@
 // The colours: one per flight mode (the legend's), plus ink for text and markers.
 #include <cstdint>
 
-#include "core/simulation.h"
+#include "core/step_output.h"
 
 namespace sidestep::render {
 

@@ -21,10 +21,10 @@ TEST(Eight, EveryoneArrivesWithoutBlockingOrLossOfSeparation) {
     // that aircraft's unsafe arc of the pair.
     std::vector<std::set<int>> met(n);
     int most_at_once = 0;
-    const RunResult r = run(l.scenario, [&](const State& before, const StepWork& w) {
+    const RunResult r = run(l.scenario, [&](const State&, const StepOutput& w) {
       std::vector<int> now(n, 0);
-      for (std::size_t k = 0; k < before.pairs.size(); ++k) {
-        const int i = before.pairs[k].i, j = before.pairs[k].j;
+      for (std::size_t k = 0; k < w.pair.aircraft.size(); ++k) {
+        const auto [i, j] = w.pair.aircraft[k];
         if (!inside(w.pair.arc_i[k], w.commands.desired[static_cast<std::size_t>(i)]) &&
             !inside(w.pair.arc_j[k], w.commands.desired[static_cast<std::size_t>(j)]))
           continue;

@@ -26,7 +26,7 @@ struct Hashes {
   std::uint64_t outputs = 0;  // FNV-1a over every step's outputs, in step order
 };
 
-void add_outputs(const StepWork& w, Fnv1a& f) {
+void add_outputs(const StepOutput& w, Fnv1a& f) {
   const Commands& c = w.commands;
   for (const auto* v : {&c.desired, &c.nominal, &c.safe, &c.opinion, &c.attention}) f.array(*v);
   f.array(c.mode), f.array(c.infeasible);
@@ -43,7 +43,7 @@ Hashes hashes(const Scenario& s, std::int64_t steps, int threads) {
   Fnv1a f;
   for (std::int64_t k = 0; k < steps && !all_arrived(st); ++k) {
     step(s, st, work);
-    add_outputs(work, f);
+    add_outputs(work.output, f);
   }
   return {state_hash(st), f.h};
 }

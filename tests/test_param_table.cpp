@@ -238,7 +238,7 @@ TEST(AircraftOpinion, ANonCooperativeAircraftFliesTheFilterAlone) {
   ASSERT_TRUE(s.aircraft[0].opinion);
   double strongest_other = 0.0;
   int steps = 0;
-  const RunResult r = run(s, [&](const State& before, const StepWork& w) {
+  const RunResult r = run(s, [&](const State& before, const StepOutput& w) {
     ++steps;
     EXPECT_EQ(w.commands.opinion[1], 0.0);
     EXPECT_EQ(w.commands.attention[1], 0.0);

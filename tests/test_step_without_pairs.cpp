@@ -38,12 +38,12 @@ TEST(StepWithoutPairs, AircraftFlyStraightAndTheClosestPairIsInfinite) {
     for (int k = 0; k < 10; ++k) {
       step(s, st, work);
       ASSERT_TRUE(st.pairs.empty());
-      EXPECT_EQ(work.min_distance, kInf);
-      EXPECT_EQ(work.infeasible_count, 0);
+      EXPECT_EQ(work.output.min_distance, kInf);
+      EXPECT_EQ(work.output.infeasible_count, 0);
       for (std::size_t i = 0; i < s.aircraft.size(); ++i) {
-        EXPECT_EQ(work.commands.safe[i], work.commands.desired[i]);
-        EXPECT_EQ(work.commands.mode[i], Mode::cruising);
-        EXPECT_EQ(work.commands.attention[i], 0.0);
+        EXPECT_EQ(work.output.commands.safe[i], work.output.commands.desired[i]);
+        EXPECT_EQ(work.output.commands.mode[i], Mode::cruising);
+        EXPECT_EQ(work.output.commands.attention[i], 0.0);
       }
     }
     for (std::size_t i = 0; i < s.aircraft.size(); ++i) {

@@ -63,7 +63,7 @@ TEST(SymmetricCrossing, OpinionsResolveItBothWays) {
     Scenario s = base;
     s.sim.seed = seed;
     BearingTurn turn;
-    const RunResult r = run(s, [&](const State& before, const StepWork&) { turn.add(before); });
+    const RunResult r = run(s, [&](const State& before, const StepOutput&) { turn.add(before); });
     EXPECT_LT(max_blocking(r.summary), kLongestTransient) << "seed " << seed;
     blocked += max_blocking(r.summary) >= kBlockedSeconds;
     blocking += max_blocking(r.summary);

@@ -5,8 +5,8 @@
 
 namespace sidestep::editor {
 
-void append_live_frame(Recording& r, const State& st, const StepWork* work) {
-  sidestep::append_frame(r, st, work,
+void append_live_frame(Recording& r, const State& st, const StepOutput* step) {
+  sidestep::append_frame(r, st, step,
                          r.aircraft <= kAllPairsUpTo ? PairsKept::all : PairsKept::opinion_active);
 }
 

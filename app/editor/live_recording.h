@@ -10,7 +10,7 @@ namespace sidestep::editor {
 
 // core's append_frame, keeping all pairs for up to kAllPairsUpTo aircraft and only
 // those whose opinions are active beyond.
-void append_live_frame(Recording& r, const State& st, const StepWork* work);
+void append_live_frame(Recording& r, const State& st, const StepOutput* step);
 void keep_frames(Recording& r, std::size_t frames);
 // One frame with every aircraft at its start, heading for its target: what the map
 // shows when the scenario cannot run.

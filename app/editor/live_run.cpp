@@ -135,9 +135,9 @@ void step_once(LiveRun& r) {
   if (frame % r.samples_per_keyframe == 0) r.keyframes.push_back({frame, r.state, r.ghost});
   const State live_before = r.state, ghost_before = r.ghost;
   raw_step(r);
-  append_live_frame(h.live, live_before, &r.work);
-  if (r.ghost_on) append_live_frame(h.ghost, ghost_before, &r.ghost_work);
-  for (double u : r.work.commands.attention) h.attention.push_back(static_cast<float>(u));
+  append_live_frame(h.live, live_before, &r.work.output);
+  if (r.ghost_on) append_live_frame(h.ghost, ghost_before, &r.ghost_work.output);
+  for (double u : r.work.output.commands.attention) h.attention.push_back(static_cast<float>(u));
   h.step.push_back(live_before.step);
   for (int k = 1; k < h.steps_per_sample && !finished(r); ++k) raw_step(r);
   append_provisional(r);

@@ -57,7 +57,7 @@ PyRunResult run_scenario(const Scenario& scenario, bool opinion, std::optional<l
     py::gil_scoped_release free_python;  // other Python threads run meanwhile
     StepObserver observer;
     if (record_every > 0)
-      observer = [&](const State& before, const StepWork& w) { recorder.observe(before, w); };
+      observer = [&](const State& before, const StepOutput& o) { recorder.observe(before, o); };
     summary = run(s, observer, threads).summary;
   }
   return run_result(summary, std::move(recorder.trace()));

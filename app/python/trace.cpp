@@ -9,9 +9,9 @@ void append(std::vector<T>& to, const std::vector<T>& from) {
 }
 }  // namespace
 
-void TraceRecorder::observe(const State& before, const StepWork& work) {
+void TraceRecorder::observe(const State& before, const StepOutput& step) {
   if (before.step % every_ != 0) return;
-  const Commands& c = work.commands;
+  const Commands& c = step.commands;
   trace_.t.push_back(before.time);
   append(trace_.x, before.x), append(trace_.y, before.y), append(trace_.heading, before.heading);
   append(trace_.desired, c.desired), append(trace_.nominal, c.nominal), append(trace_.safe, c.safe);

@@ -6,8 +6,8 @@
 #include <cstdint>
 #include <vector>
 
-#include "core/simulation.h"
 #include "core/state.h"
+#include "core/step_output.h"
 
 namespace sidestep::python {
 
@@ -28,7 +28,7 @@ struct Trace {
 class TraceRecorder {
  public:
   TraceRecorder(std::size_t aircraft, int every) : every_(every) { trace_.aircraft = aircraft; }
-  void observe(const State& before, const StepWork& work);
+  void observe(const State& before, const StepOutput& step);
   Trace& trace() { return trace_; }
 
  private:

@@ -1,0 +1,46 @@
+#pragma once
+// What a step decided, for its observers: the metrics, the trace and the recording,
+// the renderer and the editor. Plain arrays, overwritten by every step; the step's
+// private scratch (caches, the broad phase, the thread pool) is in core/step_scratch.h.
+#include <cstdint>
+#include <vector>
+
+#include "encounters.h"
+#include "params.h"
+#include "safety_filter.h"
+
+namespace sidestep {
+
+enum class Mode : std::uint8_t { cruising, avoiding, blocking, arrived };
+
+const char* mode_name(Mode m);
+
+// What each aircraft decided during the last step (from the state before it).
+struct Commands {
+  std::vector<double> desired;    // rad, theta*, towards the target
+  std::vector<double> nominal;    // rad, theta_n, opinion-guided (= desired without opinions)
+  std::vector<double> safe;       // rad, theta_s, the filter's output
+  std::vector<double> opinion;    // z of the pair that steers the nominal heading
+  std::vector<double> attention;  // 1/s, the largest attention over the aircraft's pairs
+  std::vector<Mode> mode;         // Def. 1, judged on the desired heading
+  std::vector<std::uint8_t> infeasible;  // 1: the unsafe arcs covered the whole circle
+};
+
+// Per-pair quantities of the last step, pair k being the k-th pair the step found
+// (the order of State::pairs after it, sorted by (i, j)).
+struct PairCommands {
+  std::vector<AircraftPair> aircraft;    // (i, j), i < j
+  std::vector<UnsafeArc> arc_i, arc_j;   // i's arc against j and j's against i
+  std::vector<double> attention_i, attention_j;  // 1/s, E9 for each side
+  std::vector<double> bearing_rate;      // rad/s, beta_dot (the same for both sides)
+  std::vector<double> distance;          // m
+};
+
+struct StepOutput {
+  Commands commands;
+  PairCommands pair;
+  double min_distance = kInf;  // m, the closest pair at the start of the step
+  int infeasible_count = 0;    // aircraft whose arcs covered the circle this step
+};
+
+}  // namespace sidestep

@@ -1,0 +1,55 @@
+#pragma once
+// The step's private working memory, reused between steps to avoid allocation: the
+// pair search and its index, per-chunk reductions, caches, and the worker threads.
+// Only the step (core/simulation.cpp) reads it; observers see core/step_output.h.
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include "broad_phase.h"
+#include "encounters.h"
+#include "pair_update.h"
+#include "safety_filter.h"
+#include "thread_pool.h"
+
+namespace sidestep {
+
+// One chunk's list of an aircraft's arcs, on its own cache line: the threads
+// push_back into their lists all the time, and headers sharing a line would make
+// every push_back a cache miss for the other thread (false sharing).
+struct alignas(64) ChunkArcs {
+  std::vector<UnsafeArc> arcs;
+};
+
+struct StepScratch {
+  explicit StepScratch(int threads);
+
+  // Who interacts this step.
+  FoundPairs found;                           // this step's pairs, = State::pairs (i, j)
+  std::vector<AircraftPair> pairs;            // the all-pairs search's list (found points in)
+  std::vector<std::uint8_t> pairs_arrived;    // State::arrived when pairs were found (all-pairs)
+  std::vector<int> pair_offsets, pair_index;  // per aircraft: its pairs (CSR)
+  PairUpdateWork pair_update;                 // scratch of update_pairs
+  BroadPhase broad_phase;                     // used when model.sensing_radius is finite
+
+  // Per aircraft.
+  std::vector<double> to_target_x, to_target_y;  // unit vector to the target
+  std::vector<double> sin_heading, cos_heading;  // of the new heading
+  std::vector<std::uint64_t> noise_key;          // its noise stream's key
+  unsigned long long noise_seed = 0;             // the seed noise_key was made for
+
+  // Per pair.
+  std::vector<double> dx, dy, bearing;           // m, m, rad: from i to j
+  std::vector<double> z_next_i, z_next_j, zhat_next_i, zhat_next_j;  // the opinions after the step
+
+  // Per chunk.
+  std::vector<ChunkArcs> chunk_arcs;   // one aircraft's arcs
+  std::vector<double> chunk_min;       // m, the closest pair
+  std::vector<int> chunk_infeasible;   // infeasible aircraft
+
+  double estimate_gain = 0.0;              // low_pass_gain(estimate_tau, dt), cached
+  double gain_tau = -1.0, gain_dt = -1.0;  // s, what estimate_gain was made for
+  std::unique_ptr<ThreadPool> pool;        // null: one thread
+};
+
+}  // namespace sidestep
