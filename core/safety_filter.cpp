@@ -12,9 +12,8 @@ double barrier(Vec2 p_i, Vec2 p_j, double radius) {
 
 double cbf_condition(Vec2 p_i, Vec2 p_j, double theta, double speed, double radius,
                      double alpha) {
-  const double dx = p_i[0] - p_j[0], dy = p_i[1] - p_j[1];
-  return 0.5 * alpha * barrier(p_i, p_j, radius) +
-         2.0 * speed * (dx * std::cos(theta) + dy * std::sin(theta));
+  return cbf_condition_toward(barrier(p_i, p_j, radius), p_i[0] - p_j[0], p_i[1] - p_j[1],
+                              std::cos(theta), std::sin(theta), speed, alpha);
 }
 
 UnsafeArc unsafe_arc(Vec2 p_i, Vec2 p_j, double speed, double radius, double alpha) {

@@ -17,6 +17,14 @@ double barrier(Vec2 p_i, Vec2 p_j, double radius);
 double cbf_condition(Vec2 p_i, Vec2 p_j, double theta, double speed, double radius,
                      double alpha);
 
+// The same from known geometry: h (E4, m^2), the offset (dx, dy) = p_i - p_j (m) and
+// the heading as a unit vector (ux, uy). Inline: the step evaluates it on the desired
+// heading of both aircraft of every pair (E9's attention).
+inline double cbf_condition_toward(double h, double dx, double dy, double ux, double uy,
+                                   double speed, double alpha) {
+  return 0.5 * alpha * h + 2.0 * speed * (dx * ux + dy * uy);
+}
+
 // The unsafe headings of aircraft i against j: |wrap(theta - bearing)| < half_width.
 struct UnsafeArc {
   double bearing = 0.0;     // rad, beta_i^j, direction from i to j

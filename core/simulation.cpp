@@ -180,12 +180,11 @@ void pair_opinions(const Scenario& s, const State& st, std::size_t k, double h, 
   const int i = ps.i, j = ps.j;
   const ModelParams& m = s.model;
   const double rx = w.dx[k], ry = w.dy[k];  // from i to j
-  const double vi = aircraft_speed(s, i), vj = aircraft_speed(s, j);
-  // E5 on the desired headings: g = alpha/2 h + 2 v (p_i - p_j) . direction.
-  const double g_i =
-      0.5 * m.cbf_alpha * h - 2.0 * vi * (rx * w.to_target_x[i] + ry * w.to_target_y[i]);
-  const double g_j =
-      0.5 * m.cbf_alpha * h + 2.0 * vj * (rx * w.to_target_x[j] + ry * w.to_target_y[j]);
+  // E5 on the desired headings (p_i - p_j is -r for i and r for j).
+  const double g_i = cbf_condition_toward(h, -rx, -ry, w.to_target_x[i], w.to_target_y[i],
+                                          aircraft_speed(s, i), m.cbf_alpha);
+  const double g_j = cbf_condition_toward(h, rx, ry, w.to_target_x[j], w.to_target_y[j],
+                                          aircraft_speed(s, j), m.cbf_alpha);
   pc.attention_i[k] = attention(op, g_i < 0.0, pc.bearing_rate[k]);
   pc.attention_j[k] = attention(op, g_j < 0.0, pc.bearing_rate[k]);
 

@@ -103,6 +103,26 @@ TEST(SafetyFilter, InsideTheRadiusWidensTheArcBeyondAQuarterTurn) {
   EXPECT_TRUE(std::isfinite(filter_one(coincident, 0.3)));
 }
 
+// The step evaluates E5 through cbf_condition_toward on unit vectors; on (cos, sin)
+// it is cbf_condition bit for bit, and its sign says whether the heading is unsafe.
+TEST(SafetyFilter, CbfConditionFromGeometryIsE5) {
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> heading(-kPi, kPi);
+  for (int n = 0; n < 1000; ++n) {
+    const Case c = random_case(rng, n % 5 == 0);
+    const double th = heading(rng);
+    const double g = cbf_condition_toward(barrier(c.pi, c.pj, c.radius), c.pi[0] - c.pj[0],
+                                          c.pi[1] - c.pj[1], std::cos(th), std::sin(th),
+                                          c.speed, c.alpha);
+    EXPECT_EQ(g, cbf_condition(c.pi, c.pj, th, c.speed, c.radius, c.alpha));
+    const UnsafeArc arc = unsafe_arc(c.pi, c.pj, c.speed, c.radius, c.alpha);
+    const double margin = std::abs(std::abs(wrap(th - arc.bearing)) - arc.half_width);
+    if (margin > 1e-9) {
+      EXPECT_EQ(g < 0.0, inside(arc, th)) << n;
+    }
+  }
+}
+
 TEST(SafetyFilter, FarApartTheFilterIsInactive) {
   const UnsafeArc arc = unsafe_arc({0, 0}, {100, 0}, 1.0, 1.0, 1.0);
   EXPECT_EQ(arc.half_width, 0.0);
