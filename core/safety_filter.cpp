@@ -61,11 +61,7 @@ static double least_violating(std::span<const UnsafeArc> arcs, double theta_nom)
   return wrap(best);
 }
 
-FilterResult filter_many(std::span<const UnsafeArc> arcs, double theta_nom) {
-  if (arcs.size() == 1) {
-    const double th = filter_one(arcs[0], theta_nom);
-    return {th, th != theta_nom, true};
-  }
+FilterResult filter_union(std::span<const UnsafeArc> arcs, double theta_nom) {
   if (!inside_any(arcs, theta_nom)) return {theta_nom, false, true};
   // The nearest safe heading is an arc end that no other arc covers. An end is not
   // tested against its own arc: rounding in wrap() can put it a hair inside.

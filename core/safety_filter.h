@@ -59,11 +59,18 @@ struct FilterResult {
   bool feasible = true;   // false: the arcs cover the whole circle
 };
 
-// The nearest heading to theta_nom outside the union of the open arcs. Ties between
-// two equally near candidates go to the counter-clockwise one. If the arcs cover the
-// circle, returns the heading that maximises the least normalised margin
-// min_k cos(Delta_k) - cos(theta - bearing_k) (the least-violating heading).
-FilterResult filter_many(std::span<const UnsafeArc> arcs, double theta_nom);
+// The nearest heading to theta_nom outside the union of the open arcs: theta_nom
+// without arcs, filter_one with one. Ties between two equally near candidates go to
+// the counter-clockwise one. If the arcs cover the circle, returns the heading that
+// maximises the least normalised margin min_k cos(Delta_k) - cos(theta - bearing_k)
+// (the least-violating heading). Inline for none and one arc (most aircraft of a
+// step); two or more go to filter_union.
+FilterResult filter_union(std::span<const UnsafeArc> arcs, double theta_nom);
+inline FilterResult filter_many(std::span<const UnsafeArc> arcs, double theta_nom) {
+  if (arcs.size() > 1) return filter_union(arcs, theta_nom);
+  const double th = arcs.empty() ? theta_nom : filter_one(arcs[0], theta_nom);
+  return {th, th != theta_nom, true};
+}
 
 // Strictly inside the open arc (the filter's boundary headings are safe).
 inline bool inside(const UnsafeArc& arc, double theta) {

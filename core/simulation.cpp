@@ -248,14 +248,13 @@ void decide_aircraft(const Scenario& s, const State& st, std::size_t i,
   double steering_bearing = 0.0;  // rad, to the other aircraft of the strongest-opinion pair
   bool desired_unsafe = false, blocking = false;
   const int begin = w.pair_offsets[i], end = w.pair_offsets[i + 1];
-  const UnsafeArc* last_arc = nullptr;  // with one pair, its arc (arcs stays unused)
-  arcs.clear();
+  const std::size_t count = static_cast<std::size_t>(end - begin);
+  if (arcs.size() < count) arcs.resize(count);  // grows to the most arcs an aircraft had
   for (int q = begin; q < end; ++q) {
     const int k = w.pair_index[q];
     const bool first = st.pairs[k].i == static_cast<int>(i);
     const UnsafeArc& arc = first ? pc.arc_i[k] : pc.arc_j[k];
-    last_arc = &arc;
-    if (end - begin > 1) arcs.push_back(arc);
+    arcs[static_cast<std::size_t>(q - begin)] = arc;
     if (op.enabled && s.aircraft[i].opinion) {
       // |tanh(kz z)| grows with |z|: compare |z| and take tanh once, for the winner.
       const double z = st.pairs[k].z[first ? 0 : 1];
@@ -272,15 +271,9 @@ void decide_aircraft(const Scenario& s, const State& st, std::size_t i,
     const double t = opinion == 0.0 ? opinion : tanh_by_exp(op.kz * opinion);  // tanh(+-0) = +-0
     nominal = guided_heading(desired, steering_bearing, t);
   }
+  const FilterResult f = filter_many(std::span<const UnsafeArc>(arcs.data(), count), nominal);
   c.nominal[i] = nominal, c.opinion[i] = opinion, c.attention[i] = att;
-  if (end == begin) {  // what filter_many does without arcs, without the call
-    c.safe[i] = nominal, c.infeasible[i] = 0;
-  } else if (end - begin == 1) {  // and with one arc
-    c.safe[i] = filter_one(*last_arc, nominal), c.infeasible[i] = 0;
-  } else {
-    const FilterResult f = filter_many(arcs, nominal);
-    c.safe[i] = f.heading, c.infeasible[i] = f.feasible ? 0 : 1;
-  }
+  c.safe[i] = f.heading, c.infeasible[i] = f.feasible ? 0 : 1;
   c.mode[i] = !desired_unsafe ? Mode::cruising : blocking ? Mode::blocking : Mode::avoiding;
 }
 

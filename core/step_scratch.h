@@ -14,9 +14,9 @@
 
 namespace sidestep {
 
-// One chunk's list of an aircraft's arcs, on its own cache line: the threads
-// push_back into their lists all the time, and headers sharing a line would make
-// every push_back a cache miss for the other thread (false sharing).
+// One chunk's buffer for an aircraft's arcs, grown to the most arcs an aircraft of
+// the chunk had; each on its own cache line, so that a thread growing its buffer
+// never invalidates the line another thread reads its buffer from (false sharing).
 struct alignas(64) ChunkArcs {
   std::vector<UnsafeArc> arcs;
 };

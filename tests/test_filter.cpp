@@ -140,6 +140,15 @@ TEST(SafetyFilter, FilterManyWithOneArcIsTheClosedForm) {
   }
 }
 
+TEST(SafetyFilter, FilterManyWithoutArcsKeepsTheNominalHeading) {
+  for (double th : {-kPi, -1.0, 0.0, 2.5}) {
+    const FilterResult f = filter_many({}, th);
+    EXPECT_EQ(f.heading, th);
+    EXPECT_FALSE(f.active);
+    EXPECT_TRUE(f.feasible);
+  }
+}
+
 TEST(Angles, WrapMapsIntoHalfOpenInterval) {
   for (double a : {-1e3, -7.0, -kPi, -1.0, 0.0, 1.0, kPi, 7.0, 1e3}) {
     const double w = wrap(a);
