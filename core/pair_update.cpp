@@ -133,38 +133,29 @@ bool update_pairs(const FoundPairs& found, State& st, std::vector<int>& offsets,
                   std::vector<int>& index, PairUpdateWork& w, ThreadPool* pool) {
   const std::size_t pieces = found.piece.size();
   const std::size_t n = found.begin.empty() ? 0 : found.begin.back();
-  // A few aircraft: one piece, most steps the same pairs and index as the last step.
-  if (pieces == 1 && offsets.size() == n + 1 &&
-      equal_piece(found.piece[0], st.pairs, 0, st.pairs.size(), same_state) &&
-      equal_piece(found.piece[0], w.indexed, 0, w.indexed.size(), same_pair))
-    return false;
-  for (auto* v : {&w.old_begin, &w.old_end, &w.indexed_begin, &w.indexed_end}) v->resize(pieces);
-  w.changed.assign(pieces, 0), w.stale.assign(pieces, 0);
-  for_pieces(pool, pieces, [&](std::size_t c) {  // compare with the pairs of the last step
+  w.base.resize(pieces + 1);
+  w.base[0] = 0;
+  for (std::size_t c = 0; c < pieces; ++c) w.base[c + 1] = w.base[c] + found.piece[c].size();
+  const std::size_t total = w.base[pieces];
+  w.old_begin.resize(pieces), w.old_end.resize(pieces);
+  w.changed.resize(pieces), w.stale.resize(pieces);
+  // One pass: each piece against its part of the last step's pairs and, when those
+  // are the same, of the pairs the index was built for.
+  for_pieces(pool, pieces, [&](std::size_t c) {
     const std::size_t b = found.begin[c], e = found.begin[c + 1];
+    const std::span<const AircraftPair> piece = found.piece[c];
     w.old_begin[c] = first_of(st.pairs, b, pair_i);
     w.old_end[c] = first_of(st.pairs, e, pair_i);
-    w.changed[c] = !equal_piece(found.piece[c], st.pairs, w.old_begin[c], w.old_end[c], same_state);
+    w.changed[c] = !equal_piece(piece, st.pairs, w.old_begin[c], w.old_end[c], same_state);
+    w.stale[c] = w.changed[c] || !equal_piece(piece, w.indexed, first_of(w.indexed, b, found_i),
+                                              first_of(w.indexed, e, found_i), same_pair);
   });
-  std::size_t total = 0;
-  w.base.assign(pieces + 1, 0);
-  for (std::size_t c = 0; c < pieces; ++c) total += found.piece[c].size(), w.base[c + 1] = total;
   const auto any = [](const std::vector<char>& v) {
     return std::any_of(v.begin(), v.end(), [](char f) { return f != 0; });
   };
   // Pairs outside the pieces' aircraft (none in a state made by step) count as changes.
   const bool changed = any(w.changed) || st.pairs.size() != total;
-  bool stale = changed || w.indexed.size() != total || offsets.size() != n + 1;
-  if (!stale) {  // the pairs are the last step's: was the index built for them?
-    for_pieces(pool, pieces, [&](std::size_t c) {
-      const std::size_t b = found.begin[c], e = found.begin[c + 1];
-      w.indexed_begin[c] = first_of(w.indexed, b, found_i);
-      w.indexed_end[c] = first_of(w.indexed, e, found_i);
-      w.stale[c] = !equal_piece(found.piece[c], w.indexed, w.indexed_begin[c], w.indexed_end[c],
-                                same_pair);
-    });
-    stale = any(w.stale);
-  }
+  const bool stale = changed || any(w.stale) || w.indexed.size() != total || offsets.size() != n + 1;
   if (changed) {
     w.next.resize(total);
     for_pieces(pool, pieces, [&](std::size_t c) {

@@ -15,8 +15,7 @@ namespace sidestep {
 struct PairUpdateWork {
   std::vector<AircraftPair> indexed;    // the (i, j) the PairIndex was built for
   std::vector<PairState> next;          // the merged list before it is swapped in
-  std::vector<std::size_t> old_begin, old_end;      // per piece: its part of st.pairs
-  std::vector<std::size_t> indexed_begin, indexed_end;  // and of `indexed`
+  std::vector<std::size_t> old_begin, old_end;  // per piece: its part of st.pairs
   std::vector<std::size_t> base;        // per piece: where its pairs start in the new list
   std::vector<std::size_t> row_total, row_base;  // per piece: its aircraft's index entries
   std::vector<char> changed, stale;     // per piece: st.pairs / the index differ
