@@ -4,6 +4,8 @@
 #include <box2d/b2_dynamic_tree.h>
 #include <cmath>
 
+#include "grid.h"
+
 namespace sidestep {
 
 // One tree per slot; slot s holds tile tile_keys_[s]. Trees are kept between
@@ -13,17 +15,6 @@ struct BroadPhase::Trees {
 };
 
 namespace {
-
-// Clamped: far-out coordinates share an edge tile; NaN goes to tile 0 (its distance
-// test fails anyway).
-long cell(double v, double tile) {
-  const double c = std::floor(v / tile);
-  return c == c ? static_cast<long>(std::clamp(c, -1e9, 1e9)) : 0;
-}
-
-std::uint64_t tile_key(long cx, long cy) {
-  return (static_cast<std::uint64_t>(cx) << 32) ^ (static_cast<std::uint64_t>(cy) & 0xffffffffULL);
-}
 
 // The tree stores floats: widen every box by more than the rounding of its corners,
 // so the tree's answer is always a superset of the exact (double) test.
@@ -71,7 +62,8 @@ void BroadPhase::sort_into_tiles(const State& st) {
   sorted_.clear();
   for (std::size_t i = 0; i < n; ++i)
     if (!st.arrived[i])
-      sorted_.emplace_back(tile_key(cell(st.x[i], tile_), cell(st.y[i], tile_)), static_cast<int>(i));
+      sorted_.emplace_back(grid_key(grid_cell(st.x[i], tile_), grid_cell(st.y[i], tile_)),
+                           static_cast<int>(i));
   std::sort(sorted_.begin(), sorted_.end());
   old_tile_start_.swap(tile_start_), old_member_proxy_.swap(member_proxy_);
   tile_keys_.clear(), tile_start_.clear(), members_.resize(sorted_.size());
@@ -123,9 +115,10 @@ void BroadPhase::query(const State& st, ThreadPool* pool, int chunks) {
       near.clear();
       collect.self = static_cast<int>(i);
       const b2AABB box = box_around(st.x[i], st.y[i], reach);
-      for (long cx = cell(st.x[i] - reach, tile_); cx <= cell(st.x[i] + reach, tile_); ++cx)
-        for (long cy = cell(st.y[i] - reach, tile_); cy <= cell(st.y[i] + reach, tile_); ++cy) {
-          const std::uint64_t key = tile_key(cx, cy);
+      for (long cx = grid_cell(st.x[i] - reach, tile_); cx <= grid_cell(st.x[i] + reach, tile_); ++cx)
+        for (long cy = grid_cell(st.y[i] - reach, tile_); cy <= grid_cell(st.y[i] + reach, tile_);
+             ++cy) {
+          const std::uint64_t key = grid_key(cx, cy);
           const auto it = std::lower_bound(tile_keys_.begin(), tile_keys_.end(), key);
           if (it == tile_keys_.end() || *it != key) continue;
           const b2DynamicTree& tree = *trees_->slot[static_cast<std::size_t>(it - tile_keys_.begin())];

@@ -5,6 +5,7 @@
 #include <unordered_map>
 
 #include "angles.h"
+#include "grid.h"
 #include "rng.h"
 
 namespace sidestep {
@@ -32,20 +33,17 @@ class SpacedPoints {
     const long cx = cell(p[0]), cy = cell(p[1]);
     for (long dx = -1; dx <= 1; ++dx)
       for (long dy = -1; dy <= 1; ++dy) {
-        const auto it = cells_.find(key(cx + dx, cy + dy));
+        const auto it = cells_.find(grid_key(cx + dx, cy + dy));
         if (it == cells_.end()) continue;
         for (const Vec2& q : it->second)
           if (std::hypot(p[0] - q[0], p[1] - q[1]) < spacing_) return false;
       }
     return true;
   }
-  void add(Vec2 p) { cells_[key(cell(p[0]), cell(p[1]))].push_back(p); }
+  void add(Vec2 p) { cells_[grid_key(cell(p[0]), cell(p[1]))].push_back(p); }
 
  private:
-  long cell(double v) const { return static_cast<long>(std::floor(v / spacing_)); }
-  static std::uint64_t key(long cx, long cy) {
-    return (static_cast<std::uint64_t>(cx) << 32) ^ (static_cast<std::uint64_t>(cy) & 0xffffffffULL);
-  }
+  long cell(double v) const { return grid_cell(v, spacing_); }
   double spacing_;
   std::unordered_map<std::uint64_t, std::vector<Vec2>> cells_;
 };

@@ -10,6 +10,8 @@
 
 #include "param_table.h"
 
+#include "grid.h"
+
 namespace sidestep {
 
 namespace {
@@ -18,21 +20,15 @@ namespace {
 // and the earliest such j < i. A grid of radius-sized cells keeps it linear in N.
 std::optional<std::pair<std::size_t, std::size_t>> first_close_starts(
     const std::vector<AircraftDef>& aircraft, double radius) {
-  auto cell = [radius](double v) {  // clamped: far-out coordinates share an edge cell
-    return static_cast<long long>(std::clamp(std::floor(v / radius), -1e15, 1e15));
-  };
-  auto key = [](long long cx, long long cy) {
-    return static_cast<std::uint64_t>(cx) * 0x9e3779b97f4a7c15ULL ^ static_cast<std::uint64_t>(cy);
-  };
   std::unordered_map<std::uint64_t, std::vector<std::size_t>> cells;
   cells.reserve(aircraft.size());
   for (std::size_t i = 0; i < aircraft.size(); ++i) {
     const Vec2 a = aircraft[i].start;
-    const long long cx = cell(a[0]), cy = cell(a[1]);
+    const long cx = grid_cell(a[0], radius), cy = grid_cell(a[1], radius);
     std::optional<std::size_t> earliest;
-    for (long long dx = -1; dx <= 1; ++dx)
-      for (long long dy = -1; dy <= 1; ++dy) {
-        const auto it = cells.find(key(cx + dx, cy + dy));
+    for (long dx = -1; dx <= 1; ++dx)
+      for (long dy = -1; dy <= 1; ++dy) {
+        const auto it = cells.find(grid_key(cx + dx, cy + dy));
         if (it == cells.end()) continue;
         for (std::size_t j : it->second) {
           const Vec2 b = aircraft[j].start;
@@ -41,7 +37,7 @@ std::optional<std::pair<std::size_t, std::size_t>> first_close_starts(
         }
       }
     if (earliest) return std::make_pair(i, *earliest);
-    cells[key(cx, cy)].push_back(i);
+    cells[grid_key(cx, cy)].push_back(i);
   }
   return std::nullopt;
 }

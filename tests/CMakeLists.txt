@@ -11,6 +11,7 @@ add_executable(sidestep_tests
   test_filter.cpp
   test_generators.cpp
   test_golden_hashes.cpp
+  test_grid.cpp
   test_lemma1.cpp
   test_map_grid.cpp
   test_multi_filter.cpp
