@@ -31,7 +31,7 @@ void print_comparison(std::FILE* to, const Summary& base, const Summary& with) {
     if (a.flight_time && b.flight_time)
       std::fprintf(to, "  %-10s %7.2f s -> %7.2f s  (%+.1f %%)\n", a.name.c_str(),
                    *a.flight_time, *b.flight_time,
-                   100.0 * (*a.flight_time - *b.flight_time) / *a.flight_time);
+                   100.0 * flight_time_saving(*a.flight_time, *b.flight_time));
     else
       std::fprintf(to, "  %-10s %s -> %s\n", a.name.c_str(),
                    a.flight_time ? "arrived" : "never arrived",

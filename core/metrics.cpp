@@ -44,6 +44,12 @@ void accumulate(const Scenario& s, const StepOutput& step, Summary& out) {
   ++out.steps;
 }
 
+double flight_time_saving(double filter_only, double with_opinion) {
+  if (std::isnan(filter_only) || std::isnan(with_opinion) || filter_only <= 0.0)
+    return std::nan("");
+  return (filter_only - with_opinion) / filter_only;
+}
+
 void finish_summary(const State& st, Summary& out) {
   out.time = st.time;
   for (std::size_t i = 0; i < out.aircraft.size(); ++i) {

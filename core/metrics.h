@@ -46,4 +46,9 @@ void accumulate(const Scenario& s, const StepOutput& step, Summary& out);
 // Arrival times and the final closest approach, from the state at the end.
 void finish_summary(const State& st, Summary& out);
 
+// The fraction of its filter-only flight time (s) that an aircraft saves with
+// opinions: (filter_only - with_opinion) / filter_only; NaN if either is NaN (it did
+// not arrive) or filter_only <= 0.
+double flight_time_saving(double filter_only, double with_opinion);
+
 }  // namespace sidestep

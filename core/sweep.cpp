@@ -5,6 +5,7 @@
 #include <stdexcept>
 #include <thread>
 
+#include "metrics.h"
 #include "rng.h"
 #include "run.h"
 #include "scenario_io.h"
@@ -12,9 +13,7 @@
 namespace sidestep {
 
 double saving(const AircraftOutcome& a) {
-  if (std::isnan(a.flight_filter) || std::isnan(a.flight_opinion) || a.flight_filter <= 0.0)
-    return std::nan("");
-  return (a.flight_filter - a.flight_opinion) / a.flight_filter;
+  return flight_time_saving(a.flight_filter, a.flight_opinion);
 }
 
 bool blocked_filter(const RunRecord& r) {
