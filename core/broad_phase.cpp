@@ -143,9 +143,9 @@ void BroadPhase::rebuild(const State& st, ThreadPool* pool, int chunks) {
 void BroadPhase::find_pairs(const State& st, double radius, ThreadPool* pool,
                             std::vector<AircraftPair>& out) {
   FoundPairs found;
-  find_pieces(st, radius, pool, found);
+  find_chunks(st, radius, pool, found);
   out.clear();
-  for (const auto& piece : found.piece) out.insert(out.end(), piece.begin(), piece.end());
+  for (const auto& chunk : found.chunk) out.insert(out.end(), chunk.begin(), chunk.end());
 }
 
 // The exact test on the candidates (the same expression as the all-pairs search),
@@ -183,7 +183,7 @@ bool BroadPhase::exact_pairs(const State& st, ThreadPool* pool, int chunks) {
   return std::none_of(far.begin(), far.end(), [](char f) { return f != 0; });
 }
 
-void BroadPhase::find_pieces(const State& st, double radius, ThreadPool* pool,
+void BroadPhase::find_chunks(const State& st, double radius, ThreadPool* pool,
                              FoundPairs& out) {
   const std::size_t n = st.x.size();
   if (!trees_ || radius != radius_) reset(radius);
@@ -192,11 +192,11 @@ void BroadPhase::find_pieces(const State& st, double radius, ThreadPool* pool,
     rebuild(st, pool, chunks);
     exact_pairs(st, pool, chunks);
   }
-  out.piece.resize(static_cast<std::size_t>(chunks));
+  out.chunk.resize(static_cast<std::size_t>(chunks));
   out.begin.resize(static_cast<std::size_t>(chunks) + 1);
   for (int c = 0; c < chunks; ++c) {
     const std::size_t cc = static_cast<std::size_t>(c);
-    out.piece[cc] = std::span<const AircraftPair>(chunk_pairs_[cc].list.data(), chunk_found_[cc]);
+    out.chunk[cc] = std::span<const AircraftPair>(chunk_pairs_[cc].list.data(), chunk_found_[cc]);
   }
   for (int c = 0; c <= chunks; ++c) out.begin[static_cast<std::size_t>(c)] = chunk_begin(n, c, chunks);
 }

@@ -31,9 +31,9 @@ class BroadPhase {
   void find_pairs(const State& st, double radius, ThreadPool* pool,
                   std::vector<AircraftPair>& out);
 
-  // The same pairs in pieces by aircraft range (one per chunk of the pool), without
+  // The same pairs in chunks by aircraft range (the pool's split of the aircraft), without
   // the copy into one list; `out` points into this object until the next call.
-  void find_pieces(const State& st, double radius, ThreadPool* pool, FoundPairs& out);
+  void find_chunks(const State& st, double radius, ThreadPool* pool, FoundPairs& out);
 
   // How many times the candidates were rebuilt from the tree (for tests and tuning).
   long rebuilds() const { return rebuilds_; }

@@ -19,19 +19,19 @@ void find_pairs(const Scenario& s, const State& st, std::vector<AircraftPair>& o
   }
 }
 
-void split_pairs(std::span<const AircraftPair> pairs, std::size_t n, int pieces,
+void split_pairs(std::span<const AircraftPair> pairs, std::size_t n, int chunks,
                  FoundPairs& out) {
-  out.piece.clear(), out.begin.clear();
+  out.chunk.clear(), out.begin.clear();
   std::size_t from = 0;
   out.begin.push_back(0);
-  for (int c = 0; c < pieces; ++c) {
+  for (int c = 0; c < chunks; ++c) {
     const std::size_t end_aircraft =
-        n * static_cast<std::size_t>(c + 1) / static_cast<std::size_t>(pieces);
+        n * static_cast<std::size_t>(c + 1) / static_cast<std::size_t>(chunks);
     const auto it = std::partition_point(
         pairs.begin() + static_cast<long>(from), pairs.end(),
         [&](const AircraftPair& p) { return static_cast<std::size_t>(p.first) < end_aircraft; });
     const std::size_t to = static_cast<std::size_t>(it - pairs.begin());
-    out.piece.push_back(pairs.subspan(from, to - from));
+    out.chunk.push_back(pairs.subspan(from, to - from));
     out.begin.push_back(end_aircraft);
     from = to;
   }

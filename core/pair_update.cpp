@@ -6,10 +6,10 @@ namespace sidestep {
 
 namespace {
 
-// fn(piece) for every piece, spread over the pool's threads.
+// fn(c) for every chunk c of the found pairs, spread over the pool's threads.
 template <class Fn>
-void for_pieces(ThreadPool* pool, std::size_t pieces, const Fn& fn) {
-  for_chunks(pool, pieces, 1, [&](int, std::size_t b, std::size_t e) {
+void for_each_chunk(ThreadPool* pool, std::size_t chunks, const Fn& fn) {
+  for_chunks(pool, chunks, 1, [&](int, std::size_t b, std::size_t e) {
     for (std::size_t c = b; c < e; ++c) fn(c);
   });
 }
@@ -26,13 +26,13 @@ std::size_t first_of(const std::vector<Pair>& list, std::size_t aircraft, const 
 int pair_i(const PairState& p) { return p.i; }
 int found_i(const AircraftPair& p) { return p.first; }
 
-// Whether piece c equals list[b, e) in (i, j).
+// Whether chunk c equals list[b, e) in (i, j).
 template <class Pair, class Same>
-bool equal_piece(std::span<const AircraftPair> piece, const std::vector<Pair>& list,
+bool equal_chunk(std::span<const AircraftPair> chunk, const std::vector<Pair>& list,
                  std::size_t b, std::size_t e, const Same& same) {
-  if (e - b != piece.size()) return false;
-  for (std::size_t q = 0; q < piece.size(); ++q)
-    if (!same(piece[q], list[b + q])) return false;
+  if (e - b != chunk.size()) return false;
+  for (std::size_t q = 0; q < chunk.size(); ++q)
+    if (!same(chunk[q], list[b + q])) return false;
   return true;
 }
 
@@ -41,10 +41,10 @@ bool same_state(const AircraftPair& p, const PairState& s) {
 }
 bool same_pair(const AircraftPair& p, const AircraftPair& q) { return p == q; }
 
-// The merge of one piece: persisting pairs keep their state, new ones start neutral.
-void merge_piece(std::span<const AircraftPair> piece, const std::vector<PairState>& old,
+// The merge of one chunk: persisting pairs keep their state, new ones start neutral.
+void merge_chunk(std::span<const AircraftPair> chunk, const std::vector<PairState>& old,
                  std::size_t k, std::size_t end, PairState* out) {
-  for (const AircraftPair& p : piece) {
+  for (const AircraftPair& p : chunk) {
     while (k < end && std::make_pair(old[k].i, old[k].j) < p) ++k;
     if (k < end && old[k].i == p.first && old[k].j == p.second) {
       *out++ = old[k];
@@ -56,36 +56,36 @@ void merge_piece(std::span<const AircraftPair> piece, const std::vector<PairStat
   }
 }
 
-// The index, built piece by piece in three passes (piece c owns the rows of its
+// The index, built chunk by chunk in three passes (chunk c owns the rows of its
 // aircraft; each pass scans only its own pairs, so the threads share the work evenly):
-// 1. count: own[a] for its aircraft, and later[c][a] for the later pieces' aircraft
+// 1. count: own[a] for its aircraft, and later[c][a] for the later chunks' aircraft
 //    that its pairs name as j; 2. offsets: row a starts with the pairs (i, a) of
-//    pieces 0, 1, ... in turn (later[p][a] becomes where piece p writes them), then
-//    its own piece's pairs; 3. fill, each piece in pair order. Every row lists its
+//    chunks 0, 1, ... in turn (later[p][a] becomes where chunk p writes them), then
+//    its own chunk's pairs; 3. fill, each chunk in pair order. Every row lists its
 //    pairs in increasing k, as one pass over all pairs would.
 void rebuild_index(const FoundPairs& found, std::size_t n, std::vector<int>& offsets,
                    std::vector<int>& index, PairUpdateWork& w, ThreadPool* pool) {
-  const std::size_t pieces = found.piece.size();
+  const std::size_t chunks = found.chunk.size();
   offsets.resize(n + 1);
   offsets[0] = 0;
-  w.fill.resize(n);  // first own counts, then where the own piece writes next
-  w.later.resize(pieces);
-  w.row_total.assign(pieces, 0), w.row_base.assign(pieces, 0);
-  for_pieces(pool, pieces, [&](std::size_t c) {  // 1. count
+  w.fill.resize(n);  // first own counts, then where the own chunk writes next
+  w.later.resize(chunks);
+  w.row_total.assign(chunks, 0), w.row_base.assign(chunks, 0);
+  for_each_chunk(pool, chunks, [&](std::size_t c) {  // 1. count
     const std::size_t b = found.begin[c], e = found.begin[c + 1];
     std::vector<int>& later = w.later[c].list;
     std::fill(w.fill.begin() + static_cast<long>(b), w.fill.begin() + static_cast<long>(e), 0);
     later.assign(n - e, 0);
-    for (const AircraftPair& q : found.piece[c]) {
+    for (const AircraftPair& q : found.chunk[c]) {
       const std::size_t j = static_cast<std::size_t>(q.second);
       ++w.fill[static_cast<std::size_t>(q.first)];
       if (j < e) ++w.fill[j];
       else ++later[j - e];
     }
-    std::copy(found.piece[c].begin(), found.piece[c].end(),
+    std::copy(found.chunk[c].begin(), found.chunk[c].end(),
               w.indexed.begin() + static_cast<long>(w.base[c]));
   });
-  for_pieces(pool, pieces, [&](std::size_t c) {  // 2a. row lengths
+  for_each_chunk(pool, chunks, [&](std::size_t c) {  // 2a. row lengths
     const std::size_t b = found.begin[c], e = found.begin[c + 1];
     std::size_t total = 0;
     for (std::size_t a = b; a < e; ++a) {
@@ -96,9 +96,9 @@ void rebuild_index(const FoundPairs& found, std::size_t n, std::vector<int>& off
     }
     w.row_total[c] = total;
   });
-  for (std::size_t c = 1; c < pieces; ++c) w.row_base[c] = w.row_base[c - 1] + w.row_total[c - 1];
-  index.resize(pieces == 0 ? 0 : w.row_base[pieces - 1] + w.row_total[pieces - 1]);
-  for_pieces(pool, pieces, [&](std::size_t c) {  // 2b. offsets and write positions
+  for (std::size_t c = 1; c < chunks; ++c) w.row_base[c] = w.row_base[c - 1] + w.row_total[c - 1];
+  index.resize(chunks == 0 ? 0 : w.row_base[chunks - 1] + w.row_total[chunks - 1]);
+  for_each_chunk(pool, chunks, [&](std::size_t c) {  // 2b. offsets and write positions
     const std::size_t b = found.begin[c], e = found.begin[c + 1];
     int running = static_cast<int>(w.row_base[c]);
     for (std::size_t a = b; a < e; ++a) {
@@ -113,11 +113,11 @@ void rebuild_index(const FoundPairs& found, std::size_t n, std::vector<int>& off
       offsets[a + 1] = running;
     }
   });
-  for_pieces(pool, pieces, [&](std::size_t c) {  // 3. fill
+  for_each_chunk(pool, chunks, [&](std::size_t c) {  // 3. fill
     const std::size_t e = found.begin[c + 1];
     std::vector<int>& later = w.later[c].list;
     int k = static_cast<int>(w.base[c]);
-    for (const AircraftPair& q : found.piece[c]) {
+    for (const AircraftPair& q : found.chunk[c]) {
       const std::size_t j = static_cast<std::size_t>(q.second);
       index[static_cast<std::size_t>(w.fill[static_cast<std::size_t>(q.first)]++)] = k;
       if (j < e) index[static_cast<std::size_t>(w.fill[j]++)] = k;
@@ -131,35 +131,35 @@ void rebuild_index(const FoundPairs& found, std::size_t n, std::vector<int>& off
 
 bool update_pairs(const FoundPairs& found, State& st, std::vector<int>& offsets,
                   std::vector<int>& index, PairUpdateWork& w, ThreadPool* pool) {
-  const std::size_t pieces = found.piece.size();
+  const std::size_t chunks = found.chunk.size();
   const std::size_t n = found.begin.empty() ? 0 : found.begin.back();
-  w.base.resize(pieces + 1);
+  w.base.resize(chunks + 1);
   w.base[0] = 0;
-  for (std::size_t c = 0; c < pieces; ++c) w.base[c + 1] = w.base[c] + found.piece[c].size();
-  const std::size_t total = w.base[pieces];
-  w.old_begin.resize(pieces), w.old_end.resize(pieces);
-  w.changed.resize(pieces), w.stale.resize(pieces);
-  // One pass: each piece against its part of the last step's pairs and, when those
+  for (std::size_t c = 0; c < chunks; ++c) w.base[c + 1] = w.base[c] + found.chunk[c].size();
+  const std::size_t total = w.base[chunks];
+  w.old_begin.resize(chunks), w.old_end.resize(chunks);
+  w.changed.resize(chunks), w.stale.resize(chunks);
+  // One pass: each chunk against its part of the last step's pairs and, when those
   // are the same, of the pairs the index was built for.
-  for_pieces(pool, pieces, [&](std::size_t c) {
+  for_each_chunk(pool, chunks, [&](std::size_t c) {
     const std::size_t b = found.begin[c], e = found.begin[c + 1];
-    const std::span<const AircraftPair> piece = found.piece[c];
+    const std::span<const AircraftPair> chunk = found.chunk[c];
     w.old_begin[c] = first_of(st.pairs, b, pair_i);
     w.old_end[c] = first_of(st.pairs, e, pair_i);
-    w.changed[c] = !equal_piece(piece, st.pairs, w.old_begin[c], w.old_end[c], same_state);
-    w.stale[c] = w.changed[c] || !equal_piece(piece, w.indexed, first_of(w.indexed, b, found_i),
+    w.changed[c] = !equal_chunk(chunk, st.pairs, w.old_begin[c], w.old_end[c], same_state);
+    w.stale[c] = w.changed[c] || !equal_chunk(chunk, w.indexed, first_of(w.indexed, b, found_i),
                                               first_of(w.indexed, e, found_i), same_pair);
   });
   const auto any = [](const std::vector<char>& v) {
     return std::any_of(v.begin(), v.end(), [](char f) { return f != 0; });
   };
-  // Pairs outside the pieces' aircraft (none in a state made by step) count as changes.
+  // Pairs outside the chunks' aircraft (none in a state made by step) count as changes.
   const bool changed = any(w.changed) || st.pairs.size() != total;
   const bool stale = changed || any(w.stale) || w.indexed.size() != total || offsets.size() != n + 1;
   if (changed) {
     w.next.resize(total);
-    for_pieces(pool, pieces, [&](std::size_t c) {
-      merge_piece(found.piece[c], st.pairs, w.old_begin[c], w.old_end[c], w.next.data() + w.base[c]);
+    for_each_chunk(pool, chunks, [&](std::size_t c) {
+      merge_chunk(found.chunk[c], st.pairs, w.old_begin[c], w.old_end[c], w.next.data() + w.base[c]);
     });
     st.pairs.swap(w.next);
   }

@@ -1,7 +1,7 @@
 #pragma once
 // st.pairs and its per-aircraft index (CSR) from the pairs found this step, in
-// pieces by aircraft range, so that T threads share the merge and the index: piece c
-// writes only its own part, and the result is the same for every piece count.
+// chunks by aircraft range, so that T threads share the merge and the index: chunk c
+// writes only its own part, and the result is the same for every chunk count.
 #include <cstddef>
 #include <vector>
 
@@ -15,14 +15,14 @@ namespace sidestep {
 struct PairUpdateWork {
   std::vector<AircraftPair> indexed;    // the (i, j) the PairIndex was built for
   std::vector<PairState> next;          // the merged list before it is swapped in
-  std::vector<std::size_t> old_begin, old_end;  // per piece: its part of st.pairs
-  std::vector<std::size_t> base;        // per piece: where its pairs start in the new list
-  std::vector<std::size_t> row_total, row_base;  // per piece: its aircraft's index entries
-  std::vector<char> changed, stale;     // per piece: st.pairs / the index differ
+  std::vector<std::size_t> old_begin, old_end;  // per chunk: its part of st.pairs
+  std::vector<std::size_t> base;        // per chunk: where its pairs start in the new list
+  std::vector<std::size_t> row_total, row_base;  // per chunk: its aircraft's index entries
+  std::vector<char> changed, stale;     // per chunk: st.pairs / the index differ
   std::vector<int> fill;                // per aircraft: the next free entry of its row
-  struct alignas(64) Later {            // per piece: for the later pieces' aircraft
-    std::vector<int> list;              // a - (end of the piece): its pairs' count, then
-  };                                    // where the piece writes the next of them
+  struct alignas(64) Later {            // per chunk: for the later chunks' aircraft
+    std::vector<int> list;              // a - (end of the chunk): its pairs' count, then
+  };                                    // where the chunk writes the next of them
   std::vector<Later> later;
 };
 

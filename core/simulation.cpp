@@ -72,7 +72,7 @@ bool all_finite(const std::vector<double>& v) {
 // changes.
 void find_interacting(const Scenario& s, const State& st, StepScratch& w) {
   if (!std::isinf(s.model.sensing_radius)) {
-    w.broad_phase.find_pieces(st, s.model.sensing_radius, w.pool.get(), w.found);
+    w.broad_phase.find_chunks(st, s.model.sensing_radius, w.pool.get(), w.found);
     return;
   }
   const bool finite = all_finite(st.x) && all_finite(st.y);

@@ -1,5 +1,5 @@
-// update_pairs in pieces: the same pair states and per-aircraft index for any number
-// of pieces, and the index lists exactly each aircraft's pairs in increasing order.
+// update_pairs in chunks: the same pair states and per-aircraft index for any number
+// of chunks, and the index lists exactly each aircraft's pairs in increasing order.
 #include <gtest/gtest.h>
 
 #include "core/encounters.h"
@@ -28,7 +28,7 @@ struct Result {
 
 // Five rounds of pair lists; each round adds 1 to every pair's z[0], which survives
 // only while the pair persists.
-Result run_pieces(int n, int pieces, ThreadPool* pool) {
+Result run_chunks(int n, int chunks, ThreadPool* pool) {
   State st;
   Result r;
   PairUpdateWork w;
@@ -39,7 +39,7 @@ Result run_pieces(int n, int pieces, ThreadPool* pool) {
       if (unit_uniform(splitmix64(stream_key(round, static_cast<std::uint64_t>(p.first * n + p.second)))) < 0.8)
         pairs.push_back(p);
     FoundPairs found;
-    split_pairs(pairs, static_cast<std::size_t>(n), pieces, found);
+    split_pairs(pairs, static_cast<std::size_t>(n), chunks, found);
     update_pairs(found, st, r.offsets, r.index, w, pool);
     EXPECT_EQ(st.pairs.size(), pairs.size());
     for (PairState& p : st.pairs) p.z[0] += 1.0;  // survives only where the pair persists
@@ -48,20 +48,20 @@ Result run_pieces(int n, int pieces, ThreadPool* pool) {
   return r;
 }
 
-TEST(PairUpdate, PiecesGiveTheSameStatesAndIndex) {
+TEST(PairUpdate, ChunksGiveTheSameStatesAndIndex) {
   const int n = 600;
   ThreadPool pool(3);
-  const Result one = run_pieces(n, 1, nullptr);
-  for (int pieces : {2, 3, 7}) {
-    const Result many = run_pieces(n, pieces, pieces <= 3 ? &pool : nullptr);
+  const Result one = run_chunks(n, 1, nullptr);
+  for (int chunks : {2, 3, 7}) {
+    const Result many = run_chunks(n, chunks, chunks <= 3 ? &pool : nullptr);
     ASSERT_EQ(many.pairs.size(), one.pairs.size());
     for (std::size_t k = 0; k < one.pairs.size(); ++k) {
       EXPECT_EQ(many.pairs[k].i, one.pairs[k].i);
       EXPECT_EQ(many.pairs[k].j, one.pairs[k].j);
-      EXPECT_EQ(many.pairs[k].z[0], one.pairs[k].z[0]) << pieces << " pieces, pair " << k;
+      EXPECT_EQ(many.pairs[k].z[0], one.pairs[k].z[0]) << chunks << " chunks, pair " << k;
     }
-    EXPECT_EQ(many.offsets, one.offsets) << pieces;
-    EXPECT_EQ(many.index, one.index) << pieces;
+    EXPECT_EQ(many.offsets, one.offsets) << chunks;
+    EXPECT_EQ(many.index, one.index) << chunks;
   }
   // The index against a direct listing of each aircraft's pairs.
   std::vector<std::vector<int>> direct(static_cast<std::size_t>(n));
