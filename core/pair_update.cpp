@@ -1,6 +1,7 @@
 #include "pair_update.h"
 
 #include <algorithm>
+#include <atomic>
 
 namespace sidestep {
 
@@ -24,16 +25,12 @@ std::size_t first_of(const std::vector<Pair>& list, std::size_t aircraft, const 
 }
 
 int pair_i(const PairState& p) { return p.i; }
-int found_i(const AircraftPair& p) { return p.first; }
 
-// Whether chunk c equals list[b, e) in (i, j).
+// Whether the chunk equals list[b, b + its size) in (i, j); list holds at least that.
 template <class Pair, class Same>
-bool equal_chunk(std::span<const AircraftPair> chunk, const std::vector<Pair>& list,
-                 std::size_t b, std::size_t e, const Same& same) {
-  if (e - b != chunk.size()) return false;
-  for (std::size_t q = 0; q < chunk.size(); ++q)
-    if (!same(chunk[q], list[b + q])) return false;
-  return true;
+bool equal_at(std::span<const AircraftPair> chunk, const std::vector<Pair>& list, std::size_t b,
+              const Same& same) {
+  return std::equal(chunk.begin(), chunk.end(), list.begin() + static_cast<long>(b), same);
 }
 
 bool same_state(const AircraftPair& p, const PairState& s) {
@@ -54,6 +51,18 @@ void merge_chunk(std::span<const AircraftPair> chunk, const std::vector<PairStat
       ++out;
     }
   }
+}
+
+// st.pairs becomes the found pairs, each chunk merged with its part of the old list.
+void merge(const FoundPairs& found, std::size_t total, State& st, PairUpdateWork& w,
+           ThreadPool* pool) {
+  w.next.resize(total);
+  for_each_chunk(pool, found.chunk.size(), [&](std::size_t c) {
+    const std::size_t old_begin = first_of(st.pairs, found.begin[c], pair_i);
+    const std::size_t old_end = first_of(st.pairs, found.begin[c + 1], pair_i);
+    merge_chunk(found.chunk[c], st.pairs, old_begin, old_end, w.next.data() + w.base[c]);
+  });
+  st.pairs.swap(w.next);
 }
 
 // The index, built chunk by chunk in three passes (chunk c owns the rows of its
@@ -133,40 +142,32 @@ bool update_pairs(const FoundPairs& found, State& st, std::vector<int>& offsets,
                   std::vector<int>& index, PairUpdateWork& w, ThreadPool* pool) {
   const std::size_t chunks = found.chunk.size();
   const std::size_t n = found.begin.empty() ? 0 : found.begin.back();
+  std::size_t total = 0;
+  for (const std::span<const AircraftPair>& chunk : found.chunk) total += chunk.size();
+  // Both lists are sorted by (i, j): one of `total` pairs holds the found pairs iff
+  // each chunk equals it at the chunk's own positions. Pairs outside the chunks'
+  // aircraft (none in a state made by step) make the counts differ.
+  const bool same_count = st.pairs.size() == total;
+  const bool indexed_count = w.indexed.size() == total && offsets.size() == n + 1;
+  std::atomic<unsigned> differs{0};  // 1: st.pairs differs, 2: the index does (any chunk)
+  for_each_chunk(pool, chunks, [&](std::size_t c) {
+    const std::span<const AircraftPair> chunk = found.chunk[c];
+    std::size_t b = 0;  // where the chunk starts in the list of all found pairs
+    for (std::size_t p = 0; p < c; ++p) b += found.chunk[p].size();
+    const bool pairs = !same_count || !equal_at(chunk, st.pairs, b, same_state);
+    const bool indexed = pairs || !indexed_count || !equal_at(chunk, w.indexed, b, same_pair);
+    if (pairs || indexed)
+      differs.fetch_or((pairs ? 1u : 0u) | (indexed ? 2u : 0u), std::memory_order_relaxed);
+  });
+  const bool changed = !same_count || (differs.load() & 1u) != 0;
+  const bool stale = changed || !indexed_count || (differs.load() & 2u) != 0;
+  if (!stale) return false;
   w.base.resize(chunks + 1);
   w.base[0] = 0;
   for (std::size_t c = 0; c < chunks; ++c) w.base[c + 1] = w.base[c] + found.chunk[c].size();
-  const std::size_t total = w.base[chunks];
-  w.old_begin.resize(chunks), w.old_end.resize(chunks);
-  w.changed.resize(chunks), w.stale.resize(chunks);
-  // One pass: each chunk against its part of the last step's pairs and, when those
-  // are the same, of the pairs the index was built for.
-  for_each_chunk(pool, chunks, [&](std::size_t c) {
-    const std::size_t b = found.begin[c], e = found.begin[c + 1];
-    const std::span<const AircraftPair> chunk = found.chunk[c];
-    w.old_begin[c] = first_of(st.pairs, b, pair_i);
-    w.old_end[c] = first_of(st.pairs, e, pair_i);
-    w.changed[c] = !equal_chunk(chunk, st.pairs, w.old_begin[c], w.old_end[c], same_state);
-    w.stale[c] = w.changed[c] || !equal_chunk(chunk, w.indexed, first_of(w.indexed, b, found_i),
-                                              first_of(w.indexed, e, found_i), same_pair);
-  });
-  const auto any = [](const std::vector<char>& v) {
-    return std::any_of(v.begin(), v.end(), [](char f) { return f != 0; });
-  };
-  // Pairs outside the chunks' aircraft (none in a state made by step) count as changes.
-  const bool changed = any(w.changed) || st.pairs.size() != total;
-  const bool stale = changed || any(w.stale) || w.indexed.size() != total || offsets.size() != n + 1;
-  if (changed) {
-    w.next.resize(total);
-    for_each_chunk(pool, chunks, [&](std::size_t c) {
-      merge_chunk(found.chunk[c], st.pairs, w.old_begin[c], w.old_end[c], w.next.data() + w.base[c]);
-    });
-    st.pairs.swap(w.next);
-  }
-  if (stale) {
-    w.indexed.resize(total);
-    rebuild_index(found, n, offsets, index, w, pool);
-  }
+  if (changed) merge(found, total, st, w, pool);
+  w.indexed.resize(total);
+  rebuild_index(found, n, offsets, index, w, pool);
   return changed;
 }
 

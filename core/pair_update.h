@@ -15,10 +15,8 @@ namespace sidestep {
 struct PairUpdateWork {
   std::vector<AircraftPair> indexed;    // the (i, j) the PairIndex was built for
   std::vector<PairState> next;          // the merged list before it is swapped in
-  std::vector<std::size_t> old_begin, old_end;  // per chunk: its part of st.pairs
   std::vector<std::size_t> base;        // per chunk: where its pairs start in the new list
   std::vector<std::size_t> row_total, row_base;  // per chunk: its aircraft's index entries
-  std::vector<char> changed, stale;     // per chunk: st.pairs / the index differ
   std::vector<int> fill;                // per aircraft: the next free entry of its row
   struct alignas(64) Later {            // per chunk: for the later chunks' aircraft
     std::vector<int> list;              // a - (end of the chunk): its pairs' count, then
