@@ -111,8 +111,8 @@ int run_command(const Args& args) {
       StepObserver observer;
       if (csv) {
         write_trace_header(*csv);
-        observer = [&](const State& before, const StepWork& w) {
-          write_trace_rows(*csv, before, w.commands);
+        observer = [&](const State& before, const StepOutput& step_out) {
+          write_trace_rows(*csv, before, step_out.commands);
         };
       }
       const Summary s = run(load.scenario, observer, threads).summary;

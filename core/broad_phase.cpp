@@ -4,6 +4,8 @@
 #include <box2d/b2_dynamic_tree.h>
 #include <cmath>
 
+#include "grid.h"
+
 namespace sidestep {
 
 // One tree per slot; slot s holds tile tile_keys_[s]. Trees are kept between
@@ -13,17 +15,6 @@ struct BroadPhase::Trees {
 };
 
 namespace {
-
-// Clamped: far-out coordinates share an edge tile; NaN goes to tile 0 (its distance
-// test fails anyway).
-long cell(double v, double tile) {
-  const double c = std::floor(v / tile);
-  return c == c ? static_cast<long>(std::clamp(c, -1e9, 1e9)) : 0;
-}
-
-std::uint64_t tile_key(long cx, long cy) {
-  return (static_cast<std::uint64_t>(cx) << 32) ^ (static_cast<std::uint64_t>(cy) & 0xffffffffULL);
-}
 
 // The tree stores floats: widen every box by more than the rounding of its corners,
 // so the tree's answer is always a superset of the exact (double) test.
@@ -46,13 +37,6 @@ struct Collector {
     return true;
   }
 };
-
-// fn(chunk, begin, end) over [0, n): on the pool, or inline.
-template <class Fn>
-void chunked(ThreadPool* pool, std::size_t n, std::size_t grain, const Fn& fn) {
-  if (pool) pool->for_chunks(n, fn, grain);
-  else fn(0, std::size_t{0}, n);
-}
 
 constexpr std::size_t kGrain = 1024;  // aircraft per chunk at least
 
@@ -78,7 +62,8 @@ void BroadPhase::sort_into_tiles(const State& st) {
   sorted_.clear();
   for (std::size_t i = 0; i < n; ++i)
     if (!st.arrived[i])
-      sorted_.emplace_back(tile_key(cell(st.x[i], tile_), cell(st.y[i], tile_)), static_cast<int>(i));
+      sorted_.emplace_back(grid_key(grid_cell(st.x[i], tile_), grid_cell(st.y[i], tile_)),
+                           static_cast<int>(i));
   std::sort(sorted_.begin(), sorted_.end());
   old_tile_start_.swap(tile_start_), old_member_proxy_.swap(member_proxy_);
   tile_keys_.clear(), tile_start_.clear(), members_.resize(sorted_.size());
@@ -98,7 +83,7 @@ void BroadPhase::fill_trees(const State& st, ThreadPool* pool) {
   const std::size_t tiles = tile_keys_.size(), old_tiles = old_tile_start_.size() - 1;
   std::vector<std::unique_ptr<b2DynamicTree>>& slot = trees_->slot;
   while (slot.size() < tiles) slot.push_back(std::make_unique<b2DynamicTree>());
-  chunked(pool, std::max(tiles, old_tiles), 64, [&](int, std::size_t b, std::size_t e) {
+  for_chunks(pool, std::max(tiles, old_tiles), 64, [&](int, std::size_t b, std::size_t e) {
     for (std::size_t s = b; s < e; ++s) {
       b2DynamicTree& tree = *slot[s];
       if (s < old_tiles)
@@ -120,7 +105,7 @@ void BroadPhase::query(const State& st, ThreadPool* pool, int chunks) {
   const std::size_t n = st.x.size();
   chunk_candidates_.resize(static_cast<std::size_t>(chunks));
   const double reach = radius_ + skin_;
-  chunked(pool, n, kGrain, [&](int c, std::size_t b, std::size_t e) {
+  for_chunks(pool, n, kGrain, [&](int c, std::size_t b, std::size_t e) {
     std::vector<AircraftPair>& out = chunk_candidates_[static_cast<std::size_t>(c)].list;
     out.clear();
     std::vector<int> near;
@@ -130,9 +115,10 @@ void BroadPhase::query(const State& st, ThreadPool* pool, int chunks) {
       near.clear();
       collect.self = static_cast<int>(i);
       const b2AABB box = box_around(st.x[i], st.y[i], reach);
-      for (long cx = cell(st.x[i] - reach, tile_); cx <= cell(st.x[i] + reach, tile_); ++cx)
-        for (long cy = cell(st.y[i] - reach, tile_); cy <= cell(st.y[i] + reach, tile_); ++cy) {
-          const std::uint64_t key = tile_key(cx, cy);
+      for (long cx = grid_cell(st.x[i] - reach, tile_); cx <= grid_cell(st.x[i] + reach, tile_); ++cx)
+        for (long cy = grid_cell(st.y[i] - reach, tile_); cy <= grid_cell(st.y[i] + reach, tile_);
+             ++cy) {
+          const std::uint64_t key = grid_key(cx, cy);
           const auto it = std::lower_bound(tile_keys_.begin(), tile_keys_.end(), key);
           if (it == tile_keys_.end() || *it != key) continue;
           const b2DynamicTree& tree = *trees_->slot[static_cast<std::size_t>(it - tile_keys_.begin())];
@@ -157,9 +143,9 @@ void BroadPhase::rebuild(const State& st, ThreadPool* pool, int chunks) {
 void BroadPhase::find_pairs(const State& st, double radius, ThreadPool* pool,
                             std::vector<AircraftPair>& out) {
   FoundPairs found;
-  find_pieces(st, radius, pool, found);
+  find_chunks(st, radius, pool, found);
   out.clear();
-  for (const auto& piece : found.piece) out.insert(out.end(), piece.begin(), piece.end());
+  for (const auto& chunk : found.chunk) out.insert(out.end(), chunk.begin(), chunk.end());
 }
 
 // The exact test on the candidates (the same expression as the all-pairs search),
@@ -172,7 +158,7 @@ bool BroadPhase::exact_pairs(const State& st, ThreadPool* pool, int chunks) {
   chunk_pairs_.resize(static_cast<std::size_t>(chunks));
   chunk_found_.assign(static_cast<std::size_t>(chunks), 0);
   std::vector<char> far(static_cast<std::size_t>(chunks), 0);
-  chunked(pool, n, kGrain, [&](int c, std::size_t b, std::size_t e) {
+  for_chunks(pool, n, kGrain, [&](int c, std::size_t b, std::size_t e) {
     const std::size_t cc = static_cast<std::size_t>(c);
     for (std::size_t i = b; i < e; ++i) {
       const double dx = st.x[i] - anchor_x_[i], dy = st.y[i] - anchor_y_[i];
@@ -198,20 +184,20 @@ bool BroadPhase::exact_pairs(const State& st, ThreadPool* pool, int chunks) {
   return std::none_of(far.begin(), far.end(), [](char f) { return f != 0; });
 }
 
-void BroadPhase::find_pieces(const State& st, double radius, ThreadPool* pool,
+void BroadPhase::find_chunks(const State& st, double radius, ThreadPool* pool,
                              FoundPairs& out) {
   const std::size_t n = st.x.size();
   if (!trees_ || radius != radius_) reset(radius);
-  const int chunks = pool ? pool->chunks(n, kGrain) : 1;
+  const int chunks = chunk_count(pool, n, kGrain);
   if (!exact_pairs(st, pool, chunks)) {
     rebuild(st, pool, chunks);
     exact_pairs(st, pool, chunks);
   }
-  out.piece.resize(static_cast<std::size_t>(chunks));
+  out.chunk.resize(static_cast<std::size_t>(chunks));
   out.begin.resize(static_cast<std::size_t>(chunks) + 1);
   for (int c = 0; c < chunks; ++c) {
     const std::size_t cc = static_cast<std::size_t>(c);
-    out.piece[cc] = std::span<const AircraftPair>(chunk_pairs_[cc].list.data(), chunk_found_[cc]);
+    out.chunk[cc] = std::span<const AircraftPair>(chunk_pairs_[cc].list.data(), chunk_found_[cc]);
   }
   for (int c = 0; c <= chunks; ++c) out.begin[static_cast<std::size_t>(c)] = chunk_begin(n, c, chunks);
 }

@@ -17,6 +17,14 @@ double barrier(Vec2 p_i, Vec2 p_j, double radius);
 double cbf_condition(Vec2 p_i, Vec2 p_j, double theta, double speed, double radius,
                      double alpha);
 
+// The same from known geometry: h (E4, m^2), the offset (dx, dy) = p_i - p_j (m) and
+// the heading as a unit vector (ux, uy). Inline: the step evaluates it on the desired
+// heading of both aircraft of every pair (E9's attention).
+inline double cbf_condition_toward(double h, double dx, double dy, double ux, double uy,
+                                   double speed, double alpha) {
+  return 0.5 * alpha * h + 2.0 * speed * (dx * ux + dy * uy);
+}
+
 // The unsafe headings of aircraft i against j: |wrap(theta - bearing)| < half_width.
 struct UnsafeArc {
   double bearing = 0.0;     // rad, beta_i^j, direction from i to j
@@ -51,11 +59,18 @@ struct FilterResult {
   bool feasible = true;   // false: the arcs cover the whole circle
 };
 
-// The nearest heading to theta_nom outside the union of the open arcs. Ties between
-// two equally near candidates go to the counter-clockwise one. If the arcs cover the
-// circle, returns the heading that maximises the least normalised margin
-// min_k cos(Delta_k) - cos(theta - bearing_k) (the least-violating heading).
-FilterResult filter_many(std::span<const UnsafeArc> arcs, double theta_nom);
+// The nearest heading to theta_nom outside the union of the open arcs: theta_nom
+// without arcs, filter_one with one. Ties between two equally near candidates go to
+// the counter-clockwise one. If the arcs cover the circle, returns the heading that
+// maximises the least normalised margin min_k cos(Delta_k) - cos(theta - bearing_k)
+// (the least-violating heading). Inline for none and one arc (most aircraft of a
+// step); two or more go to filter_union.
+FilterResult filter_union(std::span<const UnsafeArc> arcs, double theta_nom);
+inline FilterResult filter_many(std::span<const UnsafeArc> arcs, double theta_nom) {
+  if (arcs.size() > 1) return filter_union(arcs, theta_nom);
+  const double th = arcs.empty() ? theta_nom : filter_one(arcs[0], theta_nom);
+  return {th, th != theta_nom, true};
+}
 
 // Strictly inside the open arc (the filter's boundary headings are safe).
 inline bool inside(const UnsafeArc& arc, double theta) {

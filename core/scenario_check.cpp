@@ -3,10 +3,14 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <sstream>
 #include <unordered_map>
 #include <utility>
 #include <vector>
-#include <sstream>
+
+#include "param_table.h"
+
+#include "grid.h"
 
 namespace sidestep {
 
@@ -16,21 +20,15 @@ namespace {
 // and the earliest such j < i. A grid of radius-sized cells keeps it linear in N.
 std::optional<std::pair<std::size_t, std::size_t>> first_close_starts(
     const std::vector<AircraftDef>& aircraft, double radius) {
-  auto cell = [radius](double v) {  // clamped: far-out coordinates share an edge cell
-    return static_cast<long long>(std::clamp(std::floor(v / radius), -1e15, 1e15));
-  };
-  auto key = [](long long cx, long long cy) {
-    return static_cast<std::uint64_t>(cx) * 0x9e3779b97f4a7c15ULL ^ static_cast<std::uint64_t>(cy);
-  };
   std::unordered_map<std::uint64_t, std::vector<std::size_t>> cells;
   cells.reserve(aircraft.size());
   for (std::size_t i = 0; i < aircraft.size(); ++i) {
     const Vec2 a = aircraft[i].start;
-    const long long cx = cell(a[0]), cy = cell(a[1]);
+    const long cx = grid_cell(a[0], radius), cy = grid_cell(a[1], radius);
     std::optional<std::size_t> earliest;
-    for (long long dx = -1; dx <= 1; ++dx)
-      for (long long dy = -1; dy <= 1; ++dy) {
-        const auto it = cells.find(key(cx + dx, cy + dy));
+    for (long dx = -1; dx <= 1; ++dx)
+      for (long dy = -1; dy <= 1; ++dy) {
+        const auto it = cells.find(grid_key(cx + dx, cy + dy));
         if (it == cells.end()) continue;
         for (std::size_t j : it->second) {
           const Vec2 b = aircraft[j].start;
@@ -39,7 +37,7 @@ std::optional<std::pair<std::size_t, std::size_t>> first_close_starts(
         }
       }
     if (earliest) return std::make_pair(i, *earliest);
-    cells[key(cx, cy)].push_back(i);
+    cells[grid_key(cx, cy)].push_back(i);
   }
   return std::nullopt;
 }
@@ -50,60 +48,83 @@ struct Rules {
   void fail(const std::string& key, const std::string& what) {
     if (!problem) problem = ScenarioProblem{key, what};
   }
-  // Finite and > 0 (or >= 0 with allow_zero); `inf` only where allow_inf.
-  void positive(const std::string& key, double v, bool allow_zero = false,
-                bool allow_inf = false) {
-    std::ostringstream got;
-    got << " (got " << v << ")";
-    if (std::isnan(v) || (std::isinf(v) && !allow_inf))
-      fail(key, std::string("must be a finite number") + got.str());
-    else if (allow_zero ? v < 0.0 : v <= 0.0)
-      fail(key, std::string(allow_zero ? "must be >= 0" : "must be > 0") + got.str());
+  // A number against p's rule: finite (or inf where the rule allows it) and above the
+  // rule's bound; the bounded rules say what they got. The key is made only on failure.
+  void number(const Param& p, std::size_t i, double v) {
+    const Rule& rule = p.rule;
+    if (rule.bound == Rule::Bound::none) {
+      if (!std::isfinite(v) && !(rule.inf_ok && v == kInf)) fail(p.dotted(i), "must be a finite number");
+      return;
+    }
+    const bool at_least = rule.bound == Rule::Bound::at_least;
+    if (std::isnan(v) || (std::isinf(v) && !rule.inf_ok))
+      fail(p.dotted(i), "must be a finite number" + got(v));
+    else if (rule.high < kInf && (v < rule.low || v > rule.high))
+      fail(p.dotted(i), "must be from " + text(rule.low) + " to " + text(rule.high) + got(v));
+    else if (at_least ? v < rule.low : v <= rule.low)
+      fail(p.dotted(i), (at_least ? "must be >= " : "must be > ") + text(rule.low) + got(v));
   }
-  void finite(const std::string& key, double v) {
-    if (!std::isfinite(v)) fail(key, "must be a finite number");
+  static std::string text(double v) {
+    std::ostringstream out;
+    out << v;
+    return out.str();
   }
-  void coordinate(const std::string& key, double v) {
-    if (!std::isfinite(v)) fail(key, "must be a finite number");
-    else if (std::abs(v) > kMaxCoordinate) fail(key, kCoordinateRule);
+  static std::string got(double v) { return " (got " + text(v) + ")"; }
+  // Every value of one section (aircraft i's for aircraft keys), then their relations.
+  void section(const Scenario& s, Section section, std::size_t i = 0) {
+    if (problem) return;  // the first problem is the one reported
+    for (const Param& p : params_of(section)) {
+      const ConstFieldRef field = p.const_field(s, i);
+      if (const auto* v = std::get_if<const double*>(&field)) number(p, i, **v);
+      if (const auto* v = std::get_if<const std::optional<double>*>(&field); v && **v)
+        number(p, i, ***v);
+      if (const auto* v = std::get_if<const Vec2*>(&field))
+        for (double c : **v) number(p, i, c);
+    }
+    for (const Param& p : params_of(section)) {
+      if (p.rule.greater_than.empty()) continue;
+      const ConstFieldRef mine = p.const_field(s, i);
+      const ConstFieldRef theirs = find_param(p.rule.greater_than)->param->const_field(s, i);
+      if (!(*std::get<const double*>(mine) > *std::get<const double*>(theirs)))
+        fail(p.dotted(i), "must be larger than " + std::string(p.rule.greater_than));
+    }
+    for (const Param& p : params_of(section)) {
+      if (!p.rule.at_most_value) continue;
+      const ConstFieldRef field = p.const_field(s, i);
+      const auto* v = std::get_if<const double*>(&field);
+      const auto* o = std::get_if<const std::optional<double>*>(&field);
+      const std::optional<double> value = v ? std::optional(**v) : o ? **o : std::nullopt;
+      const double most = p.rule.at_most_value(s, i);
+      if (value && *value > most)
+        fail(p.dotted(i), "must be at most " + std::string(p.rule.at_most_text) + " = " +
+                              text(most) + got(*value));
+    }
   }
 };
 
-// Finite but absurd values: each rule says why (docs/scenario-format.md, "Limits").
-void check_scales(Rules& r, const Scenario& s) {
-  const double dt = s.sim.dt, duration = s.sim.duration;
-  if (dt < kMinDt)
-    r.fail("sim.dt", "must be at least 1e-6 s (a finer step only adds rounding error)");
-  else if (dt > duration)
-    r.fail("sim.dt", "must be at most sim.duration (a run needs at least one step)");
-  else if (duration / dt > kMaxSteps)
-    r.fail("sim.duration", "sim.duration / sim.dt must be at most 1e12 steps");
-  if (s.model.speed * dt > s.model.radius)
-    r.fail("model.speed", "model.speed x sim.dt must be at most model.radius (an aircraft "
-                          "that moves farther in one step can pass through another)");
+}  // namespace
+
+std::optional<ScenarioProblem> find_parameter_problem(const Scenario& s) {
+  Rules r;
+  for (Section section : {Section::top, Section::sim, Section::model, Section::opinion})
+    r.section(s, section);
+  return r.problem;
 }
 
-void check_aircraft(Rules& r, const Scenario& s) {
-  const ModelParams& m = s.model;
+std::optional<ScenarioProblem> find_problem(const Scenario& s) {
+  if (auto problem = find_parameter_problem(s)) return problem;
+  Rules r;
   if (s.aircraft.size() < 2)
     r.fail("aircraft", "a scenario needs at least two aircraft (found " +
                            std::to_string(s.aircraft.size()) + ")");
+  const ModelParams& m = s.model;
   for (std::size_t i = 0; i < s.aircraft.size(); ++i) {
     const AircraftDef& a = s.aircraft[i];
-    const std::string key = "aircraft." + std::to_string(i);
-    for (double v : {a.start[0], a.start[1]}) r.coordinate(key + ".start", v);
-    for (double v : {a.target[0], a.target[1]}) r.coordinate(key + ".target", v);
-    r.finite(key + ".bias", a.bias);
-    if (a.speed) {
-      r.positive(key + ".speed", *a.speed);
-      if (*a.speed * s.sim.dt > m.radius)
-        r.fail(key + ".speed", "speed x sim.dt must be at most model.radius (an aircraft "
-                               "that moves farther in one step can pass through another)");
-    }
-    if (a.heading) r.finite(key + ".heading", *a.heading);
+    r.section(s, Section::aircraft, i);
     const double to_go = std::hypot(a.target[0] - a.start[0], a.target[1] - a.start[1]);
     if (to_go <= m.goal_tolerance)
-      r.fail(key + ".target", "must be farther than model.goal_tolerance from start");
+      r.fail("aircraft." + std::to_string(i) + ".target",
+             "must be farther than model.goal_tolerance from start");
   }
   // Two starts closer than r: the CBF would begin outside its safe set.
   if (!r.problem) {
@@ -111,43 +132,6 @@ void check_aircraft(Rules& r, const Scenario& s) {
       r.fail("aircraft." + std::to_string(clash->first) + ".start",
              "starts closer than model.radius to aircraft " + std::to_string(clash->second));
   }
-}
-
-}  // namespace
-
-std::optional<ScenarioProblem> find_parameter_problem(const Scenario& s) {
-  Rules r;
-  r.positive("sim.dt", s.sim.dt);
-  r.positive("sim.duration", s.sim.duration);
-  const ModelParams& m = s.model;
-  r.positive("model.speed", m.speed);
-  r.positive("model.radius", m.radius);
-  r.positive("model.cbf_alpha", m.cbf_alpha);
-  r.positive("model.heading_gain", m.heading_gain, false, true);
-  r.positive("model.max_turn_rate", m.max_turn_rate, false, true);
-  r.positive("model.noise_std", m.noise_std, true);
-  r.positive("model.goal_tolerance", m.goal_tolerance);
-  r.positive("model.blocking_rate_eps", m.blocking_rate_eps);
-  r.positive("model.sensing_radius", m.sensing_radius, false, true);
-  r.positive("model.separation_tolerance", m.separation_tolerance, true);
-  if (m.sensing_radius <= m.radius)
-    r.fail("model.sensing_radius", "must be larger than model.radius");
-  const OpinionParams& o = s.opinion;
-  r.positive("opinion.damping", o.damping);
-  r.finite("opinion.self_weight", o.self_weight);
-  r.finite("opinion.other_weight", o.other_weight);
-  r.positive("opinion.k1", o.k1);
-  r.positive("opinion.k2", o.k2);
-  r.positive("opinion.kz", o.kz);
-  r.positive("opinion.estimate_tau", o.estimate_tau, true);
-  if (!r.problem) check_scales(r, s);
-  return r.problem;
-}
-
-std::optional<ScenarioProblem> find_problem(const Scenario& s) {
-  if (auto problem = find_parameter_problem(s)) return problem;
-  Rules r;
-  check_aircraft(r, s);
   return r.problem;
 }
 

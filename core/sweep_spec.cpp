@@ -7,8 +7,7 @@
 #include <sstream>
 #include <toml++/toml.h>
 
-#include "toml_number.h"
-
+#include "param_io.h"
 #include "scenario_check.h"
 #include "scenario_io.h"
 #include "toml_bounds.h"
@@ -64,7 +63,7 @@ class SweepReader {
     const toml::array* a = n->as_array();
     if (!a || a->size() != 2 || !(*a)[0].is_number() || !(*a)[1].is_number())
       fail(n->source(), prefix + key, "expected [low, high] in m");
-    const UniformRange r{*toml_number((*a)[0]), *toml_number((*a)[1])};
+    const UniformRange r{number_of((*a)[0]), number_of((*a)[1])};
     if (!std::isfinite(r.low) || !std::isfinite(r.high) || r.low > r.high)
       fail(n->source(), prefix + key, "expected finite [low, high] with low <= high");
     if (std::abs(r.low) > kMaxCoordinate || std::abs(r.high) > kMaxCoordinate)

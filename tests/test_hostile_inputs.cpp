@@ -38,9 +38,9 @@ std::string error_of(const std::string& text, const std::vector<std::string>& se
 TEST(HostileInputs, IntegersADoubleCannotHoldAreReadNotThrown) {
   // toml++ refuses value<double>() of 2^53 + 1: it used to escape as bad_optional_access.
   const ScenarioLoad load = parse_scenario(kPair + "[model]\nspeed = 9007199254740993\n", "f.toml");
-  EXPECT_THAT(load.error, HasSubstr("f.toml:8: model.speed: model.speed x sim.dt must be at most"));
+  EXPECT_THAT(load.error, HasSubstr("f.toml:8: model.speed: must be at most model.radius / sim.dt = 100 (got 9.0072e+15)"));
   EXPECT_THAT(error_of("[[aircraft]]\nstart = [9007199254740993, 0]\ntarget = [1, 1]\n" + kPair),
-              HasSubstr("bad.toml:2: aircraft.0.start: must lie within 1e6 m"));
+              HasSubstr("bad.toml:2: aircraft.0.start: must be from -1e+06 to 1e+06 (got 9.0072e+15)"));
   const SweepSpecLoad spec = parse_sweep_spec(
       kPair + "[sweep]\n[[sweep.aircraft]]\nid = 1\ntarget_x = [0, 9007199254740993]\n", "s.toml");
   EXPECT_THAT(spec.error, HasSubstr("s.toml:10: sweep.aircraft.0.target_x: must lie within 1e6 m"));
@@ -64,13 +64,13 @@ TEST(HostileInputs, KeysOfFiftyThousandPartsAreRefusedBeforeParsing) {
 }
 
 TEST(HostileInputs, TimeStepsAndDurationsOutOfScaleAreErrorsWithTheRule) {
-  EXPECT_THAT(error_of(kPair + "[sim]\ndt = 1e-12\n"), HasSubstr("bad.toml:8: sim.dt: must be at least 1e-6 s"));
-  EXPECT_THAT(error_of(kPair + "[sim]\ndt = 1e-300\n"), HasSubstr("sim.dt: must be at least 1e-6 s"));
-  EXPECT_THAT(error_of(kPair + "[sim]\ndt = 1e300\n"), HasSubstr("sim.dt: must be at most sim.duration"));
+  EXPECT_THAT(error_of(kPair + "[sim]\ndt = 1e-12\n"), HasSubstr("bad.toml:8: sim.dt: must be >= 1e-06 (got 1e-12)"));
+  EXPECT_THAT(error_of(kPair + "[sim]\ndt = 1e-300\n"), HasSubstr("sim.dt: must be >= 1e-06 (got 1e-300)"));
+  EXPECT_THAT(error_of(kPair + "[sim]\ndt = 1e300\n"), HasSubstr("sim.dt: must be at most sim.duration = 200 (got 1e+300)"));
   EXPECT_THAT(error_of(kPair + "[sim]\nduration = 1e300\n"),
-              HasSubstr("bad.toml:8: sim.duration: sim.duration / sim.dt must be at most 1e12 steps"));
-  EXPECT_THAT(error_of(kPair + "[model]\nspeed = 1e308\n"), HasSubstr("model.speed x sim.dt must be at most model.radius"));
-  EXPECT_THAT(error_of(kPair + "speed = 200.0\n", {}), HasSubstr("aircraft.1.speed: speed x sim.dt"));
+              HasSubstr("bad.toml:8: sim.duration: must be at most 1e12 x sim.dt = 1e+10 (got 1e+300)"));
+  EXPECT_THAT(error_of(kPair + "[model]\nspeed = 1e308\n"), HasSubstr("model.speed: must be at most model.radius / sim.dt = 100 (got 1e+308)"));
+  EXPECT_THAT(error_of(kPair + "speed = 200.0\n", {}), HasSubstr("bad.toml:7: aircraft.1.speed: must be at most model.radius / sim.dt = 100 (got 200)"));
   // Unchecked, the step count saturates instead of overflowing (it was 0 steps, exit 0).
   Scenario s = default_scenario();
   s.sim.duration = 1e300, s.sim.dt = 1e-300;
@@ -79,7 +79,7 @@ TEST(HostileInputs, TimeStepsAndDurationsOutOfScaleAreErrorsWithTheRule) {
 
 TEST(HostileInputs, EveryValueIsCheckedBeforeACrowdIsMade) {
   const std::string crowd = "[[generate]]\nkind = \"random\"\ncount = 10000000\nbox = [[0, 0], [1e5, 1e5]]\n";
-  EXPECT_THAT(error_of("[sim]\ndt = -1\n" + crowd), HasSubstr("bad.toml:2: sim.dt: must be > 0"));
+  EXPECT_THAT(error_of("[sim]\ndt = -1\n" + crowd), HasSubstr("bad.toml:2: sim.dt: must be >= 1e-06 (got -1)"));
   EXPECT_THAT(error_of("[model]\nsensing_radius = -inf\n" + crowd),
               HasSubstr("bad.toml:2: model.sensing_radius: must be > 0 (got -inf)"));
   // 1e7 aircraft x 20,000 steps: refused on the count's line, before 32 s of placing them.

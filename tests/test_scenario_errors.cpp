@@ -88,7 +88,7 @@ TEST(ScenarioErrors, ImpossibleValues) {
   EXPECT_THAT(error_of(replaced(kGood, "radius = 1.0", "radius = -2")),
               HasSubstr("bad.toml:5: model.radius: must be > 0"));
   EXPECT_THAT(error_of(replaced(kGood, "dt = 0.01", "dt = 0")),
-              HasSubstr("bad.toml:3: sim.dt: must be > 0"));
+              HasSubstr("bad.toml:3: sim.dt: must be >= 1e-06 (got 0)"));
   EXPECT_THAT(error_of(replaced(kGood, "target = [10.0, 0.0]", "target = [-10.0, 0.0]")),
               HasSubstr("bad.toml:8: aircraft.0.target: must be farther than"));
   EXPECT_THAT(error_of(replaced(kGood, "start = [0.0, -10.0]", "start = [-10.0, 0.5]")),

@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 
+#include "core/param_table.h"
 #include "core/run.h"
 #include "core/scenario_io.h"
 #include "live_recording.h"
@@ -15,13 +16,15 @@ namespace {
 // Keep the history within about this many aircraft-frames (~70 bytes each, both runs).
 constexpr double kMaxEntries = 2.0e6;
 
+// Whether a live run of a can go on as one of b: the same aircraft and every value
+// that fixes the run from t = 0 (the rows marked restarts() in core/params.h) equal.
 bool same_geometry(const Scenario& a, const Scenario& b) {
-  if (a.aircraft.size() != b.aircraft.size() || a.sim.dt != b.sim.dt || a.sim.seed != b.sim.seed)
-    return false;
-  for (std::size_t i = 0; i < a.aircraft.size(); ++i) {
-    if (a.aircraft[i].start != b.aircraft[i].start ||
-        a.aircraft[i].heading != b.aircraft[i].heading)
-      return false;
+  if (a.aircraft.size() != b.aircraft.size()) return false;
+  for (const Param& p : all_params()) {
+    if (!p.rule.is_restarting) continue;
+    const std::size_t n = p.section == Section::aircraft ? a.aircraft.size() : 1;
+    for (std::size_t i = 0; i < n; ++i)
+      if (!same_value(p, a, b, i)) return false;
   }
   return true;
 }
@@ -132,9 +135,9 @@ void step_once(LiveRun& r) {
   if (frame % r.samples_per_keyframe == 0) r.keyframes.push_back({frame, r.state, r.ghost});
   const State live_before = r.state, ghost_before = r.ghost;
   raw_step(r);
-  append_live_frame(h.live, live_before, &r.work);
-  if (r.ghost_on) append_live_frame(h.ghost, ghost_before, &r.ghost_work);
-  for (double u : r.work.commands.attention) h.attention.push_back(static_cast<float>(u));
+  append_live_frame(h.live, live_before, &r.work.output);
+  if (r.ghost_on) append_live_frame(h.ghost, ghost_before, &r.ghost_work.output);
+  for (double u : r.work.output.commands.attention) h.attention.push_back(static_cast<float>(u));
   h.step.push_back(live_before.step);
   for (int k = 1; k < h.steps_per_sample && !finished(r); ++k) raw_step(r);
   append_provisional(r);
