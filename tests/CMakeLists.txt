@@ -88,7 +88,9 @@ set_tests_properties(cluster.slurm_sweep PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 
 
 add_subdirectory(bench)
 add_subdirectory(fuzz)
-# GCC 12's false maybe-uninitialized inside <regex> under sanitizers (core/CMakeLists.txt).
+# GCC 12 under -fsanitize=address,undefined warns maybe-uninitialized inside <regex>'s
+# std::function members, a false positive: off for the files that include <regex>.
 if(SIDESTEP_SANITIZE AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
-  set_source_files_properties(test_bench_cli.cpp PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)
+  set_source_files_properties(test_bench_cli.cpp test_commands_repro.cpp test_report_text.cpp
+                              PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)
 endif()

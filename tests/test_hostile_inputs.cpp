@@ -13,12 +13,14 @@
 #include "core/sweep.h"
 #include "core/sweep_spec.h"
 #include "core/toml_bounds.h"
+#include "scenario_fixture.h"
 
 namespace sidestep {
 namespace {
 
 using ::testing::HasSubstr;
 using ::testing::StartsWith;
+using testing::error_of;
 
 // Two aircraft on lines 1-6; a test appends its tables below.
 const std::string kPair = R"([[aircraft]]
@@ -28,12 +30,6 @@ target = [10.0, 0.0]
 start = [0.0, -10.0]
 target = [0.0, 10.0]
 )";
-
-std::string error_of(const std::string& text, const std::vector<std::string>& sets = {}) {
-  const ScenarioLoad load = parse_scenario(text, "bad.toml", sets);
-  EXPECT_FALSE(load.ok()) << text;
-  return load.error;
-}
 
 TEST(HostileInputs, IntegersADoubleCannotHoldAreReadNotThrown) {
   // toml++ refuses value<double>() of 2^53 + 1: it used to escape as bad_optional_access.

@@ -135,6 +135,9 @@ TEST(ParamTable, TheEditorsRangeIsExactlyTheRule) {
     EXPECT_NE(set(range.lo), key) << key << " at " << range.lo;
     EXPECT_NE(set(range.hi), key) << key << " at " << range.hi;
     EXPECT_EQ(set(std::nextafter(range.lo, -kInf)), key) << key << " below " << range.lo;
+    if (range.hi < std::numeric_limits<double>::max()) {  // a bound above: one step beyond breaks it
+      EXPECT_EQ(set(std::nextafter(range.hi, kInf)), key) << key << " above " << range.hi;
+    }
     EXPECT_EQ(set(kInf) == key, !p.rule.inf_ok) << key << " at inf";
   }
 }
@@ -146,6 +149,13 @@ TEST(ParamTable, RelationsFollowTheOtherValue) {
   EXPECT_EQ(valid_range(sensing, s).lo, std::nextafter(3.0, kInf));
   s.model.sensing_radius = 3.0;
   EXPECT_EQ(validate_scenario(s), "model.sensing_radius: must be larger than model.radius");
+  // Bounds above follow their values too: no aircraft moves farther than r in one step.
+  s.model.sensing_radius = kInf, s.sim.dt = 0.5;
+  EXPECT_EQ(valid_range(*find_param("model.speed")->param, s).hi, 3.0 / 0.5);
+  EXPECT_EQ(valid_range(*find_param("aircraft.1.speed")->param, s, 1).hi, 3.0 / 0.5);
+  EXPECT_EQ(valid_range(*find_param("sim.dt")->param, s).hi, s.sim.duration);
+  s.aircraft[1].speed = 6.5;
+  EXPECT_EQ(validate_scenario(s), "aircraft.1.speed: must be at most model.radius / sim.dt = 6 (got 6.5)");
 }
 
 // The choice kind (an enum field named by strings, e.g. a future opinion.coupling):

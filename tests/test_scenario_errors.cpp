@@ -9,6 +9,7 @@ namespace sidestep {
 namespace {
 
 using ::testing::HasSubstr;
+using testing::error_of;
 
 const char* kGood = R"(name = "t"
 [sim]
@@ -22,12 +23,6 @@ target = [10.0, 0.0]
 start = [0.0, -10.0]
 target = [0.0, 10.0]
 )";
-
-std::string error_of(const std::string& text, const std::vector<std::string>& overrides = {}) {
-  const ScenarioLoad load = parse_scenario(text, "bad.toml", overrides);
-  EXPECT_FALSE(load.ok()) << "expected an error for:\n" << text;
-  return load.error;
-}
 
 std::string replaced(std::string text, const std::string& from, const std::string& to) {
   const auto at = text.find(from);
