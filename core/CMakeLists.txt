@@ -35,8 +35,10 @@ add_library(sidestep_core STATIC
   work_limits.cpp
 )
 target_include_directories(sidestep_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
-target_link_libraries(sidestep_core PRIVATE sidestep_warnings PkgConfig::TOMLPP PkgConfig::BOX2D PkgConfig::SLEEF Eigen3::Eigen
-                      PUBLIC Threads::Threads nlohmann_json::nlohmann_json)
+# toml++ is public: core/param_io.h includes it, and a user compiled without its
+# TOML_HEADER_ONLY=0 would build a second, header-only copy of the parser (ODR).
+target_link_libraries(sidestep_core PRIVATE sidestep_warnings PkgConfig::BOX2D PkgConfig::SLEEF Eigen3::Eigen
+                      PUBLIC PkgConfig::TOMLPP Threads::Threads nlohmann_json::nlohmann_json)
 # Only this file is built for AVX; batch_math.cpp calls it after checking the CPU.
 if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
   target_sources(sidestep_core PRIVATE batch_math_avx.cpp)

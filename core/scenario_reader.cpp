@@ -333,7 +333,7 @@ void apply_override(toml::table& root, const std::string& text) {
     throw ReadError{"--set " + text + ": expected SECTION.KEY=VALUE"};
   const std::string path = text.substr(0, eq), value = text.substr(eq + 1);
   const std::string origin = "--set " + text;
-  if (const std::string problem = toml_bound_problem(value, origin); !problem.empty())
+  if (const std::string problem = toml_bound_problem("v = " + value, origin); !problem.empty())
     throw ReadError{problem};
   toml::table parsed;
   try {

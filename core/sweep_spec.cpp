@@ -127,7 +127,7 @@ void apply_sweep_override(toml::table& root, const std::string& text) {
   if (key.empty() || key.find('.') != std::string::npos)
     throw SpecError{origin + ": expected sweep.KEY=VALUE (KEY: seed or runs)"};
   const std::string value = text.substr(eq + 1);
-  if (const std::string problem = toml_bound_problem(value, origin); !problem.empty())
+  if (const std::string problem = toml_bound_problem("v = " + value, origin); !problem.empty())
     throw SpecError{problem};
   toml::table parsed;
   try {

@@ -1,6 +1,8 @@
 #pragma once
 // Bounds on TOML text checked before toml++ parses it: toml++ recurses once per part
-// of a dotted key, so a key of 50,000 parts overflows the stack (SIGSEGV).
+// of a dotted key, so a key of 50,000 parts overflows the stack (SIGSEGV); and toml++
+// 3.3 assumes a table header starts with a key ("[}" fails its assertion, and is
+// undefined behaviour where assertions are off).
 #include <cstddef>
 #include <string>
 #include <string_view>

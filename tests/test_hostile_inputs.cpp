@@ -59,6 +59,18 @@ TEST(HostileInputs, KeysOfFiftyThousandPartsAreRefusedBeforeParsing) {
             "f: the file is larger than 64 MiB");
 }
 
+TEST(HostileInputs, TableHeadersWithoutAKeyAreRefusedBeforeParsing) {
+  // toml++ 3.3 assumes a key after '[': "[}" failed its assertion (the fuzz corpus).
+  for (const char* header : {"[}", "[ }", "[[}", "[[ \t=", "[\n", "[+a]"})
+    EXPECT_THAT(error_of(kPair + header), HasSubstr("bad.toml:7: a table header must start with a key"))
+        << header;
+  EXPECT_THAT(error_of(kPair, {"model.speed=1\n[}"}),
+              HasSubstr("--set model.speed=1\n[}:2: a table header must start with a key"));
+  // Arrays are no headers, and real headers pass.
+  EXPECT_EQ(toml_bound_problem("x = [\n[+1, {a = 1}], ]\n[ \"quoted\" ]\n[[ a.b ]]\n[]\n", "f"), "");
+  EXPECT_TRUE(parse_scenario(kPair, "f.toml", {"aircraft.0.start=[+1, 0]"}).ok());
+}
+
 TEST(HostileInputs, TimeStepsAndDurationsOutOfScaleAreErrorsWithTheRule) {
   EXPECT_THAT(error_of(kPair + "[sim]\ndt = 1e-12\n"), HasSubstr("bad.toml:8: sim.dt: must be >= 1e-06 (got 1e-12)"));
   EXPECT_THAT(error_of(kPair + "[sim]\ndt = 1e-300\n"), HasSubstr("sim.dt: must be >= 1e-06 (got 1e-300)"));
