@@ -91,13 +91,14 @@ struct Rules {
     for (const Param& p : params_of(section)) {
       if (!p.rule.at_most_value) continue;
       const ConstFieldRef field = p.const_field(s, i);
-      const auto* v = std::get_if<const double*>(&field);
-      const auto* o = std::get_if<const std::optional<double>*>(&field);
-      const std::optional<double> value = v ? std::optional(**v) : o ? **o : std::nullopt;
+      double value = 0.0;
+      if (const auto* v = std::get_if<const double*>(&field)) value = **v;
+      else if (const auto* o = std::get_if<const std::optional<double>*>(&field); o && **o) value = ***o;
+      else continue;  // an absent optional value: the value it stands for is checked itself
       const double most = p.rule.at_most_value(s, i);
-      if (value && *value > most)
+      if (value > most)
         fail(p.dotted(i), "must be at most " + std::string(p.rule.at_most_text) + " = " +
-                              text(most) + got(*value));
+                              text(most) + got(value));
     }
   }
 };
