@@ -1,0 +1,387 @@
+// Peer benchmark, outside the normal build: RVO2's (ORCA's) "circle" matched to sidestep's
+// rings (scenarios/ring-1000.toml, docs/model.md): N agents evenly on a circle of radius R, each
+// flying to the antipodal point. Build and figures: tests/bench/peers/README.md.
+//
+// Matching: agent radius 0.5 m (centres 1 m apart = model.radius), max speed 1 m/s, preferred
+// velocity the unit vector to the goal times 1 m/s (no slow-down near the goal), neighbour
+// distance 6.35 m (model.sensing_radius), dt 0.01 s, arrival within 0.1 m
+// (model.goal_tolerance). RVO2 cannot remove agents, so an arrived agent is made inert: zero
+// velocity, no neighbours, and parked at (1e6 + i, 1e6), far from everyone still flying.
+#include <RVO.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <ctime>
+#include <fstream>
+#include <limits>
+#include <random>
+#include <set>
+#include <sstream>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+constexpr float kAgentRadius = 0.5F;        // m; two agents touch at 1 m between centres
+constexpr float kSpeed = 1.0F;              // m/s
+constexpr float kNeighbourDistance = 6.35F;  // m
+constexpr std::size_t kMaxNeighbours = 64;
+constexpr float kTimeStep = 0.01F;            // s
+constexpr double kGoalTolerance = 0.1;        // m
+constexpr double kSeparation = 1.0;           // m between centres
+constexpr double kSeparationTolerance = 0.01;  // m; a loss is a pair closer than 0.99 m
+constexpr double kSlowSpeed = 0.5;            // m/s; an agent-step below it counts as slowed
+
+struct RingCase {
+  int count = 0;
+  double radius_m = 0;
+};
+
+struct Options {
+  std::vector<RingCase> cases;
+  float time_horizon_s = 10.0F;
+  float max_speed_mps = kSpeed;  // RVO2's Circle example allows twice its preferred speed
+  bool constant_speed = false;  // rescale every new velocity to 1 m/s (our aircraft cannot slow)
+  float perturb_mps = 0;  // random preferred-velocity offset up to this; RVO2's Blocks: 1e-4
+  int repetitions = 3;
+  double max_time_factor = 3.0;  // stop at this many straight-line times
+  std::string positions_file;    // CSV of positions at the snapshot times (one case only)
+  std::vector<double> snapshot_fractions;  // of the straight-line time
+};
+
+struct RunResult {
+  int arrived = 0;
+  double last_arrival_s = 0;
+  double mean_flight_s = 0;
+  double closest_m = std::numeric_limits<double>::infinity();  // exact when below the cell size
+  long loss_steps = 0;
+  std::size_t loss_pairs = 0;
+  double slowed_fraction = 0;  // of agent-steps
+  double do_step_ns = 0;      // steady_clock around doStep
+  double do_step_cpu_ns = 0;  // this thread's CPU time around doStep: less sensitive to load
+  long agent_steps = 0;  // flying agents summed over steps
+  long steps = 0;
+  double wall_s = 0;
+};
+
+[[noreturn]] void fail(const std::string& message) {
+  std::fprintf(stderr, "orca_circle: %s\n", message.c_str());
+  std::exit(2);
+}
+
+// The closest pair among the flying agents, exact whenever it is closer than `cell_m` (a uniform
+// grid of that size; pairs further apart are not looked at). Pairs closer than `loss_m` are added
+// to `losses` as (lower id, higher id).
+double closest_pair(const std::vector<RVO::Vector2>& position, const std::vector<int>& flying,
+                    double cell_m, double loss_m, std::set<std::pair<int, int>>& losses) {
+  double closest = std::numeric_limits<double>::infinity();
+  if (flying.size() < 2) return closest;
+  double min_x = std::numeric_limits<double>::infinity(), min_y = min_x;
+  double max_x = -min_x, max_y = -min_x;
+  for (int i : flying) {
+    min_x = std::min(min_x, double(position[i].x()));
+    max_x = std::max(max_x, double(position[i].x()));
+    min_y = std::min(min_y, double(position[i].y()));
+    max_y = std::max(max_y, double(position[i].y()));
+  }
+  const int nx = int((max_x - min_x) / cell_m) + 1, ny = int((max_y - min_y) / cell_m) + 1;
+  auto cell_of = [&](int i) {
+    const int cx = std::min(nx - 1, int((position[i].x() - min_x) / cell_m));
+    const int cy = std::min(ny - 1, int((position[i].y() - min_y) / cell_m));
+    return std::pair{cx, cy};
+  };
+  // Counting sort of the flying agents by cell.
+  std::vector<int> start(std::size_t(nx) * ny + 1, 0);
+  for (int i : flying) {
+    auto [cx, cy] = cell_of(i);
+    ++start[std::size_t(cy) * nx + cx + 1];
+  }
+  for (std::size_t c = 1; c < start.size(); ++c) start[c] += start[c - 1];
+  std::vector<int> sorted(flying.size());
+  std::vector<int> fill(start.begin(), start.end() - 1);
+  for (int i : flying) {
+    auto [cx, cy] = cell_of(i);
+    sorted[fill[std::size_t(cy) * nx + cx]++] = i;
+  }
+  auto visit = [&](int a, int b) {
+    const double dx = double(position[a].x()) - position[b].x();
+    const double dy = double(position[a].y()) - position[b].y();
+    const double d = std::sqrt(dx * dx + dy * dy);
+    closest = std::min(closest, d);
+    if (d < loss_m) losses.insert({std::min(a, b), std::max(a, b)});
+  };
+  for (int cy = 0; cy < ny; ++cy) {
+    for (int cx = 0; cx < nx; ++cx) {
+      const std::size_t own = std::size_t(cy) * nx + cx;
+      for (int s = start[own]; s < start[own + 1]; ++s) {
+        for (int t = s + 1; t < start[own + 1]; ++t) visit(sorted[s], sorted[t]);
+        // The four forward neighbour cells, so that each pair of cells is visited once.
+        const int forward[4][2] = {{1, 0}, {-1, 1}, {0, 1}, {1, 1}};
+        for (const auto& f : forward) {
+          const int ox = cx + f[0], oy = cy + f[1];
+          if (ox < 0 || ox >= nx || oy >= ny) continue;
+          const std::size_t other = std::size_t(oy) * nx + ox;
+          for (int t = start[other]; t < start[other + 1]; ++t) visit(sorted[s], sorted[t]);
+        }
+      }
+    }
+  }
+  return closest;
+}
+
+double thread_cpu_ns() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return double(t.tv_sec) * 1e9 + double(t.tv_nsec);
+}
+
+RVO::Vector2 toward(const RVO::Vector2& from, const RVO::Vector2& to, float speed_mps) {
+  return RVO::normalize(to - from) * speed_mps;
+}
+
+RunResult fly_ring(const RingCase& ring, const Options& options, std::ofstream* positions_out) {
+  const auto wall_start = std::chrono::steady_clock::now();
+  const double straight_s = 2.0 * ring.radius_m / kSpeed;
+  RVO::RVOSimulator sim;
+  sim.setTimeStep(kTimeStep);
+  // Obstacle horizon irrelevant (no obstacles); agents start flying toward their goals.
+  sim.setAgentDefaults(kNeighbourDistance, kMaxNeighbours, options.time_horizon_s,
+                       options.time_horizon_s, kAgentRadius, options.max_speed_mps);
+  std::vector<RVO::Vector2> goal;
+  for (int i = 0; i < ring.count; ++i) {
+    const double angle = 2.0 * kPi * i / ring.count;
+    const RVO::Vector2 start(float(ring.radius_m * std::cos(angle)),
+                             float(ring.radius_m * std::sin(angle)));
+    goal.push_back(-start);
+    sim.addAgent(start);
+    sim.setAgentVelocity(std::size_t(i), toward(start, goal.back(), kSpeed));
+  }
+  std::vector<RVO::Vector2> heading(std::size_t(ring.count));  // last non-zero velocity direction
+  for (int i = 0; i < ring.count; ++i) heading[i] = RVO::normalize(sim.getAgentVelocity(i));
+  std::vector<int> flying(std::size_t(ring.count));
+  for (int i = 0; i < ring.count; ++i) flying[i] = i;
+  std::vector<RVO::Vector2> position(std::size_t(ring.count));
+  std::set<std::pair<int, int>> losses;
+  std::mt19937 perturbation_rng(1);  // RVO2's example uses std::rand(); a seeded one is repeatable
+  std::uniform_real_distribution<float> unit(0.0F, 1.0F);
+  std::vector<double> snapshots;
+  for (double f : options.snapshot_fractions) snapshots.push_back(f * straight_s);
+  std::size_t next_snapshot = 0;
+
+  RunResult r;
+  double flight_sum_s = 0;
+  long slowed = 0;
+  auto measure = [&] {
+    for (int i : flying) position[i] = sim.getAgentPosition(std::size_t(i));
+    std::set<std::pair<int, int>> step_losses;
+    r.closest_m = std::min(r.closest_m, closest_pair(position, flying, kNeighbourDistance,
+                                                     kSeparation - kSeparationTolerance,
+                                                     step_losses));
+    if (!step_losses.empty()) ++r.loss_steps;
+    losses.insert(step_losses.begin(), step_losses.end());
+  };
+  auto write_snapshots = [&](double t_s) {
+    while (positions_out && next_snapshot < snapshots.size() &&
+           t_s + 0.5 * kTimeStep >= snapshots[next_snapshot]) {
+      for (int i : flying) {
+        *positions_out << snapshots[next_snapshot] / straight_s << ',' << i << ','
+                       << position[i].x() << ',' << position[i].y() << '\n';
+      }
+      ++next_snapshot;
+    }
+  };
+  measure();
+  write_snapshots(0.0);
+  while (!flying.empty() && sim.getGlobalTime() < options.max_time_factor * straight_s) {
+    for (int i : flying) {
+      RVO::Vector2 preferred = toward(sim.getAgentPosition(i), goal[i], kSpeed);
+      if (options.perturb_mps > 0) {
+        const float angle = unit(perturbation_rng) * float(2.0 * kPi);
+        const float dist = unit(perturbation_rng) * options.perturb_mps;
+        preferred = preferred + dist * RVO::Vector2(std::cos(angle), std::sin(angle));
+      }
+      sim.setAgentPrefVelocity(std::size_t(i), preferred);
+    }
+    const double cpu_before = thread_cpu_ns();
+    const auto before = std::chrono::steady_clock::now();
+    sim.doStep();
+    const auto after = std::chrono::steady_clock::now();
+    r.do_step_cpu_ns += thread_cpu_ns() - cpu_before;
+    r.do_step_ns += double(std::chrono::duration_cast<std::chrono::nanoseconds>(after - before).count());
+    r.agent_steps += long(flying.size());
+    ++r.steps;
+    for (int i : flying) {
+      const RVO::Vector2 v = sim.getAgentVelocity(std::size_t(i));
+      const float speed = RVO::abs(v);
+      if (speed > 1e-6F) heading[i] = v / speed;
+      if (options.constant_speed) {
+        // doStep already moved the agent by v dt: move it as if it had flown at 1 m/s instead,
+        // and let the others see that velocity in the next step.
+        const RVO::Vector2 v_constant = heading[i] * kSpeed;
+        sim.setAgentPosition(std::size_t(i), sim.getAgentPosition(i) + (v_constant - v) * kTimeStep);
+        sim.setAgentVelocity(std::size_t(i), v_constant);
+      } else if (speed < kSlowSpeed) {
+        ++slowed;
+      }
+    }
+    const double t_s = sim.getGlobalTime();
+    std::vector<int> still_flying;
+    for (int i : flying) {
+      if (RVO::abs(sim.getAgentPosition(i) - goal[i]) <= kGoalTolerance) {
+        ++r.arrived;
+        r.last_arrival_s = t_s;
+        flight_sum_s += t_s;
+        sim.setAgentPosition(std::size_t(i), RVO::Vector2(1e6F + float(i), 1e6F));
+        sim.setAgentVelocity(std::size_t(i), RVO::Vector2());
+        sim.setAgentPrefVelocity(std::size_t(i), RVO::Vector2());
+        sim.setAgentMaxNeighbors(std::size_t(i), 0);
+      } else {
+        still_flying.push_back(i);
+      }
+    }
+    flying.swap(still_flying);
+    measure();
+    write_snapshots(t_s);
+  }
+  r.mean_flight_s = r.arrived > 0 ? flight_sum_s / r.arrived : 0.0;
+  r.loss_pairs = losses.size();
+  r.slowed_fraction = r.agent_steps > 0 ? double(slowed) / double(r.agent_steps) : 0.0;
+  r.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  return r;
+}
+
+bool same_flight(const RunResult& a, const RunResult& b) {
+  return a.arrived == b.arrived && a.last_arrival_s == b.last_arrival_s &&
+         a.mean_flight_s == b.mean_flight_s && a.closest_m == b.closest_m &&
+         a.loss_steps == b.loss_steps && a.loss_pairs == b.loss_pairs && a.steps == b.steps;
+}
+
+double median(std::vector<double> values) {
+  std::sort(values.begin(), values.end());
+  const std::size_t n = values.size();
+  return n % 2 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]);
+}
+
+double parse_number(const std::string& option, const std::string& text) {
+  char* end = nullptr;
+  const double value = std::strtod(text.c_str(), &end);
+  if (text.empty() || *end != '\0' || !std::isfinite(value)) {
+    fail(option + ": expected a number, got '" + text + "'");
+  }
+  return value;
+}
+
+Options parse(int argc, char** argv) {
+  Options o;
+  auto value = [&](int& k) -> std::string {
+    if (k + 1 >= argc) fail(std::string(argv[k]) + ": missing value");
+    return argv[++k];
+  };
+  for (int k = 1; k < argc; ++k) {
+    const std::string a = argv[k];
+    if (a == "--tau") {
+      o.time_horizon_s = float(parse_number(a, value(k)));
+      if (!(o.time_horizon_s > 0)) fail("--tau: must be > 0 s");
+    } else if (a == "--max-speed") {
+      o.max_speed_mps = float(parse_number(a, value(k)));
+      if (!(o.max_speed_mps >= kSpeed)) fail("--max-speed: must be >= the preferred 1 m/s");
+    } else if (a == "--constant-speed") {
+      o.constant_speed = true;
+    } else if (a == "--perturb") {
+      o.perturb_mps = float(parse_number(a, value(k)));
+      if (!(o.perturb_mps >= 0)) fail("--perturb: must be >= 0 m/s");
+    } else if (a == "--reps") {
+      o.repetitions = int(parse_number(a, value(k)));
+      if (o.repetitions < 1) fail("--reps: must be >= 1");
+    } else if (a == "--max-time-factor") {
+      o.max_time_factor = parse_number(a, value(k));
+      if (!(o.max_time_factor > 0)) fail("--max-time-factor: must be > 0");
+    } else if (a == "--case") {
+      const std::string v = value(k);
+      const auto colon = v.find(':');
+      if (colon == std::string::npos) fail("--case: expected N:R, got '" + v + "'");
+      const RingCase c{int(parse_number(a, v.substr(0, colon))), parse_number(a, v.substr(colon + 1))};
+      if (c.count < 2 || !(c.radius_m > 0)) fail("--case: needs N >= 2 and R > 0, got '" + v + "'");
+      o.cases.push_back(c);
+    } else if (a == "--positions") {
+      o.positions_file = value(k);
+    } else if (a == "--at") {
+      std::stringstream list(value(k));
+      for (std::string item; std::getline(list, item, ',');) {
+        o.snapshot_fractions.push_back(parse_number(a, item));
+      }
+    } else {
+      fail("unknown option '" + a +
+           "' (options: --case N:R ... --tau S --max-speed V --constant-speed --perturb V --reps K "
+           "--max-time-factor F --positions FILE --at f1,f2,...)");
+    }
+  }
+  if (o.cases.empty()) o.cases = {{8, 20}, {32, 50}, {100, 100}, {250, 200}, {1000, 300}};
+  if (!o.positions_file.empty() && o.cases.size() != 1) fail("--positions: give exactly one --case");
+  if (!o.positions_file.empty() && o.snapshot_fractions.empty()) fail("--positions: needs --at");
+  return o;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const Options o = parse(argc, argv);
+  std::ofstream positions;
+  const std::string partial = o.positions_file + ".partial";
+  if (!o.positions_file.empty()) {
+    positions.open(partial);
+    if (!positions) fail("--positions: cannot write '" + partial + "'");
+    positions << "t_over_straight,agent,x_m,y_m\n";
+  }
+  std::printf("RVO2 circle, tau %.3g s, max speed %.3g m/s, %s speed, preferred velocity "
+              "perturbed by up to %.3g m/s, dt %.3g s, %d repetition(s); times over the "
+              "straight-line time 2R/v\n\n",
+              double(o.time_horizon_s), double(o.max_speed_mps),
+              o.constant_speed ? "constant" : "free", double(o.perturb_mps), double(kTimeStep),
+              o.repetitions);
+  std::printf("| N | R m | arrived | makespan / straight | mean flight / straight | closest m | "
+              "steps < 0.99 m | pairs < 0.99 m | agent-steps < 0.5 m/s | ns per agent-step "
+              "(median; min-max) | CPU ns per agent-step (median) | wall s (median) |\n");
+  std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+  for (const RingCase& ring : o.cases) {
+    std::vector<RunResult> runs;
+    for (int rep = 0; rep < o.repetitions; ++rep) {
+      runs.push_back(fly_ring(ring, o, rep == 0 && positions.is_open() ? &positions : nullptr));
+      std::fprintf(stderr, "N %d R %g rep %d: %.1f s wall\n", ring.count, ring.radius_m, rep + 1,
+                   runs.back().wall_s);
+      if (!same_flight(runs.front(), runs.back())) fail("repetitions differ: RVO2 not deterministic?");
+    }
+    std::vector<double> ns, cpu_ns, wall;
+    for (const RunResult& r : runs) {
+      ns.push_back(r.do_step_ns / double(r.agent_steps));
+      cpu_ns.push_back(r.do_step_cpu_ns / double(r.agent_steps));
+      wall.push_back(r.wall_s);
+    }
+    const RunResult& r = runs.front();
+    const double straight_s = 2.0 * ring.radius_m / kSpeed;
+    char closest[32];
+    if (std::isfinite(r.closest_m)) {
+      std::snprintf(closest, sizeof closest, "%.3f", r.closest_m);
+    } else {
+      std::snprintf(closest, sizeof closest, "> %.2f", double(kNeighbourDistance));
+    }
+    std::printf("| %d | %g | %d | %.3f | %.3f | %s | %ld | %zu | %.1f%% | %.0f; %.0f-%.0f | %.0f | %.2f |\n",
+                ring.count, ring.radius_m, r.arrived, r.last_arrival_s / straight_s,
+                r.mean_flight_s / straight_s, closest, r.loss_steps, r.loss_pairs,
+                100.0 * r.slowed_fraction, median(ns), *std::min_element(ns.begin(), ns.end()),
+                *std::max_element(ns.begin(), ns.end()), median(cpu_ns), median(wall));
+    std::fflush(stdout);
+  }
+  if (positions.is_open()) {
+    positions.close();
+    if (!positions || std::rename(partial.c_str(), o.positions_file.c_str()) != 0) {
+      fail("--positions: cannot write '" + o.positions_file + "'");
+    }
+  }
+  return 0;
+}
