@@ -366,7 +366,7 @@ int main(int argc, char** argv) {
     const double straight_s = 2.0 * ring.radius_m / kSpeed;
     char closest[32];
     if (std::isfinite(r.closest_m)) {
-      std::snprintf(closest, sizeof closest, "%.3f", r.closest_m);
+      std::snprintf(closest, sizeof closest, "%.4f", r.closest_m);
     } else {
       std::snprintf(closest, sizeof closest, "> %.2f", double(kNeighbourDistance));
     }
