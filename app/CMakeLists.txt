@@ -42,6 +42,7 @@ add_executable(sidestep
   cmd_run.cpp
   cmd_sweep.cpp
   main.cpp
+  output_note.cpp
   progress_bar.cpp
   scenario_options.cpp
   summary_output.cpp

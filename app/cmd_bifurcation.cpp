@@ -7,6 +7,7 @@
 #include "core/opinion.h"
 #include "options.h"
 #include "core/bifurcation_json.h"
+#include "output_note.h"
 #include "summary_output.h"
 
 namespace sidestep::app {
@@ -28,14 +29,17 @@ options:
   --steps N                number of u intervals (default 300)
   --json FILE              equilibria, branches and critical_attention ('-': stdout)
   --out FILE.png           the diagram
+  --quiet                  no text on stdout, no "wrote" lines on stderr
   --help                   this text
+
+Each file written is named on stderr as "sidestep bifurcation: wrote FILE ...".
 )";
 
 }  // namespace
 
 int bifurcation_command(const Args& args) {
   try {
-    const Options opt(args, {"--help"}, {"--u-max", "--steps", "--json", "--out"}, {"--set"});
+    const Options opt(args, {"--help", "--quiet"}, {"--u-max", "--steps", "--json", "--out"}, {"--set"});
     if (opt.has("--help")) {
       std::fputs(kHelp, stdout);
       return 0;
@@ -54,12 +58,14 @@ int bifurcation_command(const Args& args) {
       if (!error.empty()) throw UsageError{error};
       error = chart::write_png(*out, chart::draw_line_chart(bifurcation_chart(p, d), font));
       if (!error.empty()) throw UsageError{error};
+      note_written("bifurcation", *out, "diagram", opt.has("--quiet"));
     }
     if (const auto json = opt.value("--json")) {
       const std::string error = write_json(*json, outputs::bifurcation_json(p, d, 0.0, u_max));
       if (!error.empty()) throw UsageError{error};
+      note_written("bifurcation", *json, "equilibria and branches", opt.has("--quiet"));
     }
-    if (opt.value("--json") != "-")
+    if (opt.value("--json") != "-" && !opt.has("--quiet"))
       std::printf("critical attention u* = %.6f 1/s (numerical; closed form d/(a+|gamma|) = %.6f)\n",
                   d.critical_attention, critical_attention(p));
     return 0;

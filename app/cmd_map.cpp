@@ -8,6 +8,7 @@
 #include "core/scenario_io.h"
 #include "map_run.h"
 #include "options.h"
+#include "output_note.h"
 
 namespace sidestep::app {
 
@@ -36,14 +37,17 @@ options:
                            min_separation_filter
   --csv FILE               one row per cell with every metric and flight time
   --threads T              worker threads (default: the number of cores)
+  --quiet                  no text on stdout, no "wrote" lines on stderr
   --help                   this text
+
+Each file written is named on stderr as "sidestep map: wrote FILE ...".
 )";
 
 }  // namespace
 
 int map_command(const Args& args) {
   try {
-    const Options opt(args, {"--help"}, {"--x", "--y", "--csv", "--threads"}, {"--set", "--png"});
+    const Options opt(args, {"--help", "--quiet"}, {"--x", "--y", "--csv", "--threads"}, {"--set", "--png"});
     if (opt.has("--help")) {
       std::fputs(kHelp, stdout);
       return 0;
@@ -75,15 +79,20 @@ int map_command(const Args& args) {
       if (!error.empty()) throw UsageError{error};
     }
     const MapResult m = compute_map(opt.positionals()[0], x, y, opt.values("--set"), threads);
-    for (const auto& [metric, file] : pngs)
+    const bool quiet = opt.has("--quiet");
+    for (const auto& [metric, file] : pngs) {
       if (const std::string e = chart::write_png(file, chart::draw_heat_map(map_chart(m, metric), font)); !e.empty())
         throw UsageError{e};
+      note_written("map", file, "heat map of " + metric, quiet);
+    }
     if (const auto csv = opt.value("--csv")) {
       std::ostringstream text;
       write_map_csv(text, m);
       if (const std::string e = write_file_atomically(*csv, text.str()); !e.empty()) throw UsageError{e};
+      note_written("map", *csv, "one row per cell", quiet);
     }
-    std::printf("map of %d x %d cells (%d simulations) written\n", x.count, y.count, 2 * x.count * y.count);
+    if (!quiet)
+      std::printf("map of %d x %d cells (%d simulations)\n", x.count, y.count, 2 * x.count * y.count);
     return 0;
   } catch (const UsageError& e) {
     std::fprintf(stderr, "sidestep map: %s\n", e.message.c_str());

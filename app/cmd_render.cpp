@@ -7,6 +7,7 @@
 #include "commands.h"
 #include "core/scenario_io.h"
 #include "options.h"
+#include "output_note.h"
 #include "render/export/render_file.h"
 #include "progress_bar.h"
 #include "scenario_options.h"
@@ -27,7 +28,8 @@ options:
   --width N --height N     image size in pixels (default 1280 x 720)
   --fps F                  video frames per second (default 30)
   --speed S                simulated seconds per video second (default 1)
-  --time T                 for .png: the moment drawn, s (default: the end)
+  --time T                 for .png: the moment drawn, s, from 0 to the run's end
+                           (default: the end; later is an error that says the length)
   --hold S                 seconds the last frame is held in a video (default 1)
   --compare                filter only (left) and with opinions (right), labelled,
                            with the flight times
@@ -41,9 +43,13 @@ options:
   --supersample            2x2 supersampled frames (default for .png; video
                            rendering is then about 4x slower)
   --no-supersample         no supersampling (default for video and folders)
-  --quiet                  no text on stdout
+  --quiet                  no progress bar, no "wrote" line
+  --progress-lines         one line "progress DONE/TOTAL" per video frame on stderr,
+                           also when it is not a terminal (the editor's export reads them)
   --help                   this text
 
+The progress bar shows on stderr when it is a terminal; the file written is named on
+stderr as "sidestep render: wrote FILE ...".
 exit codes: 0 success, 2 bad usage or input (nothing is written then).
 )";
 
@@ -52,7 +58,7 @@ exit codes: 0 success, 2 bad usage or input (nothing is written then).
 int render_command(const Args& args) {
   try {
     std::vector<std::string> flags = {"--compare", "--figure", "--ghost", "--quiet", "--help",
-                                      "--supersample", "--no-supersample"};
+                                      "--supersample", "--no-supersample", "--progress-lines"};
     std::vector<std::string> valued = {"--out", "--width", "--height", "--fps", "--speed",
                                        "--time", "--hold", "--select"};
     flags.insert(flags.end(), kScenarioFlags.begin(), kScenarioFlags.end());
@@ -94,26 +100,29 @@ int render_command(const Args& args) {
     std::signal(SIGPIPE, SIG_IGN);  // a dying ffmpeg is an error message, not a kill
 
     const auto t0 = std::chrono::steady_clock::now();
+    const bool quiet = opt.has("--quiet");
+    const ProgressStyle style = progress_style(quiet, opt.has("--progress-lines"));
     std::optional<ProgressBar> bar;
     const outputs::RenderDone done =
         outputs::render_to_file(load.scenario, request, [&](long k, long total) {
-          if (total > 1 && !bar) bar.emplace("rendering", total);
+          if (total > 1 && !bar) bar.emplace("rendering", total, style);
           if (bar) bar->update(k);
         });
     bar.reset();
     if (!done.error.empty()) {
-      std::fprintf(stderr, "sidestep render: %s\n", done.error.c_str());
+      // The run's length is known once it is simulated: a --time past it is bad usage.
+      std::fprintf(stderr, "sidestep render: %s%s\n", done.time_past_end ? "--" : "", done.error.c_str());
       return 2;
     }
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    if (!opt.has("--quiet")) {
-      if (done.still)
-        std::printf("wrote %s (%dx%d)\n", out_path->c_str(), request.width, request.height);
-      else
-        std::printf("wrote %s: %ld frames, %dx%d, %.3g fps, %.2f s of video, in %.1f s\n",
-                    out_path->c_str(), done.frames, request.width, request.height, request.fps,
-                    static_cast<double>(done.frames) / request.fps, wall);
-    }
+    char what[160];
+    if (done.still)
+      std::snprintf(what, sizeof what, "%dx%d", request.width, request.height);
+    else
+      std::snprintf(what, sizeof what, "%ld frames, %dx%d, %.3g fps, %.2f s of video, in %.1f s", done.frames,
+                    request.width, request.height, request.fps, static_cast<double>(done.frames) / request.fps,
+                    wall);
+    note_written("render", *out_path, what, quiet);
     return 0;
   } catch (const UsageError& e) {
     std::fprintf(stderr, "sidestep render: %s\n", e.message.c_str());

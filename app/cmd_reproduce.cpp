@@ -11,6 +11,7 @@
 #include "commands.h"
 #include "core/scenario_io.h"
 #include "options.h"
+#include "output_note.h"
 #include "reproduce/experiments.h"
 #include "reproduce/report_figures.h"
 #include "reproduce/report_text.h"
@@ -97,8 +98,12 @@ int reproduce_command(const Args& args) {
     const fs::path report = dir / "REPORT.md";
     if (const std::string e = write_file_atomically(report.string(), report_text(results)); !e.empty())
       throw UsageError{e};
-    std::printf("wrote %s and %zu figures in %s in %.1f s\n", report.string().c_str(), figures.size(),
-                dir.string().c_str(), results.wall_seconds);
+    // One line per file, as every command says what it wrote (app/output_note.h).
+    for (const Figure& f : figures) note_written("reproduce", (dir / f.file).string(), "figure", false);
+    char what[96];
+    std::snprintf(what, sizeof what, "the report, with its %zu figures, in %.1f s", figures.size(),
+                  results.wall_seconds);
+    note_written("reproduce", report.string(), what, false);
     return 0;
   } catch (const UsageError& e) {
     std::fprintf(stderr, "sidestep reproduce: %s\n", e.message.c_str());

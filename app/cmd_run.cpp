@@ -8,6 +8,7 @@
 #include "core/scenario_io.h"
 #include "options.h"
 #include "core/summary_json.h"
+#include "output_note.h"
 #include "scenario_options.h"
 #include "summary_output.h"
 #include "trace_csv.h"
@@ -34,8 +35,10 @@ options:
   --json FILE              the summary as JSON ('-' for stdout)
   --check                  exit 1 if a pair came closer than the radius or an
                            aircraft did not arrive
-  --quiet                  no summary on stdout
+  --quiet                  no summary on stdout, no "wrote" lines on stderr
   --help                   this text
+
+Each file written is named on stderr as "sidestep run: wrote FILE ...".
 
 exit codes: 0 success, 1 a --check failed, 2 bad usage or input.
 )";
@@ -117,6 +120,7 @@ int run_command(const Args& args) {
         std::fprintf(stderr, "sidestep run: %s\n", err.c_str());
         return 2;
       }
+      note_written("run", csv->path(), "trace CSV, one row per aircraft per step", opt.has("--quiet"));
     }
     if (json) {
       json->stream() << out.dump(2) << "\n";
@@ -124,6 +128,7 @@ int run_command(const Args& args) {
         std::fprintf(stderr, "sidestep run: %s\n", err.c_str());
         return 2;
       }
+      note_written("run", json_path, "summary JSON", opt.has("--quiet"));
     } else if (json_path == "-") {
       std::fputs((out.dump(2) + "\n").c_str(), stdout);
     }

@@ -12,6 +12,7 @@
 #include "core/sweep_spec.h"
 #include "options.h"
 #include "core/sweep_json.h"
+#include "output_note.h"
 #include "summary_output.h"
 #include "sweep_output.h"
 
@@ -36,9 +37,10 @@ options:
   --set SECTION.KEY=VALUE  override a scenario value (repeatable), as for run
   --csv FILE               one row per run (needed by merge)
   --json FILE              the summary as JSON ('-' for stdout)
-  --quiet                  no summary on stdout
+  --quiet                  no summary on stdout, no progress bar, no "wrote" lines
   --help                   this text
 
+Progress shows on stderr when it is a terminal; each file written is named on stderr.
 exit codes: 0 success, 2 bad usage or input.
 )";
 
@@ -51,7 +53,7 @@ Fails (exit 2) if the shards come from different sweeps, overlap or leave a gap.
 options:
   --csv FILE    the merged per-run CSV
   --json FILE   the summary as JSON ('-' for stdout)
-  --quiet       no summary on stdout
+  --quiet       no summary on stdout, no "wrote" lines on stderr
   --help        this text
 )";
 
@@ -77,19 +79,22 @@ Shard parse_shard(const std::string& text) {
 int write_outputs(const Options& opt, const char* cmd, const SweepSummary& summary,
                   nlohmann::json json, const std::vector<RunRecord>& records,
                   std::size_t aircraft) {
+  const bool quiet = opt.has("--quiet");
   if (const auto path = opt.value("--csv")) {
     if (const std::string err = write_sweep_csv_file(*path, records, aircraft); !err.empty()) {
       std::fprintf(stderr, "sidestep %s: %s\n", cmd, err.c_str());
       return 2;
     }
+    note_written(cmd, *path, std::to_string(records.size()) + " runs, one row each", quiet);
   }
   const std::string json_path = opt.value("--json").value_or("");
-  if (!opt.has("--quiet") && json_path != "-") print_sweep_summary(stdout, summary);
+  if (!quiet && json_path != "-") print_sweep_summary(stdout, summary);
   if (!json_path.empty()) {
     if (const std::string err = write_json(json_path, json); !err.empty()) {
       std::fprintf(stderr, "sidestep %s: %s\n", cmd, err.c_str());
       return 2;
     }
+    note_written(cmd, json_path, "summary JSON", quiet);
   }
   return 0;
 }
@@ -133,7 +138,7 @@ int sweep_command(const Args& args) {
     const RunBlock block = shard_block(spec.runs, shard.k, shard.n);
     const auto t0 = std::chrono::steady_clock::now();
     const std::vector<RunRecord> records =
-        run_sweep_with_progress(spec, block, threads, "sweep");
+        run_sweep_with_progress(spec, block, threads, "sweep", progress_style(opt.has("--quiet")));
     const double seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     const SweepSummary summary = summarise(records);

@@ -29,7 +29,7 @@ constexpr Command kCommands[] = {
 void usage(std::FILE* to) {
   std::fprintf(to,
                "sidestep %s: opinion-guided safety filters for airplane encounters\n\n"
-               "usage: sidestep COMMAND [options]   (sidestep COMMAND --help for more)\n\n"
+               "usage: sidestep COMMAND [options]   (sidestep help COMMAND for more)\n\n"
                "commands:\n",
                SIDESTEP_VERSION);
   for (const Command& c : kCommands) std::fprintf(to, "  %-13s %s\n", c.name, c.summary);
@@ -44,6 +44,13 @@ int main(int argc, char** argv) {
     return 2;
   }
   const std::string first = argv[1];
+  if (first == "help" && argc > 2) {  // sidestep help CMD = sidestep CMD --help
+    for (const Command& c : kCommands)
+      if (argv[2] == std::string(c.name)) return c.handler({"--help"});
+    std::fprintf(stderr, "sidestep help: unknown command '%s'\n\n", argv[2]);
+    usage(stderr);
+    return 2;
+  }
   if (first == "--help" || first == "-h" || first == "help") {
     usage(stdout);
     return 0;

@@ -4,25 +4,11 @@
 #include <cmath>
 #include <future>
 #include <sstream>
-#include <unistd.h>
 
 #include "core/scenario_io.h"
 #include "core/sweep_csv.h"
 
 namespace sidestep::app {
-
-namespace {
-
-void draw_bar(std::int64_t done, std::int64_t total, const char* label) {
-  constexpr int kWidth = 40;
-  const int filled = total ? static_cast<int>(kWidth * done / total) : kWidth;
-  std::fprintf(stderr, "\r%s [%s%s] %lld/%lld runs", label, std::string(filled, '#').c_str(),
-               std::string(kWidth - filled, '.').c_str(), static_cast<long long>(done),
-               static_cast<long long>(total));
-  std::fflush(stderr);
-}
-
-}  // namespace
 
 void print_sweep_summary(std::FILE* to, const SweepSummary& s) {
   std::fprintf(to, "sweep of %lld runs (seed %llu), each flown filter-only and with opinions\n",
@@ -55,16 +41,16 @@ std::string write_sweep_csv_file(const std::string& path, const std::vector<RunR
 }
 
 std::vector<RunRecord> run_sweep_with_progress(const SweepSpec& spec, RunBlock block,
-                                               int threads, const char* label) {
+                                               int threads, const char* label, ProgressStyle style) {
   std::atomic<std::int64_t> done{0};
-  if (!isatty(fileno(stderr))) return run_sweep(spec, block.first, block.last, threads, &done);
+  if (style == ProgressStyle::off) return run_sweep(spec, block.first, block.last, threads, &done);
   const std::int64_t total = block.last - block.first;
+  ProgressBar bar(std::string(label) + " runs", static_cast<long>(total), style);
   auto job = std::async(std::launch::async,
                         [&] { return run_sweep(spec, block.first, block.last, threads, &done); });
   while (job.wait_for(std::chrono::milliseconds(100)) != std::future_status::ready)
-    draw_bar(done.load(), total, label);
-  draw_bar(done.load(), total, label);
-  std::fputc('\n', stderr);
+    bar.update(static_cast<long>(done.load()));
+  bar.update(static_cast<long>(done.load()));
   return job.get();
 }
 

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "core/sweep.h"
+#include "progress_bar.h"
 
 namespace sidestep::app {
 
@@ -17,8 +18,8 @@ void print_sweep_summary(std::FILE* to, const SweepSummary& s);
 std::string write_sweep_csv_file(const std::string& path, const std::vector<RunRecord>& records,
                                  std::size_t aircraft_count);
 
-// Runs the sweep, drawing a progress bar on stderr when it is a terminal.
+// Runs the sweep, showing its progress in the given style.
 std::vector<RunRecord> run_sweep_with_progress(const SweepSpec& spec, RunBlock block,
-                                               int threads, const char* label);
+                                               int threads, const char* label, ProgressStyle style);
 
 }  // namespace sidestep::app

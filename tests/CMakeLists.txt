@@ -5,6 +5,7 @@ add_executable(sidestep_tests
   test_broad_phase.cpp
   test_chart.cpp
   test_cli.cpp
+  test_cli_messages.cpp
   test_commands_repro.cpp
   test_determinism.cpp
   test_eight.cpp

@@ -179,6 +179,13 @@ Job simulate(const Scenario& s, const RenderRequest& request, OutputKind kind) {
 }
 
 // Draws the job's frames into output; "" or an error.
+// The end of the longest run drawn (s).
+double end_of(const Job& job) {
+  double end = job.ghost ? job.ghost->recording.end_time() : 0.0;
+  for (const Panel& p : job.panels) end = std::max(end, p.run.recording.end_time());
+  return end;
+}
+
 std::string draw_frames(const Job& job, const RenderRequest& request, OutputKind kind,
                         FrameOutput& output, const RenderProgress& progress, long& frames) {
   std::string err;
@@ -195,8 +202,7 @@ std::string draw_frames(const Job& job, const RenderRequest& request, OutputKind
   if (!target.error().empty()) return target.error();
   target.bind();
 
-  double end = job.ghost ? job.ghost->recording.end_time() : 0.0;
-  for (const Panel& p : job.panels) end = std::max(end, p.run.recording.end_time());
+  const double end = end_of(job);
   render::Image image{job.width, job.height, {}};
   frames = kind == OutputKind::png
                ? 1
@@ -257,6 +263,14 @@ RenderDone render_to_file(const Scenario& s, const RenderRequest& request,
       open_output(kind, request.out, request.width, request.height, request.fps, done.error);
   if (!output) return done;
   const Job job = simulate(s, request, kind);
+  if (const double end = end_of(job); request.time && *request.time > end) {
+    char text[160];
+    std::snprintf(text, sizeof text, "time %g: past the end of the run, which lasts %.2f s%s", *request.time,
+                  end, job.panels.size() > 1 || job.ghost ? " (the longer of the runs drawn)" : "");
+    done.error = text;
+    done.time_past_end = true;
+    return done;
+  }
   done.error = draw_frames(job, request, kind, *output, progress, done.frames);
   return done;
 }

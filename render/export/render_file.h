@@ -17,7 +17,8 @@ struct RenderRequest {
   double fps = 30.0;                // video frames per second
   double speed = 1.0;               // simulated seconds per video second
   double hold = 1.0;                // s of video the last frame is held
-  std::optional<double> time;       // s, the moment a .png shows; default: the end
+  std::optional<double> time;       // s, the moment a .png shows, at most the run's
+                                    // end (RenderDone::time_past_end); default: the end
   bool compare = false;             // filter only (left) and with opinions (right)
   bool ghost = false;               // the other mode's run drawn faintly behind
   bool figure = false;              // the paper-style figure (.png only)
@@ -35,6 +36,8 @@ struct RenderDone {
   std::string error;   // "" once the file is in place; otherwise nothing was written
   long frames = 0;     // frames drawn
   bool still = false;  // a .png (one frame) rather than a video or a folder
+  bool time_past_end = false;  // error: the time asked for is after the run's end
+                               // (the message starts "time T: ...", for the caller's prefix)
 };
 
 // Called after each frame with (frames done, frames in all).
