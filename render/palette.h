@@ -1,5 +1,7 @@
 #pragma once
-// The colours: one per flight mode (the legend's), plus ink for text and markers.
+// The colours: one per flight mode (the legend's), plus ink for text and markers, and
+// the contrast rules that keep labels legible on the light map and the editor's dark
+// panels (WCAG 2 contrast ratio; 4.5:1 is its minimum for text).
 #include <cstdint>
 
 #include "core/step_output.h"
@@ -30,7 +32,17 @@ inline constexpr Rgba unsafe_plus{230, 190, 30, 255};   // the + half of an unsa
 inline constexpr Rgba unsafe_minus{214, 39, 40, 255};   // the - half, red
 inline constexpr Rgba pair_line{120, 120, 120, 255};    // dashed, opinions active
 inline constexpr Rgba ghost{140, 140, 150, 255};
+inline constexpr Rgba dark_panel{15, 15, 15, 255};  // the editor's panels (ImGui dark, WindowBg 0.06)
 }  // namespace palette
+
+inline constexpr double kLabelContrast = 4.5;  // minimum contrast ratio of any label
+
+// WCAG 2 relative luminance (0 black .. 1 white) and contrast ratio (1 .. 21).
+double relative_luminance(Rgba c);
+double contrast_ratio(Rgba a, Rgba b);
+// c mixed towards white (on a dark bg) or black (on a light one) just enough to reach
+// `ratio` against bg; c itself when it already does. Alpha is kept.
+Rgba legible_on(Rgba c, Rgba bg, double ratio);
 
 inline Rgba mode_colour(Mode m) {
   switch (m) {
@@ -42,7 +54,11 @@ inline Rgba mode_colour(Mode m) {
   return palette::ink;
 }
 
-// Distinct, dark-enough line colours for the opinion plot, by aircraft id.
+// Distinct colours per aircraft id (labels, start and target markers, opinion lines),
+// each at least kLabelContrast against the map's paper white.
 Rgba series_colour(std::size_t i);
+// The same hue for text on the editor's dark panels: as legible there as on the map,
+// and at least kLabelContrast.
+Rgba series_colour_on_dark(std::size_t i);
 
 }  // namespace sidestep::render

@@ -19,6 +19,7 @@ add_executable(sidestep_tests
   test_normal.cpp
   test_opinion.cpp
   test_pair_update.cpp
+  test_palette.cpp
   test_param_table.cpp
   test_recording.cpp
   test_render_cli.cpp
