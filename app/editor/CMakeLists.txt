@@ -16,9 +16,13 @@ add_executable(sidestep-editor
   dialogs.cpp
   document.cpp
   editing.cpp
+  file_browser.cpp
+  file_dialog.cpp
+  help_window.cpp
   live_run.cpp
   main.cpp
   live_recording.cpp
+  live_values.cpp
   map_draw.cpp
   map_input.cpp
   panel_aircraft.cpp
@@ -26,11 +30,16 @@ add_executable(sidestep-editor
   panel_plots.cpp
   panel_run.cpp
   param_widget.cpp
+  perturbation.cpp
+  recent_files.cpp
   screenshot.cpp
   script.cpp
+  script_parse.cpp
   shortcuts.cpp
+  ui_marks.cpp
   video_export.cpp
   widgets.cpp
+  window.cpp
 )
 target_compile_definitions(sidestep-editor PRIVATE SIDESTEP_VERSION="${PROJECT_VERSION}")
 target_link_libraries(sidestep-editor PRIVATE sidestep_app sidestep_core sidestep_render sidestep_warnings

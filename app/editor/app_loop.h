@@ -1,6 +1,6 @@
 #pragma once
-// The window and the main loop, shaped like Dear ImGui's example_glfw_opengl3: poll,
-// new frame, UI, render, swap.
+// The main loop, shaped like Dear ImGui's example_glfw_opengl3: poll, new frame, UI,
+// render, swap.
 #include <string>
 
 #include "script.h"
@@ -13,7 +13,9 @@ struct AppConfig {
   long long frames = -1;         // stop after this many frames; -1: run until quit
   Script script;
   bool has_script = false;
-  int width = 1400, height = 900;  // px, window size
+  int width = 1400, height = 900;  // px, window size (at scale 1 unless exact_size)
+  bool exact_size = false;       // --size: exactly these pixels
+  float ui_scale = 0.0f;         // --scale; 0: the window's content scale
   bool play = false;             // start the simulation at once
   bool stats = false;            // print frame-time statistics at exit
   bool headless = false;         // screenshot or script: no prompts, exit codes matter

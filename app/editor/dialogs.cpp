@@ -1,63 +1,39 @@
-// The menu bar and the modal dialogs: errors, "save changes?", open, save as, export.
+// The menu bar and the modal dialogs: errors and notices, "save changes?"; the file
+// browser is in file_dialog.cpp.
 #include <algorithm>
 #include <cstdio>
-#include <filesystem>
 #include <string>
 
 #include "editing.h"
 #include "imgui.h"
-#include "imgui_stdlib.h"
 #include "panels.h"
+#include "ui_marks.h"
 
 namespace sidestep::editor {
 
 namespace {
 
-void copy_to(char (&buffer)[1024], const std::string& text) {
-  std::snprintf(buffer, sizeof buffer, "%s", text.c_str());
-}
+bool key_pressed(ImGuiKey key) { return ImGui::IsKeyPressed(ImGui::GetKeyIndex(key), false); }
 
-std::string stem_or(const std::string& path, const std::string& fallback) {
-  return path.empty() ? fallback : std::filesystem::path(path).replace_extension("").string();
-}
-
-// The .toml files beside the current one, to pick from instead of typing.
-void file_suggestions(const std::string& near, char (&buffer)[1024]) {
-  std::error_code ec;
-  const std::filesystem::path dir =
-      near.empty() ? std::filesystem::current_path(ec) : std::filesystem::path(near).parent_path();
-  if (ec) return;
-  std::vector<std::string> files;
-  for (const auto& entry : std::filesystem::directory_iterator(dir.empty() ? "." : dir, ec))
-    if (entry.path().extension() == ".toml") files.push_back(entry.path().string());
-  std::sort(files.begin(), files.end());
-  if (files.empty()) return;
-  ImGui::TextDisabled("in %s:", dir.empty() ? "." : dir.string().c_str());
-  for (const std::string& f : files)
-    if (ImGui::Selectable(std::filesystem::path(f).filename().string().c_str())) copy_to(buffer, f);
-}
-
-bool buttons_ok_cancel(const char* ok, bool& cancelled) {
-  const bool pressed = ImGui::Button(ok, ImVec2(110, 0)) || ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Enter));
-  ImGui::SameLine();
-  cancelled = ImGui::Button("Cancel", ImVec2(110, 0)) || ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape));
-  return pressed;
-}
+float button_width(const EditorState& e) { return 120.0f * e.ui_scale; }
 
 void error_popup(EditorState& e) {
-  if (e.dialogs.error.empty()) return;
-  if (!e.dialogs.error_opened) {
-    ImGui::OpenPopup("Error");
-    e.dialogs.error_opened = true;
+  Dialogs& d = e.dialogs;
+  if (d.error.empty()) return;
+  const std::string id = d.error_title + "###message";
+  if (!d.error_opened) {
+    ImGui::OpenPopup(id.c_str());
+    d.error_opened = true;
   }
-  ImGui::SetNextWindowSizeConstraints(ImVec2(360, 0), ImVec2(760, 600));
-  if (ImGui::BeginPopupModal("Error", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
-    ImGui::PushTextWrapPos(740);
-    ImGui::TextUnformatted(e.dialogs.error.c_str());
+  ImGui::SetNextWindowSizeConstraints(ImVec2(380 * e.ui_scale, 0), ImVec2(800 * e.ui_scale, 640 * e.ui_scale));
+  if (ImGui::BeginPopupModal(id.c_str(), nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
+    ImGui::PushTextWrapPos(780 * e.ui_scale);
+    ImGui::TextUnformatted(d.error.c_str());
     ImGui::PopTextWrapPos();
-    if (ImGui::Button("OK", ImVec2(110, 0)) || ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Enter)) ||
-        ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape))) {
-      e.dialogs.error.clear();
+    const bool ok = ImGui::Button("OK", ImVec2(button_width(e), 0));
+    mark_item("OK");
+    if (ok || key_pressed(ImGuiKey_Enter) || key_pressed(ImGuiKey_Escape)) {
+      d.error.clear();
       ImGui::CloseCurrentPopup();
     }
     ImGui::EndPopup();
@@ -65,151 +41,149 @@ void error_popup(EditorState& e) {
 }
 
 void unsaved_popup(EditorState& e) {
-  if (e.dialogs.ask_unsaved && !ImGui::IsPopupOpen("Unsaved changes")) ImGui::OpenPopup("Unsaved changes");
+  Dialogs& d = e.dialogs;
+  if (d.ask_unsaved && !ImGui::IsPopupOpen("Unsaved changes")) ImGui::OpenPopup("Unsaved changes");
   if (!ImGui::BeginPopupModal("Unsaved changes", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) return;
-  const char* what = e.dialogs.pending == PendingAction::quit ? "quitting" : "continuing";
+  const char* what = d.pending == PendingAction::quit ? "quitting" : "continuing";
   ImGui::Text("%s has unsaved changes. Save them before %s?",
               e.doc.path.empty() ? "This new scenario" : e.doc.path.c_str(), what);
-  if (ImGui::Button("Save", ImVec2(110, 0))) {
+  const ImVec2 size(button_width(e), 0);
+  const bool save_pressed = ImGui::Button("Save", size);
+  mark_item("Save");
+  ImGui::SameLine();
+  const bool discard = ImGui::Button("Discard changes", ImVec2(size.x * 1.3f, 0));
+  mark_item("Discard changes");
+  ImGui::SameLine();
+  const bool cancel = ImGui::Button("Cancel", size) || key_pressed(ImGuiKey_Escape);
+  mark_item("Cancel");
+  if (save_pressed) {
     ImGui::CloseCurrentPopup();
-    e.dialogs.ask_unsaved = false;
+    d.ask_unsaved = false;
     if (e.doc.path.empty()) {
-      e.dialogs.ask_save_as = true;  // the pending action waits for the save as
+      browse_for(e, BrowsePurpose::save_as);  // the pending action waits for the save as
     } else {
       save(e, "");
       if (!is_dirty(e.doc)) perform_pending(e);
     }
-  }
-  ImGui::SameLine();
-  if (ImGui::Button("Discard changes", ImVec2(130, 0))) {
+  } else if (discard) {
     ImGui::CloseCurrentPopup();
     perform_pending(e);
+  } else if (cancel) {
+    ImGui::CloseCurrentPopup();
+    d.ask_unsaved = false;
+    d.pending = PendingAction::none;
   }
+  ImGui::EndPopup();
+}
+
+// A menu item that scripts can find as "MENU>ITEM".
+bool menu_item(const char* menu, const char* label, const char* shortcut, bool enabled = true,
+               bool* selected = nullptr) {
+  const bool chosen = selected ? ImGui::MenuItem(label, shortcut, selected, enabled)
+                               : ImGui::MenuItem(label, shortcut, false, enabled);
+  mark_item(std::string(menu) + ">" + label);
+  return chosen;
+}
+
+bool begin_menu(EditorState& e, const char* name) {
+  const bool open = ImGui::BeginMenu(name);
+  mark_item(name);
+  if (!open) return false;
+  // Esc (or a shortcut) closes the menu: ImGui 1.86 does not without keyboard navigation.
+  if (e.close_menus) ImGui::CloseCurrentPopup();
+  else e.menu_open = true;
+  return true;
+}
+
+void export_progress_bar(EditorState& e) {
+  const ExportProgress p = export_progress(e.video);
+  char text[160];
+  if (p.total <= 0)
+    std::snprintf(text, sizeof text, "export: simulating... %.0f s", p.elapsed);
+  else if (p.remaining < 0)
+    std::snprintf(text, sizeof text, "export: frame %ld/%ld", p.done, p.total);
+  else
+    std::snprintf(text, sizeof text, "export: frame %ld/%ld, %.0f s left", p.done, p.total, p.remaining);
+  const float fraction = p.total > 0 ? static_cast<float>(p.done) / static_cast<float>(p.total) : 0.0f;
+  ImGui::ProgressBar(fraction, ImVec2(300 * e.ui_scale, 0), text);
+  mark_item("export progress");
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("writing %s", e.video.out.c_str());
   ImGui::SameLine();
-  if (ImGui::Button("Cancel", ImVec2(110, 0)) || ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape))) {
-    ImGui::CloseCurrentPopup();
-    e.dialogs.ask_unsaved = false;
-    e.dialogs.pending = PendingAction::none;
-  }
-  ImGui::EndPopup();
-}
-
-void path_popup(EditorState& e, const char* title, bool& ask, const char* ok,
-                void (*act)(EditorState&, const std::string&)) {
-  if (ask && !ImGui::IsPopupOpen(title)) {
-    ImGui::OpenPopup(title);
-    copy_to(e.dialogs.path_buffer, e.doc.path.empty() ? "scenario.toml" : e.doc.path);
-  }
-  ImGui::SetNextWindowSize(ImVec2(560, 0));
-  if (!ImGui::BeginPopupModal(title, nullptr, ImGuiWindowFlags_AlwaysAutoResize)) return;
-  ImGui::TextUnformatted("File (TOML scenario):");
-  ImGui::SetNextItemWidth(-1);
-  if (ImGui::IsWindowAppearing()) ImGui::SetKeyboardFocusHere();
-  ImGui::InputText("##path", e.dialogs.path_buffer, sizeof e.dialogs.path_buffer);
-  file_suggestions(e.doc.path, e.dialogs.path_buffer);
-  bool cancelled = false;
-  if (buttons_ok_cancel(ok, cancelled)) {
-    ask = false;
-    ImGui::CloseCurrentPopup();
-    act(e, e.dialogs.path_buffer);
-  } else if (cancelled) {
-    ask = false;
-    e.dialogs.pending = PendingAction::none;
-    ImGui::CloseCurrentPopup();
-  }
-  ImGui::EndPopup();
-}
-
-void save_as_then_pending(EditorState& e, const std::string& path) {
-  save(e, path);
-  if (!is_dirty(e.doc) && e.dialogs.pending != PendingAction::none) perform_pending(e);
-}
-
-void export_popup(EditorState& e) {
-  Dialogs& d = e.dialogs;
-  if (d.ask_export && !ImGui::IsPopupOpen("Export video")) {
-    ImGui::OpenPopup("Export video");
-    copy_to(d.export_buffer, stem_or(e.doc.path, "scenario") + ".mp4");
-  }
-  ImGui::SetNextWindowSize(ImVec2(560, 0));
-  if (!ImGui::BeginPopupModal("Export video", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) return;
-  ImGui::TextWrapped("Renders the current scenario (as edited, saved or not) with `sidestep render` "
-                     "in the background: .mp4, .png, or a folder of PNG frames.");
-  ImGui::SetNextItemWidth(-1);
-  ImGui::InputText("##out", d.export_buffer, sizeof d.export_buffer);
-  ImGui::Checkbox("compare filter only vs opinions, side by side", &d.export_compare);
-  bool cancelled = false;
-  if (buttons_ok_cancel("Export", cancelled)) {
-    d.ask_export = false;
-    ImGui::CloseCurrentPopup();
-    if (std::string error = start_video_export(e.video, e.sidestep_binary, e.doc.scenario,
-                                               d.export_buffer, d.export_compare);
-        !error.empty())
-      set_error(e, error);
-    else
-      e.status = std::string("exporting ") + d.export_buffer + " ...";
-  } else if (cancelled) {
-    d.ask_export = false;
-    ImGui::CloseCurrentPopup();
-  }
-  ImGui::EndPopup();
+  if (ImGui::SmallButton("Cancel export")) cancel_video_export(e.video);
+  mark_item("Cancel export");
 }
 
 }  // namespace
 
 void draw_menu_bar(EditorState& e) {
+  e.menu_open = false;
   if (!ImGui::BeginMainMenuBar()) return;
-  if (ImGui::BeginMenu("File")) {
-    if (ImGui::MenuItem("New", "Ctrl+N")) request_new(e);
-    if (ImGui::MenuItem("Open...", "Ctrl+O")) e.dialogs.ask_open = true;
-    if (ImGui::MenuItem("Save", "Ctrl+S")) save(e, "");
-    if (ImGui::MenuItem("Save as...", "Ctrl+Shift+S")) e.dialogs.ask_save_as = true;
+  if (begin_menu(e, "File")) {
+    if (menu_item("File", "New", "Ctrl+N")) request_new(e);
+    if (menu_item("File", "Open...", "Ctrl+O")) browse_for(e, BrowsePurpose::open);
+    if (ImGui::BeginMenu("Open recent", !e.recent.paths.empty())) {
+      for (const std::string& p : e.recent.paths)
+        if (menu_item("Open recent", p.c_str(), nullptr)) request_open(e, p);
+      ImGui::EndMenu();
+    }
+    mark_item("File>Open recent");
+    if (menu_item("File", "Save", "Ctrl+S")) save(e, "");
+    if (menu_item("File", "Save as...", "Ctrl+Shift+S")) browse_for(e, BrowsePurpose::save_as);
     ImGui::Separator();
-    if (ImGui::MenuItem("Export video...", "Ctrl+E", false, !e.video.running)) e.dialogs.ask_export = true;
+    if (menu_item("File", "Export video...", "Ctrl+E", !e.video.running)) browse_for(e, BrowsePurpose::export_video);
+    if (menu_item("File", "Save screenshot...", "F12")) browse_for(e, BrowsePurpose::screenshot);
     ImGui::Separator();
-    if (ImGui::MenuItem("Quit", "Ctrl+Q")) request_quit(e);
+    if (menu_item("File", "Quit", "Ctrl+Q")) request_quit(e);
     ImGui::EndMenu();
   }
-  if (ImGui::BeginMenu("Edit")) {
-    if (ImGui::MenuItem("Undo", "Ctrl+Z", false, can_undo(e.doc))) undo(e.doc), clamp_selection(e);
-    if (ImGui::MenuItem("Redo", "Ctrl+Y", false, can_redo(e.doc))) redo(e.doc), clamp_selection(e);
+  if (begin_menu(e, "Edit")) {
+    if (menu_item("Edit", "Undo", "Ctrl+Z", can_undo(e.doc))) undo(e.doc), clamp_selection(e);
+    if (menu_item("Edit", "Redo", "Ctrl+Y", can_redo(e.doc))) redo(e.doc), clamp_selection(e);
     ImGui::Separator();
-    if (ImGui::MenuItem("Add aircraft", "A")) e.map.tool = Tool::add_aircraft;
-    if (ImGui::MenuItem("Duplicate", "Ctrl+D", false, e.selected >= 0)) duplicate_selected(e);
-    if (ImGui::MenuItem("Delete", "Del", false, e.selected >= 0)) delete_selected(e);
+    if (menu_item("Edit", "Add aircraft", "A")) e.map.tool = Tool::add_aircraft;
+    if (menu_item("Edit", "Duplicate", "Ctrl+D", e.selected >= 0)) duplicate_selected(e);
+    if (menu_item("Edit", "Delete", "Del", e.selected >= 0)) delete_selected(e);
+    ImGui::Separator();
+    if (menu_item("Edit", "Clear moved aircraft", nullptr, !e.doc.moves.empty()) && clear_moves(e.doc))
+      set_status(e, "moves cleared: the run follows the scenario alone (Ctrl+Z brings them back)");
     ImGui::EndMenu();
   }
-  if (ImGui::BeginMenu("View")) {
-    if (ImGui::MenuItem("Fit scenario", "F")) e.options.fit_requested = true;
-    ImGui::MenuItem("Ghost run (filter only)", "G", &e.options.show_ghost);
-    ImGui::MenuItem("Plots", nullptr, &e.options.show_plots);
-    ImGui::MenuItem("Legend", nullptr, &e.options.show_legend);
-    ImGui::MenuItem("Trails", nullptr, &e.options.show_trails);
-    ImGui::MenuItem("Snap to grid", nullptr, &e.map.snap);
+  if (begin_menu(e, "View")) {
+    if (menu_item("View", "Fit scenario", "F")) e.options.fit_requested = true;
+    menu_item("View", "Ghost run (filter only)", "G", true, &e.options.show_ghost);
+    menu_item("View", "Plots", nullptr, true, &e.options.show_plots);
+    menu_item("View", "Legend", nullptr, true, &e.options.show_legend);
+    menu_item("View", "Trails", nullptr, true, &e.options.show_trails);
+    menu_item("View", "Snap to grid", nullptr, true, &e.map.snap);
+    ImGui::Separator();
+    menu_item("View", "Keys and mouse", "F1", true, &e.options.show_help);
     ImGui::EndMenu();
   }
-  // Where we are, on the right: the file, unsaved mark, frame time.
+  e.close_menus = false;
+  // Where we are, on the right: the file, unsaved mark, what just happened, frame time.
   const std::string title = (e.doc.path.empty() ? std::string("(new scenario)") : e.doc.path) +
                             (is_dirty(e.doc) ? "  * unsaved" : "");
-  ImGui::SameLine(0, 30);
+  ImGui::SameLine(0, 30 * e.ui_scale);
   ImGui::TextUnformatted(title.c_str());
-  if (!e.status.empty()) {
-    ImGui::SameLine(0, 30);
-    ImGui::TextDisabled("%s", e.status.c_str());
+  mark_item("title");
+  if (e.video.running) {
+    ImGui::SameLine(0, 30 * e.ui_scale);
+    export_progress_bar(e);
+  } else if (const std::string status = shown_status(e); !status.empty()) {
+    ImGui::SameLine(0, 30 * e.ui_scale);
+    ImGui::TextDisabled("%s", status.c_str());
+    mark_item("status");
   }
   char fps[48];
   std::snprintf(fps, sizeof fps, "%.1f ms/frame", e.frame_ms);
-  ImGui::SameLine(ImGui::GetWindowWidth() - ImGui::CalcTextSize(fps).x - 16);
+  ImGui::SameLine(std::max(ImGui::GetCursorPosX() + 20, ImGui::GetWindowWidth() - ImGui::CalcTextSize(fps).x - 16));
   ImGui::TextDisabled("%s", fps);
   ImGui::EndMainMenuBar();
 }
 
 void draw_dialogs(EditorState& e) {
   unsaved_popup(e);
-  path_popup(e, "Open scenario", e.dialogs.ask_open, "Open",
-             [](EditorState& s, const std::string& p) { request_open(s, p); });
-  path_popup(e, "Save scenario as", e.dialogs.ask_save_as, "Save", save_as_then_pending);
-  export_popup(e);
+  draw_file_dialog(e);
   error_popup(e);  // last: it shows above the others
 }
 

@@ -17,25 +17,56 @@ void note_change(Document& doc) {
   ++doc.generation;
 }
 
-void commit_edit(Document& doc) {
-  if (!doc.edit_open) return;
-  doc.edit_open = false;
-  doc.undo.push_back({std::move(doc.committed), doc.revision});
+namespace {
+
+void push_undo(Document& doc) {
+  doc.undo.push_back({std::move(doc.committed), doc.committed_moves, doc.revision});
   if (doc.undo.size() > kMaxUndo) doc.undo.erase(doc.undo.begin());
   doc.redo.clear();
-  doc.committed = doc.scenario;
-  doc.revision = doc.next_revision++;
 }
 
-static void swap_to(Document& doc, std::vector<Snapshot>& from, std::vector<Snapshot>& to) {
+void swap_to(Document& doc, std::vector<Snapshot>& from, std::vector<Snapshot>& to) {
   commit_edit(doc);
   if (from.empty()) return;
-  to.push_back({doc.scenario, doc.revision});
+  to.push_back({doc.scenario, doc.moves, doc.revision});
   doc.scenario = std::move(from.back().scenario);
+  doc.moves = std::move(from.back().moves);
   doc.revision = from.back().revision;
   from.pop_back();
   doc.committed = doc.scenario;
+  doc.committed_moves = doc.moves;
   ++doc.generation;
+}
+
+}  // namespace
+
+void commit_edit(Document& doc) {
+  if (!doc.edit_open) return;
+  doc.edit_open = false;
+  push_undo(doc);
+  doc.committed = doc.scenario;
+  doc.committed_moves = doc.moves;
+  doc.revision = doc.next_revision++;
+}
+
+void commit_move(Document& doc, const Perturbation& p) {
+  commit_edit(doc);
+  push_undo(doc);
+  add_move(doc.moves, p);
+  doc.committed = doc.scenario;
+  doc.committed_moves = doc.moves;
+  ++doc.generation;
+}
+
+bool clear_moves(Document& doc) {
+  commit_edit(doc);
+  if (doc.moves.empty()) return false;
+  push_undo(doc);
+  doc.moves.clear();
+  doc.committed = doc.scenario;
+  doc.committed_moves.clear();
+  ++doc.generation;
+  return true;
 }
 
 void undo(Document& doc) { swap_to(doc, doc.undo, doc.redo); }

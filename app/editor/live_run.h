@@ -5,7 +5,11 @@
 // Edits while running: a change of the aircraft set, a start, an initial heading,
 // dt or the seed restarts the run at t = 0 (the old state no longer matches the
 // scenario); any other change (targets, bias, speed, every model and opinion gain)
-// continues from the moment shown, with the history after it dropped.
+// continues from the moment shown, with the history after it dropped. Aircraft moved
+// by hand (perturbation.h) are applied at their step, in both runs.
+//
+// Playing from a moment of the history (scrubbed back, or after the end) replays the
+// recording, then simulates on from its end: nothing recorded is thrown away.
 #include <cstddef>
 #include <cstdint>
 #include <string>
@@ -15,6 +19,7 @@
 #include "core/recording.h"
 #include "core/simulation.h"
 #include "core/state.h"
+#include "perturbation.h"
 
 namespace sidestep::editor {
 
@@ -38,6 +43,7 @@ struct Keyframe {
 
 struct LiveRun {
   Scenario scenario, ghost_scenario;  // ghost: the same with opinions off
+  std::vector<Perturbation> moves;    // the document's, applied at their steps
   State state, ghost;
   StepWork work, ghost_work;
   RunHistory history;
@@ -49,19 +55,24 @@ struct LiveRun {
   double debt = 0.0;       // s of simulated time owed to the wall clock
   bool lagging = false;    // the last frame could not keep up with the speed
   bool ghost_on = true;    // step and record the ghost (off for crowds: it doubles the cost)
-  long long view = -1;     // sample shown; -1: follow the newest
+  long long view = -1;     // sample shown; -1: follow the newest (playing: replaying)
   std::uint64_t generation = ~0ull;  // document generation the run follows
 };
 
+// The simulation cannot go on: all arrived, the time limit, or it cannot run.
 bool finished(const LiveRun& r);
 std::size_t shown_sample(const LiveRun& r);
+double shown_time(const LiveRun& r);     // s
+double recorded_time(const LiveRun& r);  // s, the newest frame's
 
-// Follow an edited scenario (restart or continue, see above).
-void sync_scenario(LiveRun& r, const Scenario& s);
+// Follow an edited scenario and its moves (restart or continue, see above).
+void sync_scenario(LiveRun& r, const Scenario& s, const std::vector<Perturbation>& moves);
 void restart(LiveRun& r);
+// One sample on: the next recorded one while replaying, else one simulated.
 void step_once(LiveRun& r);
 // Play for a frame of wall_dt seconds, spending at most budget_s of wall time.
 void advance(LiveRun& r, double wall_dt, double budget_s);
+// Play from the moment shown; at the end of a finished run, replay from t = 0.
 void set_playing(LiveRun& r, bool playing);
 void scrub_to(LiveRun& r, std::size_t sample);
 

@@ -16,7 +16,9 @@ constexpr const char* kUsage =
     "  --screenshot FILE   after --frames frames (default 5), save the window as PNG, exit\n"
     "  --frames N          render N frames, then exit\n"
     "  --script FILE       play timed input events (docs/editor.md), then exit\n"
-    "  --size WxH          window size in pixels (default 1400x900)\n"
+    "  --size WxH          window size in pixels (default 1400x900 times the scale)\n"
+    "  --scale S           size of text and widgets (default: the screen's content scale,\n"
+    "                      e.g. 2 for Xft.dpi 192; 1 to 4)\n"
     "  --play              start the simulation at once\n"
     "  --stats             print frame-time statistics at exit\n"
     "  --help, --version\n\n"
@@ -36,7 +38,7 @@ int main(int argc, char** argv) {
   sidestep::editor::AppConfig config;
   try {
     const Options o({argv + 1, argv + argc}, {"--help", "-h", "--version", "--play", "--stats"},
-                    {"--screenshot", "--frames", "--script", "--size"});
+                    {"--screenshot", "--frames", "--script", "--size", "--scale"});
     if (o.has("--help") || o.has("-h")) {
       std::fputs(kUsage, stdout);
       return 0;
@@ -52,6 +54,11 @@ int main(int argc, char** argv) {
     else if (!config.screenshot_path.empty()) config.frames = 5;
     if (const auto size = o.value("--size"); size && !parse_size(*size, config.width, config.height))
       throw UsageError{"--size: expected WIDTHxHEIGHT, e.g. 1400x900 (200 to 16384 each)"};
+    config.exact_size = o.has("--size");
+    if (const auto scale = o.number("--scale", 1.0)) {
+      if (*scale > 4.0) throw UsageError{"--scale: at most 4"};
+      config.ui_scale = static_cast<float>(*scale);
+    }
     if (const auto script = o.value("--script")) {
       if (std::string error = sidestep::editor::load_script(*script, config.script); !error.empty())
         throw UsageError{error};

@@ -16,10 +16,15 @@ namespace {
 
 constexpr std::size_t kMaxSeries = 8;  // more aircraft: only the selected one is plotted
 
-// The map's colours (render/palette.h), so that a line matches its aircraft's label.
+// The map's colours (render/palette.h), so that a line matches its aircraft's label:
+// as they are on the white plot boxes, lightened for text on the dark panel.
 ImU32 im_colour(render::Rgba c) { return IM_COL32(c.r, c.g, c.b, c.a); }
 ImU32 series_colour(std::size_t i) { return im_colour(render::series_colour(i)); }
 ImU32 mode_colour(Mode m) { return im_colour(render::mode_colour(m)); }
+ImVec4 im_vec(render::Rgba t) { return ImVec4(t.r / 255.0f, t.g / 255.0f, t.b / 255.0f, 1.0f); }
+ImVec4 on_panel(render::Rgba c) { return im_vec(render::legible_on(c, render::palette::dark_panel, render::kLabelContrast)); }
+ImVec4 label_colour(std::size_t i) { return im_vec(render::series_colour_on_dark(i)); }
+constexpr ImU32 kAxisText = IM_COL32(200, 200, 200, 255);  // on the dark panel: 11.7:1
 
 std::vector<std::size_t> plotted_aircraft(const EditorState& e) {
   std::vector<std::size_t> ids;
@@ -49,20 +54,22 @@ PlotFrame begin_plot(const char* title, float width, float height, double t_end,
   const ImVec2 p = ImGui::GetCursorScreenPos();
   ImGui::Dummy(ImVec2(width, height));
   ImGui::EndGroup();
-  PlotFrame f{{p.x + 36, p.y + 2}, {p.x + width - 4, p.y + height - 14}, t_end, y_min, y_max};
+  // Room for the y labels on the left and the time labels below, in the font's size.
+  const float line = ImGui::GetTextLineHeight(), left = ImGui::CalcTextSize("-0.00").x + 4;
+  PlotFrame f{{p.x + left, p.y + 2}, {p.x + width - 4, p.y + height - line - 2}, t_end, y_min, y_max};
   ImDrawList* dl = ImGui::GetWindowDrawList();
   dl->AddRectFilled(f.lo, f.hi, IM_COL32(255, 255, 255, 255));
   dl->AddRect(f.lo, f.hi, IM_COL32(150, 150, 150, 255));
   char text[32];
   if (y_labels) {
     std::snprintf(text, sizeof text, "%.2g", y_max);
-    dl->AddText({p.x, f.lo.y - 2}, IM_COL32(200, 200, 200, 255), text);
+    dl->AddText({p.x, f.lo.y - 2}, kAxisText, text);
     std::snprintf(text, sizeof text, "%.2g", y_min);
-    dl->AddText({p.x, f.hi.y - 12}, IM_COL32(200, 200, 200, 255), text);
+    dl->AddText({p.x, f.hi.y - line}, kAxisText, text);
   }
   std::snprintf(text, sizeof text, "%.0f s", t_end);
-  dl->AddText({f.hi.x - 40, f.hi.y}, IM_COL32(200, 200, 200, 255), text);
-  dl->AddText({f.lo.x, f.hi.y}, IM_COL32(200, 200, 200, 255), "0");
+  dl->AddText({f.hi.x - ImGui::CalcTextSize(text).x, f.hi.y}, kAxisText, text);
+  dl->AddText({f.lo.x, f.hi.y}, kAxisText, "0");
   return f;
 }
 
@@ -159,21 +166,28 @@ void draw_plots(EditorState& e) {
       const float x0 = m.lo.x + static_cast<float>(px);
       dl->AddRectFilled({x0, y0}, {x0 + 1, y1}, mode_colour(h.live.mode[k * n + ids[c]]));
     }
+    // The name on a dark chip: legible on every mode colour of the bar.
     const std::string& name = e.doc.scenario.aircraft[ids[c]].name;
-    if (row >= 12) dl->AddText({m.lo.x + 3, y0}, IM_COL32(255, 255, 255, 255), name.c_str());
+    const ImVec2 size = ImGui::CalcTextSize(name.c_str());
+    if (row >= size.y) {
+      const render::Rgba bg = render::palette::dark_panel;
+      dl->AddRectFilled({m.lo.x + 2, y0 + 1}, {m.lo.x + size.x + 8, y0 + size.y + 1}, IM_COL32(bg.r, bg.g, bg.b, 215), 3.0f);
+      dl->AddText({m.lo.x + 5, y0 + 1}, ImGui::ColorConvertFloat4ToU32(label_colour(n > kMaxSeries ? 0 : ids[c])),
+                  name.c_str());
+    }
   }
   cursor(m, t_shown);
 
   // Legend: which colour is which aircraft and which mode.
   for (std::size_t c = 0; c < ids.size() && c < kMaxSeries; ++c) {
-    ImGui::TextColored(ImGui::ColorConvertU32ToFloat4(series_colour(n > kMaxSeries ? 0 : ids[c])),
-                       "%s", e.doc.scenario.aircraft[ids[c]].name.c_str());
+    ImGui::TextColored(label_colour(n > kMaxSeries ? 0 : ids[c]), "%s",
+                       e.doc.scenario.aircraft[ids[c]].name.c_str());
     ImGui::SameLine();
   }
   ImGui::TextDisabled("  modes:");
   for (Mode md : {Mode::cruising, Mode::avoiding, Mode::blocking, Mode::arrived}) {
     ImGui::SameLine();
-    ImGui::TextColored(ImGui::ColorConvertU32ToFloat4(mode_colour(md)), "%s", mode_name(md));
+    ImGui::TextColored(on_panel(render::mode_colour(md)), "%s", mode_name(md));
   }
 }
 

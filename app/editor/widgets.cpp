@@ -7,6 +7,7 @@
 
 #include "imgui.h"
 #include "imgui_stdlib.h"
+#include "ui_marks.h"
 
 namespace sidestep::editor {
 
@@ -34,6 +35,7 @@ bool edit_number(Document& doc, const char* label, double& value, ValueRange ran
   double v = value;
   const bool changed = ImGui::DragScalar(label, ImGuiDataType_Double, &v, drag_speed(value, range),
                                          &range.lo, &range.hi, format, kClamped);
+  mark_item(label);
   tooltip_for_last(tooltip);
   if (!changed || v == value || !std::isfinite(v)) return false;
   value = std::clamp(v, range.lo, range.hi);
@@ -47,6 +49,7 @@ bool edit_point(Document& doc, const char* label, Vec2& value, ValueRange range,
   const float speed = drag_speed(std::max(std::abs(value[0]), std::abs(value[1])), range);
   const bool changed = ImGui::DragScalarN(label, ImGuiDataType_Double, v, 2, speed, &range.lo,
                                           &range.hi, format, kClamped);
+  mark_item(label);
   tooltip_for_last(tooltip);
   if (!changed || (v[0] == value[0] && v[1] == value[1]) || !std::isfinite(v[0]) ||
       !std::isfinite(v[1]))
@@ -59,6 +62,7 @@ bool edit_point(Document& doc, const char* label, Vec2& value, ValueRange range,
 bool edit_flag(Document& doc, const char* label, bool& value, const char* tooltip) {
   bool v = value;
   const bool changed = ImGui::Checkbox(label, &v);
+  mark_item(label);
   tooltip_for_last(tooltip);
   if (!changed) return false;
   value = v;
@@ -72,6 +76,7 @@ bool edit_whole(Document& doc, const char* label, unsigned long long& value, con
   const ImU64 lo = 0, hi = std::numeric_limits<ImU64>::max();
   const bool changed = ImGui::DragScalar(label, ImGuiDataType_U64, &v, 1.0f, &lo, &hi, "%llu",
                                          ImGuiSliderFlags_AlwaysClamp);
+  mark_item(label);
   tooltip_for_last(tooltip);
   if (!changed || v == value) return false;
   value = v;
@@ -81,6 +86,7 @@ bool edit_whole(Document& doc, const char* label, unsigned long long& value, con
 
 bool edit_text(Document& doc, const char* label, std::string& value, const char* tooltip) {
   const bool changed = ImGui::InputText(label, &value);
+  mark_item(label);
   tooltip_for_last(tooltip);
   if (changed) note_change(doc);
   return changed;
@@ -102,6 +108,7 @@ bool edit_choice(Document& doc, const char* label, std::span<const std::string_v
     }
     ImGui::EndCombo();
   }
+  mark_item(label);
   tooltip_for_last(tooltip);
   if (!changed) return false;
   field.set(field.field, index);
@@ -114,7 +121,9 @@ bool edit_maybe_infinite(Document& doc, const char* label, double& value, double
   ImGui::PushID(label);
   bool finite = std::isfinite(value);
   bool changed = false;
-  if (ImGui::Checkbox("##finite", &finite)) {
+  const bool toggled = ImGui::Checkbox("##finite", &finite);
+  mark_item(std::string(label) + " finite");
+  if (toggled) {
     value = finite ? std::clamp(finite_default, range.lo, range.hi) : kInf;
     note_change(doc);
     changed = true;
@@ -139,7 +148,9 @@ bool edit_optional(Document& doc, const char* label, std::optional<double>& valu
   ImGui::PushID(label);
   bool set = value.has_value();
   bool changed = false;
-  if (ImGui::Checkbox("##set", &set)) {
+  const bool toggled = ImGui::Checkbox("##set", &set);
+  mark_item(std::string(label) + " set");
+  if (toggled) {
     if (set) value = std::clamp(default_value, range.lo, range.hi);
     else value.reset();
     note_change(doc);
