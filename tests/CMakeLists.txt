@@ -56,7 +56,7 @@ add_dependencies(sidestep_tests sidestep)
 
 # The editor's tests (under Xvfb), only where the editor is built.
 if(SIDESTEP_EDITOR)
-  add_executable(sidestep_editor_tests test_editor.cpp)
+  add_executable(sidestep_editor_tests test_editor.cpp test_editor_dialogs.cpp)
   sidestep_test_setup(sidestep_editor_tests)
   add_dependencies(sidestep_editor_tests sidestep-editor)
 endif()
