@@ -56,9 +56,9 @@ add_dependencies(sidestep_tests sidestep)
 
 # The editor's tests (under Xvfb), only where the editor is built.
 if(SIDESTEP_EDITOR)
-  add_executable(sidestep_editor_tests test_editor.cpp test_editor_dialogs.cpp)
+  add_executable(sidestep_editor_tests test_editor.cpp test_editor_dialogs.cpp test_editor_run.cpp)
   sidestep_test_setup(sidestep_editor_tests)
-  add_dependencies(sidestep_editor_tests sidestep-editor)
+  add_dependencies(sidestep_editor_tests sidestep-editor sidestep)  # they run `sidestep run` too
 endif()
 
 # The Python module's pytest files, one CTest test each, run by the interpreter the

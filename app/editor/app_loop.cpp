@@ -40,10 +40,17 @@ std::string sidestep_binary() {
   return ec ? std::string("sidestep") : (self.parent_path() / "sidestep").string();
 }
 
+// The left panel's width: its design width, but never more than a third of a small
+// window (a large scale on a small screen).
+float left_width(const EditorState& e, ImVec2 display) {
+  return std::min(kLeftPanelWidth * e.ui_scale, std::max(200.0f, display.x / 3));
+}
+
 // Where the panels and the map go for a window of this size.
 void lay_out(EditorState& e, const render::FontAtlas& font, ImVec2 display, float menu_height) {
-  const float s = e.ui_scale, left = kLeftPanelWidth * s;
-  const float bottom = (kRunBarHeight + (e.options.show_plots ? kPlotsHeight : 0.0f)) * s;
+  const float s = e.ui_scale, left = left_width(e, display);
+  const float plots = e.options.show_plots ? std::min(kPlotsHeight * s, display.y * 0.3f) : 0.0f;
+  const float bottom = kRunBarHeight * s + plots;
   set_map_area(e, font, left, menu_height, std::max(1.0f, display.x - left),
                std::max(1.0f, display.y - menu_height - bottom));
 }
@@ -60,7 +67,7 @@ void panel_window(const char* name, ImVec2 pos, ImVec2 size) {
 void draw_ui(EditorState& e) {
   draw_menu_bar(e);
   const ImGuiIO& io = ImGui::GetIO();
-  const float top = e.view.area_top, left = kLeftPanelWidth * e.ui_scale;
+  const float top = e.view.area_top, left = left_width(e, io.DisplaySize);
   // Left: tools, the aircraft and the inspector, each of a fixed height, then the
   // parameters in a region of their own that scrolls: selecting moves nothing.
   panel_window("Scenario", ImVec2(0, top), ImVec2(left, io.DisplaySize.y - top));
@@ -207,6 +214,9 @@ int run_app(const AppConfig& c) {
       e.run.generation = e.doc.generation;
       if (c.play && e.frame == 0) set_playing(e.run, true);
     }
+    // The mouse acts on what the last frame showed (an aircraft under the cursor is
+    // where the user saw it), then the run moves on.
+    handle_map_mouse(e);
     auto t0 = std::chrono::steady_clock::now();
     if (e.map.drag != DragKind::aircraft) advance(e.run, io.DeltaTime, kStepBudget);
     stats.simulate.push_back(ms_since(t0));
@@ -222,7 +232,6 @@ int run_app(const AppConfig& c) {
       e.run.ghost_on = true;
       restart(e.run);
     }
-    handle_map_mouse(e);
     handle_shortcuts(e);
     commit_when_idle(e, io.MouseDown[0] || io.MouseDown[1] || io.MouseDown[2], ImGui::IsAnyItemActive());
     clamp_selection(e);

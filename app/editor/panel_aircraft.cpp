@@ -18,7 +18,10 @@ namespace sidestep::editor {
 
 namespace {
 
-constexpr double kDegrees = 180.0 / 3.14159265358979323846;
+constexpr double kPi = 3.14159265358979323846;
+
+// rad -> degrees in [-180, 180).
+double degrees(double rad) { return std::remainder(rad, 2 * kPi) * 180.0 / kPi; }
 
 ImVec4 im_vec(render::Rgba c) { return ImVec4(c.r / 255.0f, c.g / 255.0f, c.b / 255.0f, c.a / 255.0f); }
 
@@ -46,9 +49,9 @@ void live_readout(const EditorState& e, std::size_t i) {
   ImGui::Text("attention u  %.3f 1/s  (%s u* = %.3f)", v.attention, v.attention > u_star ? "above" : "below",
               u_star);
   mark_item("live attention");
-  ImGui::Text("heading  %.1f\xC2\xB0    safe  %.1f\xC2\xB0", v.heading * kDegrees, v.safe * kDegrees);
+  ImGui::Text("heading  %.1f\xC2\xB0    safe  %.1f\xC2\xB0", degrees(v.heading), degrees(v.safe));
   mark_item("live heading");
-  ImGui::TextDisabled("desired  %.1f\xC2\xB0    nominal  %.1f\xC2\xB0", v.desired * kDegrees, v.nominal * kDegrees);
+  ImGui::TextDisabled("desired  %.1f\xC2\xB0    nominal  %.1f\xC2\xB0", degrees(v.desired), degrees(v.nominal));
   if (v.nearest >= 0) {
     const double r = e.run.scenario.model.radius;
     ImGui::Text("nearest");

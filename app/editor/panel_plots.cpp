@@ -50,7 +50,14 @@ struct PlotFrame {
 PlotFrame begin_plot(const char* title, float width, float height, double t_end, double y_min,
                      double y_max, bool y_labels = true) {
   ImGui::BeginGroup();
-  ImGui::TextUnformatted(title);
+  // The title, cut at the plot's width (a long one must not push the next plot away).
+  const ImVec2 at = ImGui::GetCursorScreenPos();
+  const float line_height = ImGui::GetTextLineHeight();
+  ImGui::Dummy(ImVec2(width, line_height));
+  ImDrawList* title_list = ImGui::GetWindowDrawList();
+  title_list->PushClipRect(at, {at.x + width, at.y + line_height}, true);
+  title_list->AddText(at, ImGui::GetColorU32(ImGuiCol_Text), title);
+  title_list->PopClipRect();
   const ImVec2 p = ImGui::GetCursorScreenPos();
   ImGui::Dummy(ImVec2(width, height));
   ImGui::EndGroup();
@@ -144,7 +151,7 @@ void draw_plots(EditorState& e) {
   cursor(z, t_shown);
   ImGui::SameLine();
 
-  PlotFrame u = begin_plot("attention u (dashed: u*, clipped at 4u*)", w, height, t_end, 0.0, u_max);
+  PlotFrame u = begin_plot("attention u (- - u*; up to 4u*)", w, height, t_end, 0.0, u_max);
   dashed_hline(u, u_star, IM_COL32(90, 90, 90, 255));
   plot_series(u, h, h.attention, ids, upto);
   cursor(u, t_shown);

@@ -174,8 +174,17 @@ void ScriptRunner::run_actions(EditorState& e, std::string& screenshot) {
       e.quit = true;
     } else if (a.verb == "note-mark") {
       const auto it = e.marks.shown.find(mark_name(arg));
-      if (it != e.marks.shown.end()) noted_[mark_name(arg)] = it->second;
-      else std::fprintf(stderr, "%s: note-mark: no item '%s' on screen\n", a.where.c_str(), arg.c_str()), ++failures_;
+      if (it != e.marks.shown.end()) {
+        noted_[mark_name(arg)] = it->second;
+        item_wait_ = 0;
+      } else if (++item_wait_ <= kItemWait) {
+        looking_ = true;  // not drawn yet (the first frame): this frame again
+        return;
+      } else {
+        std::fprintf(stderr, "%s: note-mark: no item '%s' on screen\n", a.where.c_str(), arg.c_str());
+        ++failures_;
+        item_wait_ = 0;
+      }
     } else if (a.verb == "wait-for") {
       std::string seen;
       const bool with_argument = a.args[0] == "time" || a.args[0] == "progress" || a.args[0] == "file";
@@ -209,6 +218,7 @@ bool ScriptRunner::condition(const EditorState& e, const ScriptAction& a, std::s
                 e.run.playing ? "playing" : "paused", finished(e.run) ? "finished" : "not finished");
   seen = text;
   if (what == "finished") return finished(e.run) && e.run.problem.empty();
+  if (what == "arrived") return e.run.problem.empty() && all_arrived(e.run.state);
   if (what == "playing") return e.run.playing;
   if (what == "paused") return !e.run.playing;
   if (what == "time") return shown_time(e.run) >= arg_number(a, 1);
@@ -335,10 +345,11 @@ bool ScriptRunner::expect(EditorState& e, const ScriptAction& a) {
     const auto& c = e.map.cursor;
     ok = c && (*c)[0] == arg_number(a, 1) && (*c)[1] == arg_number(a, 2);
     seen = c ? "cursor " + std::to_string((*c)[0]) + ", " + std::to_string((*c)[1]) : "no cursor on the map";
-  } else if (what == "move") {  // move K N X Y: the K-th move puts aircraft N at (X, Y)
+  } else if (what == "move") {  // move K N X Y [TOL]: the K-th move puts aircraft N at (X, Y)
     const std::size_t k = static_cast<std::size_t>(arg_number(a, 1));
     ok = k < e.doc.moves.size() && e.doc.moves[k].aircraft == static_cast<std::size_t>(arg_number(a, 2)) &&
-         e.doc.moves[k].position == Vec2{arg_number(a, 3), arg_number(a, 4)};
+         std::abs(e.doc.moves[k].position[0] - arg_number(a, 3)) <= arg_number(a, 5) &&
+         std::abs(e.doc.moves[k].position[1] - arg_number(a, 4)) <= arg_number(a, 5);
     seen = std::to_string(e.doc.moves.size()) + " moves";
     if (k < e.doc.moves.size())
       seen += ", this one: aircraft " + std::to_string(e.doc.moves[k].aircraft) + " to (" +
@@ -359,9 +370,6 @@ bool ScriptRunner::expect(EditorState& e, const ScriptAction& a) {
     } else {
       seen = "no such move";
     }
-  } else if (what == "arrived") {
-    ok = e.run.problem.empty() && all_arrived(e.run.state);
-    seen = "not all arrived";
   } else if (what == "scale") {
     ok = std::abs(e.ui_scale - arg_number(a, 1)) < 1e-3;
     seen = "scale " + std::to_string(e.ui_scale);
