@@ -140,13 +140,11 @@ TEST(EditorRun, TheCursorsCoordinatesAreShownAsAClickWouldPlaceThem) {
   EditorDir dir;
   ASSERT_EQ(dir.run(kScenarios + "/symmetric.toml",
                     "move world 3.01 -4.02\n"
-                    "expect cursor 3 -4\n"
+                    "expect cursor 3 -4           # rounded to the view's step, as a click\n"
                     "move item d damping\n"
-                    "expect no-cursor-check\n"),
-            1);
-  EXPECT_NE(dir.err().find("expect no-cursor-check failed"), std::string::npos) << "only the last line fails: "
-                                                                                  << dir.err();
-  EXPECT_EQ(dir.err().find("expect cursor"), std::string::npos) << dir.err();
+                    "expect no-cursor             # over a panel: no map coordinates\n"),
+            0)
+      << dir.err();
 }
 
 TEST(EditorRun, DraggingAParameterPastItsRangeKeepsTheScenarioRunnable) {

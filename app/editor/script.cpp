@@ -345,6 +345,9 @@ bool ScriptRunner::expect(EditorState& e, const ScriptAction& a) {
     const auto& c = e.map.cursor;
     ok = c && (*c)[0] == arg_number(a, 1) && (*c)[1] == arg_number(a, 2);
     seen = c ? "cursor " + std::to_string((*c)[0]) + ", " + std::to_string((*c)[1]) : "no cursor on the map";
+  } else if (what == "no-cursor") {
+    ok = !e.map.cursor;
+    seen = "cursor shown";
   } else if (what == "move") {  // move K N X Y [TOL]: the K-th move puts aircraft N at (X, Y)
     const std::size_t k = static_cast<std::size_t>(arg_number(a, 1));
     ok = k < e.doc.moves.size() && e.doc.moves[k].aircraft == static_cast<std::size_t>(arg_number(a, 2)) &&
