@@ -184,8 +184,7 @@ int run_app(const AppConfig& c) {
   while (!e.quit) {
     // Idle and paused: sleep until an event (or 0.25 s, for ImGui's timers) instead of
     // redrawing as fast as llvmpipe allows.
-    if (!c.headless && !e.run.playing && !e.video.running) glfwWaitEventsTimeout(0.25);
-    else glfwPollEvents();
+    window->wait_or_poll(c.headless || e.run.playing || e.video.running, 0.25);
     const auto frame_start = std::chrono::steady_clock::now();  // work only, not waiting
     if (glfwWindowShouldClose(window->glfw())) {
       glfwSetWindowShouldClose(window->glfw(), GLFW_FALSE);
@@ -196,6 +195,7 @@ int run_app(const AppConfig& c) {
       open_dropped(e, dropped);
     ImGui_ImplOpenGL3_NewFrame();
     ImGui_ImplGlfw_NewFrame();
+    window->apply_mouse_buttons();
     if (script.active()) script.feed_input(e, window->inbox());
     window->apply_key_taps();
     begin_marks(e.marks);

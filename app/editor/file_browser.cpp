@@ -69,6 +69,7 @@ void enter_folder(FileBrowser& b, const std::string& folder) {
   b.folder = p.string();
   b.listing = list_folder(b.folder, wanted_extensions(b.purpose));
   b.replace.clear();
+  b.clicked.clear();
 }
 
 std::string chosen_path(const FileBrowser& b) {

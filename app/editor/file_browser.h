@@ -24,6 +24,7 @@ struct FileBrowser {
   bool compare = true;     // export: filter only vs opinions side by side
   int width = 1280, height = 720;  // export: px
   bool focus_name = false; // put the keyboard in the field on the next frame
+  std::string clicked;     // the entry clicked last: a double-click counts only on it
 };
 
 // ".toml" for open and save as, ".png" for screenshots, ".mp4" and ".png" for video.

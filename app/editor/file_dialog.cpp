@@ -87,9 +87,12 @@ void folder_list(EditorState& e, float height) {
     const bool picked = b.name == f;
     if (ImGui::Selectable(f.c_str(), picked,
                           ImGuiSelectableFlags_DontClosePopups | ImGuiSelectableFlags_AllowDoubleClick)) {
-      b.name = f;
+      // The first click of a double-click must have been on this file too (not on the
+      // folder that was here before it was entered).
+      const bool twice = ImGui::IsMouseDoubleClicked(0) && b.clicked == f;
+      b.name = b.clicked = f;
       b.replace.clear();
-      if (ImGui::IsMouseDoubleClicked(0)) take(e);
+      if (twice) take(e);
     }
     mark_item(f);
   }
@@ -109,9 +112,10 @@ void recent_list(EditorState& e, float height) {
                               fs::path(p).parent_path().filename().string() + "/##" + p;
     if (ImGui::Selectable(label.c_str(), b.name == p,
                           ImGuiSelectableFlags_DontClosePopups | ImGuiSelectableFlags_AllowDoubleClick)) {
-      b.name = p;
+      const bool twice = ImGui::IsMouseDoubleClicked(0) && b.clicked == p;
+      b.name = b.clicked = p;
       b.replace.clear();
-      if (ImGui::IsMouseDoubleClicked(0)) take(e);
+      if (twice) take(e);
     }
     mark_item("recent " + fs::path(p).filename().string());
     if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", p.c_str());

@@ -140,7 +140,7 @@ void ScriptRunner::feed_input(const EditorState& e, WindowInbox& inbox) {
   io.MousePos = ImVec2(mouse_x_, mouse_y_);
   for (int b = 0; b < 3; ++b) io.MouseDown[b] = down[b];
   // However slow the frames (a loaded machine), a scripted double-click is one.
-  io.MouseDoubleClickTime = f.double_click ? 1e6f : 0.30f;
+  if (f.double_click) io.MouseDoubleClickTime = 1e6f;
   io.MouseWheel += f.wheel;
   if (!f.text.empty()) io.AddInputCharactersUTF8(f.text.c_str());
   if (f.key >= 0) inbox.taps.push_back({f.key, (f.ctrl ? GLFW_MOD_CONTROL : 0) | (f.shift ? GLFW_MOD_SHIFT : 0)});

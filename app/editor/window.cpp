@@ -28,10 +28,18 @@ void on_drop(GLFWwindow* w, int count, const char** paths) {
   for (int k = 0; k < count; ++k) inbox_of(w).dropped.emplace_back(paths[k]);
 }
 
-// Installed before ImGui's, which calls it first and then updates io.KeysDown.
+// Installed before ImGui's, which calls these first and then updates io.
 void on_key(GLFWwindow* w, int key, int, int action, int mods) {
   if (action == GLFW_PRESS && key >= 0) inbox_of(w).taps.push_back({key, mods});
+  inbox_of(w).input = true;
 }
+void on_button(GLFWwindow* w, int button, int action, int) {
+  if (button >= 0 && button < 3) inbox_of(w).buttons.push_back({button, action == GLFW_PRESS});
+  inbox_of(w).input = true;
+}
+void on_scroll(GLFWwindow* w, double, double) { inbox_of(w).input = true; }
+void on_char(GLFWwindow* w, unsigned) { inbox_of(w).input = true; }
+void on_motion(GLFWwindow* w, double, double) { inbox_of(w).input = true; }
 
 void style_for(float scale) {
   ImGui::StyleColorsDark();
@@ -66,6 +74,10 @@ std::unique_ptr<AppWindow> AppWindow::open(const WindowOptions& o, std::string& 
   glfwSetWindowUserPointer(w->window_, &w->inbox_);
   glfwSetDropCallback(w->window_, on_drop);
   glfwSetKeyCallback(w->window_, on_key);
+  glfwSetMouseButtonCallback(w->window_, on_button);
+  glfwSetScrollCallback(w->window_, on_scroll);
+  glfwSetCharCallback(w->window_, on_char);
+  glfwSetCursorPosCallback(w->window_, on_motion);
 
   // HiDPI: the content scale says how many pixels a UI unit wants (X11: Xft.dpi / 96);
   // where the framebuffer is already larger than the window (macOS), that part is the
@@ -110,6 +122,22 @@ AppWindow::~AppWindow() {
   if (glfw_) glfwTerminate();
 }
 
+void AppWindow::apply_mouse_buttons() {
+  ImGuiIO& io = ImGui::GetIO();
+  bool seen[3] = {false, false, false};
+  for (auto it = inbox_.buttons.begin(); it != inbox_.buttons.end();) {
+    if (seen[it->button]) {
+      ++it;
+      continue;
+    }
+    seen[it->button] = true;
+    io.MouseDown[it->button] = it->down;
+    it = inbox_.buttons.erase(it);
+  }
+  // A double-click's second press reaches ImGui a frame or two late: allow for them.
+  io.MouseDoubleClickTime = 0.30f + 2.0f * io.DeltaTime;
+}
+
 void AppWindow::apply_key_taps() {
   ImGuiIO& io = ImGui::GetIO();
   // Modifiers from the keys really down (a tap's modifiers last one frame).
@@ -129,5 +157,15 @@ void AppWindow::apply_key_taps() {
 }
 
 std::vector<std::string> AppWindow::take_dropped() { return std::exchange(inbox_.dropped, {}); }
+
+void AppWindow::wait_or_poll(bool busy, double timeout_s) {
+  if (busy || eager_frames_ > 0 || !inbox_.buttons.empty()) {
+    glfwPollEvents();
+    --eager_frames_;
+  } else {
+    glfwWaitEventsTimeout(timeout_s);
+  }
+  if (std::exchange(inbox_.input, false)) eager_frames_ = 3;
+}
 
 }  // namespace sidestep::editor
