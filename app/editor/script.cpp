@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdint>
 #include <cstdlib>
 #include <filesystem>
 #include <sstream>
@@ -23,7 +24,7 @@ namespace sidestep::editor {
 namespace {
 
 constexpr long long kDefaultWait = 600;  // frames a wait-for waits at most
-constexpr long long kItemWait = 120;     // frames a command waits for its item to show up
+constexpr long long kItemWait = 30;      // frames a command waits for its item to show up
 
 std::string joined(const std::vector<std::string>& words, std::size_t from = 0) {
   std::string out;
@@ -90,6 +91,12 @@ bool ends_with(const std::string& text, const std::string& tail) {
 
 double arg_number(const ScriptAction& a, std::size_t i) {
   return i < a.args.size() ? std::strtod(a.args[i].c_str(), nullptr) : 0.0;
+}
+
+// An index argument; anything but a whole number from 0 is "none" (SIZE_MAX).
+std::size_t arg_index(const ScriptAction& a, std::size_t i) {
+  const double v = arg_number(a, i);
+  return v >= 0 && v < 1e9 && v == std::floor(v) ? static_cast<std::size_t>(v) : SIZE_MAX;
 }
 
 const char* dialog_name(const EditorState& e) {
@@ -304,11 +311,11 @@ bool ScriptRunner::expect(EditorState& e, const ScriptAction& a) {
     seen = std::to_string(e.doc.moves.size()) + " moves";
   } else if (what == "position") {
     Vec2 p{0, 0};
-    const bool drawn = shown_position(e, static_cast<std::size_t>(arg_number(a, 1)), p);
+    const bool drawn = shown_position(e, arg_index(a, 1), p);
     ok = drawn && std::hypot(p[0] - arg_number(a, 2), p[1] - arg_number(a, 3)) <= arg_number(a, 4);
     seen = "at (" + std::to_string(p[0]) + ", " + std::to_string(p[1]) + ")";
   } else if (what == "start") {
-    const std::size_t i = static_cast<std::size_t>(arg_number(a, 1));
+    const std::size_t i = arg_index(a, 1);
     ok = i < s.aircraft.size() && s.aircraft[i].start == Vec2{arg_number(a, 2), arg_number(a, 3)};
     char text[96];
     if (i < s.aircraft.size()) std::snprintf(text, sizeof text, "start [%.17g, %.17g]", s.aircraft[i].start[0], s.aircraft[i].start[1]);
@@ -328,7 +335,7 @@ bool ScriptRunner::expect(EditorState& e, const ScriptAction& a) {
     seen = now == e.marks.shown.end() ? "not on screen" : "at y " + std::to_string(now->second.y0) +
                (then == noted_.end() ? " (never noted)" : ", noted at y " + std::to_string(then->second.y0));
   } else if (what == "live") {  // live N FIELD VALUE [TOL]: what the inspector reads
-    const LiveValues v = live_values(e.run, static_cast<std::size_t>(arg_number(a, 1)));
+    const LiveValues v = live_values(e.run, arg_index(a, 1));
     const std::string field = a.args.size() > 2 ? a.args[2] : "";
     if (field == "mode") {
       ok = v.valid && a.args.size() > 3 && a.args[3] == mode_name(v.mode);
@@ -349,8 +356,8 @@ bool ScriptRunner::expect(EditorState& e, const ScriptAction& a) {
     ok = !e.map.cursor;
     seen = "cursor shown";
   } else if (what == "move") {  // move K N X Y [TOL]: the K-th move puts aircraft N at (X, Y)
-    const std::size_t k = static_cast<std::size_t>(arg_number(a, 1));
-    ok = k < e.doc.moves.size() && e.doc.moves[k].aircraft == static_cast<std::size_t>(arg_number(a, 2)) &&
+    const std::size_t k = arg_index(a, 1);
+    ok = k < e.doc.moves.size() && e.doc.moves[k].aircraft == arg_index(a, 2) &&
          std::abs(e.doc.moves[k].position[0] - arg_number(a, 3)) <= arg_number(a, 5) &&
          std::abs(e.doc.moves[k].position[1] - arg_number(a, 4)) <= arg_number(a, 5);
     seen = std::to_string(e.doc.moves.size()) + " moves";
@@ -358,12 +365,12 @@ bool ScriptRunner::expect(EditorState& e, const ScriptAction& a) {
       seen += ", this one: aircraft " + std::to_string(e.doc.moves[k].aircraft) + " to (" +
               std::to_string(e.doc.moves[k].position[0]) + ", " + std::to_string(e.doc.moves[k].position[1]) + ")";
   } else if (what == "moved-at") {  // moved-at K: the history shows the K-th move at its step
-    const std::size_t k = static_cast<std::size_t>(arg_number(a, 1));
+    const std::size_t k = arg_index(a, 1);
     const RunHistory& h = e.run.history;
     if (k < e.doc.moves.size()) {
       const Perturbation& m = e.doc.moves[k];
       const auto at = std::lower_bound(h.step.begin(), h.step.end(), m.step);
-      if (at != h.step.end() && *at == m.step) {
+      if (at != h.step.end() && *at == m.step && m.aircraft < h.live.aircraft) {
         const std::size_t i = h.live.at(static_cast<std::size_t>(at - h.step.begin()), m.aircraft);
         ok = std::abs(h.live.x[i] - m.position[0]) < 1e-4 && std::abs(h.live.y[i] - m.position[1]) < 1e-4;
         seen = "recorded at (" + std::to_string(h.live.x[i]) + ", " + std::to_string(h.live.y[i]) + ")";

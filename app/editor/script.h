@@ -84,7 +84,7 @@ class ScriptRunner {
   // After the layout: this frame's commands. screenshot: a path to save the window to.
   void run_actions(EditorState& e, std::string& screenshot);
   // At the end of the frame: on to the next one, unless a wait-for holds or the
-  // frame's item has not shown up yet (a command waits up to 120 frames for it).
+  // frame's item has not shown up yet (a command waits up to 30 frames for it).
   void end_frame();
   int failures() const { return failures_; }  // expectations that failed
 
