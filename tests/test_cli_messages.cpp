@@ -163,3 +163,27 @@ TEST_F(CliMessages, ProgressLinesOnlyWhenAskedFor) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST_F(CliMessages, ReproduceNamesEveryFigureAndTheReport) {
+  const Output o = sidestep("reproduce --quick --threads 2 --out " + path("repro"));
+  ASSERT_EQ(o.code, 0) << o.err;
+  const std::string report = slurp(dir / "repro" / "REPORT.md");
+  int figures = 0;
+  for (std::size_t at = report.find("]("); at != std::string::npos; at = report.find("](", at + 2)) {
+    const std::string file = report.substr(at + 2, report.find(')', at) - at - 2);
+    if (file.size() < 4 || file.substr(file.size() - 4) != ".png") continue;
+    ++figures;
+    EXPECT_TRUE(fs::exists(dir / "repro" / file)) << file;
+    EXPECT_EQ(lines_with(o.err, "sidestep reproduce: wrote " + path("repro") + "/" + file + " (figure)"), 1) << file;
+  }
+  EXPECT_GT(figures, 10);
+  EXPECT_EQ(lines_with(o.err, "sidestep reproduce: wrote " + path("repro") + "/REPORT.md (the report, with its " +
+                                  std::to_string(figures) + " figures"),
+            1)
+      << o.err;
+  EXPECT_THAT(o.out, Not(HasSubstr("wrote")));
+}
+
+}  // namespace
