@@ -52,6 +52,7 @@ def test_an_mp4_has_every_frame(tmp):
     (dict(ghost=True, compare=True), "ghost draws one panel"),
     (dict(select=2), "select: the scenario has 2 aircraft"),
     (dict(path="missing/dir/x.png"), "cannot write"),
+    (dict(time=1000.0), "time 1000: past the end of the run, which lasts"),
 ])
 def test_bad_requests_raise_and_leave_nothing(kwargs, part, tmp):
     path = tmp / kwargs.pop("path", "x.png")
