@@ -7,6 +7,7 @@
 #include "core/param_doc.h"
 #include "core/scenario_io.h"
 #include "options.h"
+#include "output_note.h"
 
 namespace sidestep::app {
 
@@ -22,6 +23,7 @@ aircraft.N.KEY=VALUE and aircraft.N.start_x / start_y / target_x / target_y.
 options:
   --markdown     the key table of docs/scenario-format.md
   --update FILE  replace the generated key table in FILE (between its marker lines)
+  --quiet        no "wrote" line on stderr
   --help         this text
 )";
 
@@ -37,7 +39,7 @@ std::string read_text(const std::string& path) {
 
 int keys_command(const Args& args) {
   try {
-    const Options opt(args, {"--help", "--markdown"}, {"--update"});
+    const Options opt(args, {"--help", "--markdown", "--quiet"}, {"--update"});
     if (opt.has("--help")) {
       std::fputs(kHelp, stdout);
       return 0;
@@ -47,6 +49,7 @@ int keys_command(const Args& args) {
       const auto updated = with_generated_part(read_text(*file), params_markdown());
       if (!updated) throw UsageError{*file + ": no generated key table (its marker lines are missing)"};
       if (const std::string e = write_file_atomically(*file, *updated); !e.empty()) throw UsageError{e};
+      note_written("keys", *file, "its generated key table", opt.has("--quiet"));
       return 0;
     }
     std::fputs((opt.has("--markdown") ? params_markdown() : params_listing()).c_str(), stdout);

@@ -67,7 +67,7 @@ int lines_with(const std::string& text, const std::string& what) {
 }
 
 TEST_F(CliMessages, HelpCommandIsTheCommandsOwnHelp) {
-  for (const char* cmd : {"run", "render", "sweep", "merge", "map", "reproduce", "bifurcation", "bench"}) {
+  for (const char* cmd : {"run", "render", "sweep", "merge", "map", "reproduce", "bifurcation", "bench", "keys"}) {
     const Output a = sidestep(std::string("help ") + cmd), b = sidestep(std::string(cmd) + " --help");
     EXPECT_EQ(a.code, 0) << cmd;
     EXPECT_EQ(a.out, b.out) << cmd;
@@ -121,7 +121,10 @@ TEST_F(CliMessages, EveryFileWrittenIsNamedOnceOnStderr) {
       {"render " + sym + " --width 320 --height 200 --out " + path("r.png"), {path("r.png")}},
       {"bifurcation --steps 20 --json " + path("b.json") + " --out " + path("b.png"),
        {path("b.json"), path("b.png")}},
+      {"keys --update " + path("format.md"), {path("format.md")}},
   };
+  // keys --update rewrites the generated table of a copy of docs/scenario-format.md.
+  std::ofstream(dir / "format.md") << slurp(fs::path(SIDESTEP_DOCS) / "scenario-format.md");
   for (const Case& c : cases) {
     const Output o = sidestep(c.args);
     ASSERT_EQ(o.code, 0) << c.args << "\n" << o.err;

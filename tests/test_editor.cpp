@@ -146,7 +146,7 @@ TEST(Editor, BadArgumentsAndScriptsExitTwoWithTheirLine) {
   const fs::path err = dir.path / "err.txt";
   EXPECT_EQ(exit_code(editor + "--script " + script.string() + " 2>" + err.string()), 2);
   EXPECT_NE(read_text(err).find("bad.script:2"), std::string::npos) << read_text(err);
-  dir.write("bad2.script", "drag item d damping by 5 5\n");
+  dir.write("bad2.script", "drag item damping by 5 5\n");
   EXPECT_EQ(exit_code(editor + "--script " + (dir.path / "bad2.script").string() + " 2>" + err.string()), 2);
   EXPECT_NE(read_text(err).find("bad2.script:1: expected '->'"), std::string::npos) << read_text(err);
 }

@@ -113,11 +113,11 @@ TEST(EditorRun, TheInspectorReadsTheScrubbedMomentAsTheRunWritesItAndMovesNothin
                 a2[10].c_str(), a2[8].c_str(), a2[9].c_str(), a2[4].c_str(), a2[7].c_str(), a2[2].c_str(),
                 a2[3].c_str(), distance);
   ASSERT_EQ(dir.run(kScenarios + "/symmetric.toml",
-                    "note-mark d damping\n"
+                    "note-mark damping\n"
                     "note-mark timeline\n"
                     "click item list A2              # selecting fills the inspector\n"
                     "expect selected 1\n"
-                    "expect mark-unmoved d damping   # ... and moves nothing below it\n"
+                    "expect mark-unmoved damping   # ... and moves nothing below it\n"
                     "expect mark-unmoved timeline\n"
                     "key escape\n"
                     "expect selected none\n"
@@ -129,7 +129,7 @@ TEST(EditorRun, TheInspectorReadsTheScrubbedMomentAsTheRunWritesItAndMovesNothin
                     "scrub 12.105\n"
                     "expect time 12.09 12.11\n"
                     "click item list A2\n"
-                    "expect mark-unmoved d damping\n" +
+                    "expect mark-unmoved damping\n" +
                         std::string(expectations) + "screenshot " + (dir.path / "inspector.png").string() + "\n"),
             0)
       << dir.err() << expectations;
@@ -141,7 +141,7 @@ TEST(EditorRun, TheCursorsCoordinatesAreShownAsAClickWouldPlaceThem) {
   ASSERT_EQ(dir.run(kScenarios + "/symmetric.toml",
                     "move world 3.01 -4.02\n"
                     "expect cursor 3 -4           # rounded to the view's step, as a click\n"
-                    "move item d damping\n"
+                    "move item damping\n"
                     "expect no-cursor             # over a panel: no map coordinates\n"),
             0)
       << dir.err();
@@ -151,10 +151,14 @@ TEST(EditorRun, DraggingAParameterPastItsRangeKeepsTheScenarioRunnable) {
   if (!have_xvfb()) GTEST_SKIP() << "xvfb-run is not installed";
   EditorDir dir;
   ASSERT_EQ(dir.run(kScenarios + "/blocking.toml",
-                    "drag item d damping -> by -600 0 20    # far past d's lower bound\n"
+                    "drag item damping -> by -600 0 20    # far past d's lower bound\n"
                     "expect can-run\n"
-                    "drag item k2 attention offset -> by -600 0 20\n"
+                    "expect value opinion.damping 1e-300 2.999   # smaller, and still > 0\n"
+                    "drag item k2 -> by -600 0 20\n"
                     "expect can-run\n"
+                    "click item Opinions                    # fold two sections: dt comes in view\n"
+                    "click item Model\n"
+                    "click item Simulation\n"
                     "drag item dt -> by 900 0 20\n"
                     "expect can-run\n"),
             0)

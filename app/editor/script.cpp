@@ -129,10 +129,14 @@ void ScriptRunner::feed_input(const EditorState& e, WindowInbox& inbox) {
     if (ok && p.to.coord == Coord::by) bx = ax + static_cast<float>(p.to.x), by = ay + static_cast<float>(p.to.y);
     else if (ok && p.to.coord != Coord::none) ok = resolve(p.to, e, bx, by, why);
     const bool item = p.from.coord == Coord::item || p.to.coord == Coord::item;
-    if (!ok && item && ++item_wait_ <= kItemWait) {  // e.g. a menu item, shown a frame later
+    const std::string& name = p.from.coord == Coord::item ? p.from.item : p.to.item;
+    if (!ok && item && name == missing_item_) {  // the rest of a command whose item never came
+      down[0] = down[1] = down[2] = false;
+    } else if (!ok && item && ++item_wait_ <= kItemWait) {  // e.g. a menu item, shown a frame later
       looking_ = true;
       down[0] = down[1] = down[2] = false;
     } else if (ok) {
+      missing_item_.clear();
       item_wait_ = 0;
       const float t = static_cast<float>(p.t);
       // Whole pixels, as a real pointer gives (ImGui floors the position).
@@ -141,6 +145,7 @@ void ScriptRunner::feed_input(const EditorState& e, WindowInbox& inbox) {
       std::fprintf(stderr, "script frame %zu: %s\n", cursor_, why.c_str());
       ++failures_;
       item_wait_ = 0;
+      if (item) missing_item_ = name;
       down[0] = down[1] = down[2] = false;
     }
   }

@@ -97,6 +97,7 @@ class ScriptRunner {
   bool looking_ = false;       // this frame's item is not on screen yet: this frame again
   long long held_frames_ = 0;
   long long item_wait_ = 0;    // frames waited for an item to show up
+  std::string missing_item_;   // an item that never showed up: its command's other frames skip it
   float mouse_x_ = -1, mouse_y_ = -1;
   int failures_ = 0;
   std::map<std::string, MarkRect> noted_;  // note-mark

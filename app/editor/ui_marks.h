@@ -1,5 +1,5 @@
 #pragma once
-// Where named widgets were drawn, so that a script can click "File" or drag "d damping"
+// Where named widgets were drawn, so that a script can click "File" or drag "damping"
 // wherever the layout put them: tests go through the same mouse path as a user, and do
 // not break when a font size or a panel moves. Widgets record themselves with
 // mark_item() after they are drawn; ImGui's io.UserData points at the frame's UiMarks.
@@ -25,7 +25,7 @@ struct UiMarks {
 void begin_marks(UiMarks& m);
 // Records the last ImGui item under its label (see mark_name), if it is visible.
 void mark_item(std::string_view label);
-// "d  damping##x" -> "d damping": no ImGui id suffix, single spaces, trimmed.
+// "ghost:  filter only##x" -> "ghost: filter only": no ImGui id suffix, single spaces, trimmed.
 std::string mark_name(std::string_view label);
 // The centre of a mark on screen.
 std::optional<ScreenPoint> find_mark(const UiMarks& m, std::string_view name);
