@@ -3,7 +3,7 @@
 // inspector's live readout, read from the recorded history.
 #include <cstddef>
 
-#include "core/simulation.h"
+#include "core/step_output.h"
 #include "live_run.h"
 
 namespace sidestep::editor {
