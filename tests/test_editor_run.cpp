@@ -155,12 +155,18 @@ TEST(EditorRun, DraggingAParameterPastItsRangeKeepsTheScenarioRunnable) {
                     "expect can-run\n"
                     "expect value opinion.damping 1e-300 2.999   # smaller, and still > 0\n"
                     "drag item k2 -> by -600 0 20\n"
-                    "expect can-run\n"
+                    "expect can-run                         # k2 > 0 still ...\n"
+                    "expect value opinion.k2 0 1e-300       # ... at the bound: clamped there\n"
                     "click item Opinions                    # fold two sections: dt comes in view\n"
                     "click item Model\n"
                     "click item Simulation\n"
                     "drag item dt -> by 900 0 20\n"
-                    "expect can-run\n"),
+                    "expect value sim.dt 0.011 1e300        # larger\n"
+                    "expect can-run\n"
+                    "drag item dt -> by -3000 0 30          # and back past 0\n"
+                    "expect can-run\n"
+                    "expect value sim.dt 0 1e-300\n"
+                    "expect value aircraft.0.start_x 10 10  # the aircraft did not move\n"),
             0)
       << dir.err();
 }

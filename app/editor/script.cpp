@@ -8,12 +8,13 @@
 #include <cstdint>
 #include <cstdlib>
 #include <filesystem>
-#include <sstream>
+#include <type_traits>
+#include <variant>
 
 #define GLFW_INCLUDE_NONE  // only the modifier bits
 #include <GLFW/glfw3.h>
 
-#include "core/scenario_io.h"
+#include "core/param_table.h"
 #include "editing.h"
 #include "imgui.h"
 #include "live_values.h"
@@ -68,21 +69,27 @@ bool resolve(const ScriptPoint& p, const EditorState& e, float& x, float& y, std
   return false;
 }
 
-// "opinion.damping" read from the scenario as the file would say it.
+// The number a key names in s, spelled as --set spells it ("opinion.damping",
+// "sim.dt", "aircraft.1.start_x"); nothing for other keys or an absent value.
 std::optional<double> scenario_value(const Scenario& s, const std::string& key) {
-  const auto dot = key.find('.');
-  if (dot == std::string::npos) return std::nullopt;
-  std::string section = "[";  // (not "[" + ...: GCC 12 warns falsely)
-  section += key.substr(0, dot);
-  section += "]";
-  const std::string name = key.substr(dot + 1);
-  std::istringstream in(to_toml(s));
-  bool inside = false;
-  for (std::string line; std::getline(in, line);) {
-    if (!line.empty() && line[0] == '[') inside = line == section;
-    else if (inside && line.rfind(name + " = ", 0) == 0) return std::strtod(line.c_str() + name.size() + 3, nullptr);
-  }
-  return std::nullopt;
+  const auto path = find_param(key);
+  if (!path) return std::nullopt;
+  const bool of_aircraft = path->param->section == Section::aircraft;
+  if (of_aircraft && (!path->aircraft || *path->aircraft >= s.aircraft.size())) return std::nullopt;
+  return std::visit(
+      [&](const auto& field) -> std::optional<double> {
+        using Field = std::remove_cvref_t<decltype(field)>;
+        if constexpr (std::is_same_v<Field, const double*> || std::is_same_v<Field, const unsigned long long*>)
+          return static_cast<double>(*field);
+        else if constexpr (std::is_same_v<Field, const std::optional<double>*>)
+          return *field;
+        else if constexpr (std::is_same_v<Field, const Vec2*>)
+          return path->component < 0 ? std::nullopt
+                                     : std::optional<double>((*field)[static_cast<std::size_t>(path->component)]);
+        else
+          return std::nullopt;
+      },
+      path->param->const_field(s, path->aircraft.value_or(0)));
 }
 
 bool ends_with(const std::string& text, const std::string& tail) {
@@ -328,7 +335,9 @@ bool ScriptRunner::expect(EditorState& e, const ScriptAction& a) {
   } else if (what == "value") {
     const auto v = a.args.size() > 1 ? scenario_value(s, a.args[1]) : std::nullopt;
     ok = v && *v >= arg_number(a, 2) && *v <= arg_number(a, 3);
-    seen = v ? a.args[1] + " = " + std::to_string(*v) : "no such key";
+    char text[32];
+    if (v) std::snprintf(text, sizeof text, "%.17g", *v);
+    seen = v ? a.args[1] + " = " + text : "no number of this scenario has that key";
   } else if (what == "selected") {
     ok = rest == (e.selected < 0 ? "none" : std::to_string(e.selected));
     seen = "selected " + std::to_string(e.selected);
