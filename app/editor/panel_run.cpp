@@ -81,8 +81,8 @@ void draw_run_controls(EditorState& e) {
     ImGui::TextDisabled("(replaying the recording)");
   } else if (finished(r)) {
     ImGui::SameLine();
-    ImGui::TextDisabled(all_arrived(r.state) ? "(all arrived: Space replays, R restarts)"
-                                             : "(time limit: Space replays, R restarts)");
+    ImGui::TextDisabled(all_arrived(r.state) ? "(all arrived: Space replays)"
+                                             : "(time limit: Space replays)");
   }
   if (r.lagging) {
     ImGui::SameLine();
