@@ -2,51 +2,17 @@
 #include <gtest/gtest.h>
 #include <gmock/gmock.h>
 
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <sstream>
-#include <sys/wait.h>
+#include <string>
+
+#include "cli_fixture.h"
 
 namespace {
 
-namespace fs = std::filesystem;
+using namespace sidestep::testing;
 using ::testing::HasSubstr;
-
-struct Result {
-  int code;
-  std::string err;
-};
-
-Result sidestep(const std::string& args) {
-  const fs::path err = fs::temp_directory_path() / ("sidestep_cli_err_" + std::to_string(::getpid()));
-  const std::string cmd = std::string(SIDESTEP_BIN) + "/sidestep " + args + " >/dev/null 2>" + err.string();
-  const int status = std::system(cmd.c_str());
-  std::ifstream in(err);
-  std::stringstream text;
-  text << in.rdbuf();
-  fs::remove(err);
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, text.str()};
-}
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-class Cli : public ::testing::Test {
- protected:
-  void SetUp() override {
-    dir = fs::temp_directory_path() / ("sidestep_cli_" + std::to_string(::getpid()) + "_" +
-                                       ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::create_directories(dir);
-  }
-  void TearDown() override { fs::remove_all(dir); }
-  fs::path dir;
-  const std::string scenarios = SIDESTEP_SCENARIOS;
-};
+using Cli = CliTest;
 
 TEST_F(Cli, HelpAndVersion) {
   EXPECT_EQ(sidestep("--help").code, 0);
@@ -80,7 +46,7 @@ TEST_F(Cli, BadInputExitsTwoAndLeavesOutputsAlone) {
         "run " + scenarios + "/symmetric.toml --set model.radius" + outs,
         "run " + scenarios + "/symmetric.toml --seed -4" + outs,
         "run " + scenarios + "/symmetric.toml --bogus" + outs}) {
-    const Result r = sidestep(args);
+    const CliOutput r = sidestep(args);
     EXPECT_EQ(r.code, 2) << args;
     EXPECT_FALSE(r.err.empty()) << args;
     EXPECT_EQ(slurp(json), "previous") << args;
@@ -99,7 +65,7 @@ TEST_F(Cli, BadInputExitsTwoAndLeavesOutputsAlone) {
 TEST_F(Cli, CheckFailsWhenTheFilterAloneDeadlocks) {
   // The exact-symmetry, noise-free crossing with the filter alone never arrives.
   const std::string f = scenarios + "/symmetric.toml --no-opinion --set model.noise_std=0 --set sim.duration=60";
-  const Result r = sidestep("run " + f + " --check");
+  const CliOutput r = sidestep("run " + f + " --check");
   EXPECT_EQ(r.code, 1);
   EXPECT_EQ(sidestep("run " + scenarios + "/blocking.toml --check").code, 0);
 }

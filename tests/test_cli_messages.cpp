@@ -4,59 +4,18 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-#include <unistd.h>
-
-#include <cstdlib>
-#include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
-#include <sys/wait.h>
+
+#include "cli_fixture.h"
 
 namespace {
 
-namespace fs = std::filesystem;
+using namespace sidestep::testing;
 using ::testing::HasSubstr;
 using ::testing::Not;
-
-struct Output {
-  int code = -1;
-  std::string out, err;
-};
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-class CliMessages : public ::testing::Test {
- protected:
-  void SetUp() override {
-    dir = fs::temp_directory_path() / ("sidestep_cli_messages_" + std::to_string(::getpid()) + "_" +
-                                       ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir);
-    fs::create_directories(dir);
-  }
-  void TearDown() override { fs::remove_all(dir); }
-
-  // Runs `sidestep ARGS` with stdout and stderr captured apart (neither is a terminal).
-  Output sidestep(const std::string& args) const {
-    const fs::path out = dir / "stdout.txt", err = dir / "stderr.txt";
-    const std::string cmd = std::string(SIDESTEP_BIN) + "/sidestep " + args + " >" + out.string() +
-                            " 2>" + err.string() + " </dev/null";
-    const int status = std::system(cmd.c_str());
-    Output o{WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(out), slurp(err)};
-    fs::remove(out);
-    fs::remove(err);
-    return o;
-  }
-  std::string path(const std::string& name) const { return (dir / name).string(); }
-
-  fs::path dir;
-  const std::string scenarios = SIDESTEP_SCENARIOS;
-};
+using CliMessages = CliTest;
 
 // Counts the lines of text that contain what.
 int lines_with(const std::string& text, const std::string& what) {
@@ -68,25 +27,25 @@ int lines_with(const std::string& text, const std::string& what) {
 
 TEST_F(CliMessages, HelpCommandIsTheCommandsOwnHelp) {
   for (const char* cmd : {"run", "render", "sweep", "merge", "map", "reproduce", "bifurcation", "bench", "keys"}) {
-    const Output a = sidestep(std::string("help ") + cmd), b = sidestep(std::string(cmd) + " --help");
+    const CliOutput a = sidestep(std::string("help ") + cmd), b = sidestep(std::string(cmd) + " --help");
     EXPECT_EQ(a.code, 0) << cmd;
     EXPECT_EQ(a.out, b.out) << cmd;
     EXPECT_THAT(a.out, HasSubstr(std::string("usage: sidestep ") + cmd)) << cmd;
   }
-  const Output general = sidestep("help");
+  const CliOutput general = sidestep("help");
   EXPECT_EQ(general.code, 0);
   EXPECT_THAT(general.out, HasSubstr("commands:"));
-  const Output unknown = sidestep("help fly");
+  const CliOutput unknown = sidestep("help fly");
   EXPECT_EQ(unknown.code, 2);
   EXPECT_THAT(unknown.err, HasSubstr("unknown command 'fly'"));
 }
 
 TEST_F(CliMessages, RenderTimePastTheEndIsAnErrorGivingTheLength) {
   const std::string png = path("late.png");
-  const Output late = sidestep("render " + scenarios + "/symmetric.toml --time 100 --out " + png);
+  const CliOutput late = sidestep("render " + scenarios + "/symmetric.toml --time 100 --out " + png);
   EXPECT_EQ(late.code, 2);
   // The run's length, from the run itself: the same as `run --json`'s "time".
-  const Output summary = sidestep("run " + scenarios + "/symmetric.toml --json -");
+  const CliOutput summary = sidestep("run " + scenarios + "/symmetric.toml --json -");
   ASSERT_EQ(summary.code, 0);
   const auto at = summary.out.find("\"time\": ");
   ASSERT_NE(at, std::string::npos) << summary.out;
@@ -98,7 +57,7 @@ TEST_F(CliMessages, RenderTimePastTheEndIsAnErrorGivingTheLength) {
   EXPECT_FALSE(fs::exists(png)) << "nothing written";
   EXPECT_TRUE(fs::is_empty(dir)) << "no temporary file left";
 
-  const Output in_range = sidestep("render " + scenarios + "/symmetric.toml --time 10 --width 320 --height 200 --out " + png);
+  const CliOutput in_range = sidestep("render " + scenarios + "/symmetric.toml --time 10 --width 320 --height 200 --out " + png);
   EXPECT_EQ(in_range.code, 0) << in_range.err;
   EXPECT_TRUE(fs::exists(png));
 }
@@ -126,7 +85,7 @@ TEST_F(CliMessages, EveryFileWrittenIsNamedOnceOnStderr) {
   // keys --update rewrites the generated table of a copy of docs/scenario-format.md.
   std::ofstream(dir / "format.md") << slurp(fs::path(SIDESTEP_DOCS) / "scenario-format.md");
   for (const Case& c : cases) {
-    const Output o = sidestep(c.args);
+    const CliOutput o = sidestep(c.args);
     ASSERT_EQ(o.code, 0) << c.args << "\n" << o.err;
     const std::string command = c.args.substr(0, c.args.find(' '));
     for (const std::string& f : c.files) {
@@ -137,12 +96,12 @@ TEST_F(CliMessages, EveryFileWrittenIsNamedOnceOnStderr) {
     EXPECT_EQ(lines_with(o.err, "wrote"), static_cast<int>(c.files.size())) << c.args << "\n" << o.err;
     EXPECT_THAT(o.err, Not(HasSubstr("\r"))) << "no progress bar when stderr is not a terminal";
 
-    const Output quiet = sidestep(c.args + " --quiet");
+    const CliOutput quiet = sidestep(c.args + " --quiet");
     ASSERT_EQ(quiet.code, 0) << c.args << " --quiet\n" << quiet.err;
     EXPECT_THAT(quiet.err, Not(HasSubstr("wrote"))) << c.args << " --quiet";
   }
   // JSON on stdout: nothing else there, and no "wrote -".
-  const Output to_stdout = sidestep("run " + sym + " --json -");
+  const CliOutput to_stdout = sidestep("run " + sym + " --json -");
   EXPECT_EQ(to_stdout.out.front(), '{');
   EXPECT_THAT(to_stdout.err, Not(HasSubstr("wrote")));
 }
@@ -150,18 +109,18 @@ TEST_F(CliMessages, EveryFileWrittenIsNamedOnceOnStderr) {
 TEST_F(CliMessages, ProgressLinesOnlyWhenAskedFor) {
   const std::string video = path("frames");
   const std::string args = "render " + scenarios + "/symmetric.toml --width 64 --height 48 --fps 2 --out " + video;
-  const Output plain = sidestep(args);
+  const CliOutput plain = sidestep(args);
   ASSERT_EQ(plain.code, 0) << plain.err;
   EXPECT_EQ(lines_with(plain.err, "progress "), 0);
   fs::remove_all(video);
-  const Output lines = sidestep(args + " --progress-lines");
+  const CliOutput lines = sidestep(args + " --progress-lines");
   ASSERT_EQ(lines.code, 0) << lines.err;
   const int frames = static_cast<int>(std::distance(fs::directory_iterator(video), fs::directory_iterator{}));
   EXPECT_GT(frames, 10);
   EXPECT_EQ(lines_with(lines.err, "progress "), frames);
   EXPECT_EQ(lines_with(lines.err, "progress " + std::to_string(frames) + "/" + std::to_string(frames)), 1);
   fs::remove_all(video);
-  const Output quiet = sidestep(args + " --progress-lines --quiet");
+  const CliOutput quiet = sidestep(args + " --progress-lines --quiet");
   EXPECT_EQ(lines_with(quiet.err, "progress "), 0);
 }
 
@@ -170,7 +129,7 @@ TEST_F(CliMessages, ProgressLinesOnlyWhenAskedFor) {
 namespace {
 
 TEST_F(CliMessages, ReproduceNamesEveryFigureAndTheReport) {
-  const Output o = sidestep("reproduce --quick --threads 2 --out " + path("repro"));
+  const CliOutput o = sidestep("reproduce --quick --threads 2 --out " + path("repro"));
   ASSERT_EQ(o.code, 0) << o.err;
   const std::string report = slurp(dir / "repro" / "REPORT.md");
   int figures = 0;
