@@ -35,6 +35,7 @@ target_link_libraries(sidestep_reproduce PUBLIC sidestep_core sidestep_chart nlo
 add_executable(sidestep
   cmd_bench.cpp
   cmd_bifurcation.cpp
+  cmd_crowds.cpp
   cmd_keys.cpp
   cmd_map.cpp
   cmd_render.cpp

@@ -17,5 +17,6 @@ int bifurcation_command(const Args& args);
 int map_command(const Args& args);
 int reproduce_command(const Args& args);
 int keys_command(const Args& args);
+int crowds_command(const Args& args);
 
 }  // namespace sidestep::app

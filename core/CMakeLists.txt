@@ -5,6 +5,7 @@ add_library(sidestep_core STATIC
   bifurcation.cpp
   bifurcation_json.cpp
   broad_phase.cpp
+  crowd_table.cpp
   encounters.cpp
   generators.cpp
   hash.cpp

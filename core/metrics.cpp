@@ -24,6 +24,16 @@ Summary start_summary(const Scenario& s) {
   return out;
 }
 
+// Adds the pairs closer than too_close (m) to lost, kept sorted and unique.
+static void note_lost_pairs(const PairCommands& pc, double too_close, std::vector<AircraftPair>& lost) {
+  for (std::size_t k = 0; k < pc.distance.size(); ++k) {
+    if (!(pc.distance[k] < too_close)) continue;
+    const AircraftPair p = pc.aircraft[k];
+    const auto at = std::lower_bound(lost.begin(), lost.end(), p);
+    if (at == lost.end() || *at != p) lost.insert(at, p);
+  }
+}
+
 void accumulate(const Scenario& s, const StepOutput& step, Summary& out) {
   const double dt = s.sim.dt;
   const Commands& c = step.commands;
@@ -35,11 +45,18 @@ void accumulate(const Scenario& s, const StepOutput& step, Summary& out) {
       case Mode::avoiding: a.time_avoiding += dt; break;
       case Mode::blocking: a.time_blocking += dt; break;
     }
+    a.blocking_spell = c.mode[i] == Mode::blocking ? a.blocking_spell + dt : 0.0;
+    a.longest_blocking = std::max(a.longest_blocking, a.blocking_spell);
+    out.longest_blocking = std::max(out.longest_blocking, a.longest_blocking);
     a.path_length += aircraft_speed(s, i) * dt;
     a.final_opinion = c.opinion[i];
   }
   out.min_separation = std::min(out.min_separation, step.min_distance);
-  if (step.min_distance < s.model.radius - s.model.separation_tolerance) ++out.safety_violations;
+  const double too_close = s.model.radius - s.model.separation_tolerance;
+  if (step.min_distance < too_close) {
+    ++out.safety_violations;
+    note_lost_pairs(step.pair, too_close, out.lost_pairs);
+  }
   out.infeasible_steps += step.infeasible_count;
   ++out.steps;
 }

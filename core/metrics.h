@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "encounters.h"
 #include "params.h"
 #include "state.h"
 #include "step_output.h"
@@ -20,6 +21,8 @@ struct AircraftSummary {
   double straight_distance = 0.0;     // m, |target - start|
   double time_cruising = 0.0, time_avoiding = 0.0, time_blocking = 0.0;  // s
   double final_opinion = 0.0;  // z steering it on its last flying step
+  double longest_blocking = 0.0;  // s, its longest unbroken spell in blocking mode
+  double blocking_spell = 0.0;    // s, the spell still running (while accumulating)
 };
 
 struct Summary {
@@ -34,6 +37,8 @@ struct Summary {
   std::int64_t safety_violations = 0; // steps with a pair closer than radius - tolerance
   double separation_tolerance = 0.0;  // m
   std::int64_t infeasible_steps = 0;  // aircraft-steps whose unsafe arcs covered the circle
+  std::vector<AircraftPair> lost_pairs;  // pairs (i < j) ever closer than radius - tolerance, sorted
+  double longest_blocking = 0.0;      // s, the longest spell of any aircraft
   std::vector<AircraftSummary> aircraft;
   std::vector<std::string> warnings;
 };

@@ -18,6 +18,8 @@ nlohmann::json summary_json(const Summary& s) {
   j["safety_violations"] = s.safety_violations;
   j["separation_tolerance"] = s.separation_tolerance;
   j["infeasible_steps"] = s.infeasible_steps;
+  j["separation_loss_pairs"] = s.lost_pairs.size();
+  j["longest_blocking"] = s.longest_blocking;
   j["aircraft"] = nlohmann::json::array();
   for (const AircraftSummary& a : s.aircraft) {
     j["aircraft"].push_back({
@@ -31,6 +33,7 @@ nlohmann::json summary_json(const Summary& s) {
         {"time_avoiding", a.time_avoiding},
         {"time_blocking", a.time_blocking},
         {"final_opinion", a.final_opinion},
+        {"longest_blocking", a.longest_blocking},
     });
   }
   j["warnings"] = s.warnings;

@@ -7,6 +7,7 @@ add_executable(sidestep_tests
   test_cli.cpp
   test_cli_messages.cpp
   test_commands_repro.cpp
+  test_crowd_metrics.cpp
   test_determinism.cpp
   test_eight.cpp
   test_filter.cpp

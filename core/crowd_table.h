@@ -1,0 +1,44 @@
+#pragma once
+// One row of the crowd benchmark (`sidestep crowds`, docs/crowds.md): what a whole run
+// of a crowd case achieved, in the CD&R field's terms, from its summary.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "metrics.h"
+#include "params.h"
+
+namespace sidestep {
+
+struct CrowdRow {
+  std::string case_name;            // the file's stem: "ring-250"
+  bool opinion = true;              // false: the filter alone
+  int aircraft = 0;
+  int arrived = 0;
+  double makespan_ratio = 0.0;      // last arrival over the longest straight-line time; NaN if one never arrived
+  double mean_flight_ratio = 0.0;   // mean of flight time over straight-line time, arrived aircraft; NaN if none
+  std::int64_t loss_steps = 0;      // steps with a pair closer than radius - tolerance
+  std::int64_t loss_pairs = 0;      // distinct pairs that ever were
+  double closest = 0.0;             // m, closest approach of any pair
+  double longest_blocking = 0.0;    // s, longest unbroken blocking spell of any aircraft
+  std::int64_t infeasible = 0;      // aircraft-steps whose unsafe arcs covered the circle
+  double time = 0.0;                // s, simulated time when the run stopped
+  double ns_per_aircraft_step = 0.0;  // wall time over aircraft x steps
+  double wall = 0.0;                // s
+};
+
+// wall: the run's wall-clock time (s).
+CrowdRow crowd_row(const std::string& case_name, const Scenario& s, const Summary& summary,
+                   double wall);
+
+// The rows as the plain-text table `sidestep crowds` prints (a header line, then one
+// line per row).
+std::string crowd_table_text(const std::vector<CrowdRow>& rows);
+
+// The rows as `sidestep crowds --json` writes them: {"rows": [{...}, ...]}, NaN as null
+// (keys in docs/crowds.md).
+nlohmann::json crowd_rows_json(const std::vector<CrowdRow>& rows);
+
+}  // namespace sidestep

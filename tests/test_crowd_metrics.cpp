@@ -1,0 +1,101 @@
+// The crowd metrics of the summary (longest blocking spell, distinct pairs that lost
+// separation) and the rows of `sidestep crowds` (core/crowd_table.h), on hand-made
+// steps where the answer is known, and the small shipped crowd cases flown whole.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include "core/crowd_table.h"
+#include "core/metrics.h"
+#include "core/run.h"
+#include "scenario_fixture.h"
+
+namespace sidestep {
+namespace {
+
+Scenario three_aircraft() {
+  Scenario s = default_scenario();
+  for (int i = 0; i < 3; ++i) {
+    AircraftDef a = default_aircraft(static_cast<std::size_t>(i));
+    a.start = {10.0 * i, 0.0}, a.target = {10.0 * i, 20.0};
+    s.aircraft.push_back(a);
+  }
+  return s;
+}
+
+StepOutput step_with(std::vector<Mode> modes, std::vector<AircraftPair> pairs,
+                     std::vector<double> distance) {
+  StepOutput out;
+  out.commands.mode = modes;
+  out.commands.opinion.assign(modes.size(), 0.0);
+  out.pair.aircraft = pairs, out.pair.distance = distance;
+  out.min_distance = distance.empty() ? kInf : *std::min_element(distance.begin(), distance.end());
+  return out;
+}
+
+TEST(CrowdMetrics, LongestBlockingIsTheLongestUnbrokenSpell) {
+  const Scenario s = three_aircraft();
+  Summary sum = start_summary(s);
+  const Mode c = Mode::cruising, b = Mode::blocking, a = Mode::avoiding;
+  // Aircraft 0: 3 steps blocking, 1 avoiding, 2 blocking; aircraft 1: 4 blocking, then arrives.
+  const std::vector<std::vector<Mode>> steps = {{b, b, c}, {b, b, c}, {b, b, c}, {a, b, c},
+                                                {b, Mode::arrived, c}, {b, Mode::arrived, c}};
+  for (const auto& m : steps) accumulate(s, step_with(m, {}, {}), sum);
+  EXPECT_NEAR(sum.aircraft[0].longest_blocking, 3 * s.sim.dt, 1e-12);
+  EXPECT_NEAR(sum.aircraft[1].longest_blocking, 4 * s.sim.dt, 1e-12);
+  EXPECT_EQ(sum.aircraft[2].longest_blocking, 0.0);
+  EXPECT_NEAR(sum.longest_blocking, 4 * s.sim.dt, 1e-12);
+  EXPECT_NEAR(sum.aircraft[0].time_blocking, 5 * s.sim.dt, 1e-12);  // the total counts both spells
+}
+
+TEST(CrowdMetrics, LostPairsAreCountedOnceEach) {
+  const Scenario s = three_aircraft();  // radius 1 m, tolerance 0.01 m
+  Summary sum = start_summary(s);
+  const std::vector<Mode> m(3, Mode::avoiding);
+  accumulate(s, step_with(m, {{0, 1}, {1, 2}}, {0.95, 2.0}), sum);   // (0, 1) too close
+  accumulate(s, step_with(m, {{0, 1}, {1, 2}}, {0.90, 0.985}), sum);  // both
+  accumulate(s, step_with(m, {{0, 1}, {1, 2}}, {0.995, 0.5}), sum);   // (0, 1) within tolerance
+  accumulate(s, step_with(m, {{0, 1}}, {1.5}), sum);
+  EXPECT_EQ(sum.safety_violations, 3);
+  ASSERT_EQ(sum.lost_pairs.size(), 2u);
+  EXPECT_EQ(sum.lost_pairs[0], AircraftPair(0, 1));
+  EXPECT_EQ(sum.lost_pairs[1], AircraftPair(1, 2));
+}
+
+TEST(CrowdTable, RowFromASummary) {
+  Scenario s = three_aircraft();  // straight lines of 20 m at 1 m/s
+  s.aircraft[2].speed = 2.0;      // 10 s straight
+  Summary sum = start_summary(s);
+  sum.steps = 3000;
+  sum.aircraft[0].flight_time = 22.0, sum.aircraft[1].flight_time = 30.0;
+  sum.aircraft[2].flight_time = 12.0;
+  const CrowdRow r = crowd_row("three", s, sum, 0.9);
+  EXPECT_EQ(r.arrived, 3);
+  EXPECT_DOUBLE_EQ(r.makespan_ratio, 30.0 / 20.0);  // the last arrival over the longest straight time
+  EXPECT_DOUBLE_EQ(r.mean_flight_ratio, (1.1 + 1.5 + 1.2) / 3.0);
+  EXPECT_DOUBLE_EQ(r.ns_per_aircraft_step, 0.9e9 / 9000.0);
+  sum.aircraft[1].flight_time.reset();  // one never arrives: no makespan
+  const CrowdRow jammed = crowd_row("three", s, sum, 0.9);
+  EXPECT_EQ(jammed.arrived, 2);
+  EXPECT_TRUE(std::isnan(jammed.makespan_ratio));
+  EXPECT_DOUBLE_EQ(jammed.mean_flight_ratio, (1.1 + 1.2) / 2.0);
+  EXPECT_NE(crowd_table_text({jammed}).find("2/3"), std::string::npos);
+  EXPECT_TRUE(crowd_rows_json({jammed})["rows"][0]["makespan_ratio"].is_null());
+}
+
+// The small cases of the benchmark set, flown whole with opinions: everyone arrives
+// and no pair comes closer than the radius (docs/crowds.md has every case).
+TEST(CrowdCases, SmallCasesArriveAndKeepSeparation) {
+  for (const char* file : {"crowds/ring-8.toml", "crowds/ring-32.toml", "crowds/merge.toml",
+                           "crowds/streams-2.toml"}) {
+    const Summary r = run(testing::shipped(file)).summary;
+    EXPECT_EQ(r.safety_violations, 0) << file;
+    EXPECT_TRUE(r.lost_pairs.empty()) << file;
+    for (const AircraftSummary& a : r.aircraft) EXPECT_TRUE(a.arrived) << file << " " << a.name;
+  }
+}
+
+}  // namespace
+}  // namespace sidestep
