@@ -10,6 +10,7 @@ std::uint64_t state_hash(const State& st) {
   for (const PairState& p : st.pairs) {
     f.value(p.i), f.value(p.j), f.value(p.z), f.value(p.zhat), f.value(p.estimate_started);
   }
+  if (!st.opinion.empty()) f.array(st.opinion);  // network coupling only: pair hashes stay
   return f.h;
 }
 

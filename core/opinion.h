@@ -36,6 +36,30 @@ inline double estimated_opinion(double heading_other, double bearing_other_to_se
   return wrap(heading_other - bearing_other_to_self);
 }
 
+// The rotation estimate of the other's opinion: -(pi/2) tanh(beta_dot / eps), with eps
+// the blocking threshold (rad/s). Both pass on their left (z > 0) exactly when the line
+// of sight turns clockwise (beta_dot < 0), and both aircraft see the same beta_dot, so
+// their estimates agree; the heading estimate (E11) reads the other's mirror-image
+// filter correction instead, which flips both opinions every step as the filter
+// activates (docs/model.md, "The estimate").
+inline double rotation_estimate(double bearing_rate, double eps) {
+  return -(kPi / 2.0) * tanh_by_exp(bearing_rate / eps);
+}
+
+// The weight of the heading estimate in the blend, (1 + cos(theta_i - theta_j)) / 2:
+// 1 for aircraft flying side by side (their line of sight does not turn, so the
+// rotation estimate says nothing), 0 head-on (where the heading estimate flip-flops),
+// 1/2 crossing at right angles; the rotation estimate gets the rest.
+inline double blend_weight(double heading_i, double heading_j) {
+  return 0.5 * (1.0 + std::cos(heading_i - heading_j));
+}
+
+// Network coupling keeps one opinion per aircraft in State::opinion; the filter alone
+// keeps none.
+inline bool uses_aircraft_opinions(const OpinionParams& p) {
+  return p.enabled && p.coupling == Coupling::network;
+}
+
 // Gain of one step dt (s) of a first-order low-pass with time constant tau (s):
 // 1 - exp(-dt / tau); 1 (the raw input) for tau = 0.
 double low_pass_gain(double tau, double dt);

@@ -12,6 +12,7 @@
 #include <limits>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace sidestep {
@@ -19,6 +20,19 @@ namespace sidestep {
 using Vec2 = std::array<double, 2>;
 
 inline constexpr double kInf = std::numeric_limits<double>::infinity();
+
+// How an aircraft's opinions couple to its neighbours' (docs/model.md, "Many aircraft").
+// pair: one opinion per encounter pair, the paper's two-agent E8 for each pair;
+// network: one opinion per aircraft, driven by the mean estimate over its neighbours.
+enum class Coupling : unsigned char { pair, network };
+inline constexpr std::string_view kCouplingNames[] = {"pair", "network"};
+
+// What E11 reads of the other's opinion (docs/model.md, "The estimate").
+// heading: the paper's E11, the other's heading relative to its bearing;
+// rotation: the sense in which the line of sight turns, the same for both sides;
+// blend: heading for aircraft flying alike, rotation for aircraft meeting head-on.
+enum class Estimate : unsigned char { heading, rotation, blend };
+inline constexpr std::string_view kEstimateNames[] = {"heading", "rotation", "blend"};
 
 // X(TYPE, KEY, DEFAULT, UNIT, RULE, HELP). UNIT "-" is dimensionless, "" a non-number.
 // RULE (core/param_rules.h): finite(), positive(), at_least(0), any(); .or_inf(example)
@@ -68,7 +82,11 @@ inline constexpr double kInf = std::numeric_limits<double>::infinity();
   X(double, k2, 0.1, "rad/s", positive(), "attention offset of E9 (paper)")                \
   X(double, kz, 10.0, "-", positive(), "opinion-to-heading gain of E10 (project default)") \
   X(double, estimate_tau, 0.05, "s", at_least(0),                                          \
-    "low-pass time constant of the estimate E11; 0: raw (measured, docs/model.md)")
+    "low-pass time constant of the estimate E11; 0: raw (measured, docs/model.md)")         \
+  X(Estimate, estimate, Estimate::blend, "", one_of(kEstimateNames),                       \
+    "what E11 reads: \"heading\" (the paper's), \"rotation\" (the line of sight's turn) or \"blend\" (weighted by how alike the headings are; docs/model.md)") \
+  X(Coupling, coupling, Coupling::pair, "", one_of(kCouplingNames),                        \
+    "\"pair\": an opinion per encounter (the paper's); \"network\": one per aircraft over its neighbours")
 
 // [[aircraft]], one table per aircraft.
 #define SIDESTEP_AIRCRAFT_PARAMS(X)                                                         \

@@ -35,6 +35,7 @@ State initial_state(const Scenario& s) {
     st.vx[i] = aircraft_speed(s, i) * std::cos(st.heading[i]);
     st.vy[i] = aircraft_speed(s, i) * std::sin(st.heading[i]);
   }
+  if (uses_aircraft_opinions(s.opinion)) st.opinion.assign(n, 0.0);
   return st;
 }
 
@@ -91,6 +92,13 @@ void pair_up(const Scenario& s, State& st, StepScratch& w) {
   update_pairs(w.found, st, w.pair_offsets, w.pair_index, w.pair_update, w.pool.get());
 }
 
+// The per-aircraft opinions exist with network coupling only (it may change between
+// steps in the editor: they start from 0, as a new pair's do).
+void size_opinions(const Scenario& s, State& st) {
+  if (!uses_aircraft_opinions(s.opinion)) st.opinion.clear();
+  else if (st.opinion.size() != st.x.size()) st.opinion.assign(st.x.size(), 0.0);
+}
+
 // Sizes the per-aircraft and per-pair arrays; refreshes what is cached per scenario.
 void size_arrays(const Scenario& s, const State& st, StepScratch& w, StepOutput& out) {
   const std::size_t n = st.x.size(), pairs = st.pairs.size();
@@ -107,12 +115,13 @@ void size_arrays(const Scenario& s, const State& st, StepScratch& w, StepOutput&
   PairCommands& p = out.pair;
   if (c.desired.size() == n && p.distance.size() == pairs) return;
   for (auto* v : {&c.desired, &c.nominal, &c.safe, &c.opinion, &c.attention, &w.to_target_x,
-                  &w.to_target_y, &w.sin_heading, &w.cos_heading})
+                  &w.to_target_y, &w.sin_heading, &w.cos_heading, &w.opinion_next})
     v->resize(n);
   c.mode.resize(n), c.infeasible.resize(n);
   p.aircraft.resize(pairs), p.arc_i.resize(pairs), p.arc_j.resize(pairs);
   for (auto* v : {&p.attention_i, &p.attention_j, &p.bearing_rate, &p.distance, &w.dx, &w.dy,
-                  &w.bearing, &w.z_next_i, &w.z_next_j, &w.zhat_next_i, &w.zhat_next_j})
+                  &w.bearing, &w.z_next_i, &w.z_next_j, &w.zhat_next_i, &w.zhat_next_j,
+                  &w.margin_i, &w.margin_j})
     v->resize(pairs);
 }
 
@@ -185,15 +194,33 @@ void pair_opinions(const Scenario& s, const State& st, std::size_t k, double h, 
                                           aircraft_speed(s, i), m.cbf_alpha);
   const double g_j = cbf_condition_toward(h, rx, ry, w.to_target_x[j], w.to_target_y[j],
                                           aircraft_speed(s, j), m.cbf_alpha);
+  w.margin_i[k] = g_i, w.margin_j[k] = g_j;
   pc.attention_i[k] = attention(op, g_i < 0.0, pc.bearing_rate[k]);
   pc.attention_j[k] = attention(op, g_j < 0.0, pc.bearing_rate[k]);
 
-  // E11: each reads the other's opinion from its heading relative to its bearing.
-  const double raw_i = estimated_opinion(st.heading[j], pc.arc_j[k].bearing);
-  const double raw_j = estimated_opinion(st.heading[i], pc.arc_i[k].bearing);
+  // E11: each reads the other's opinion from its heading relative to its bearing, or
+  // both from the turn of their line of sight (opinion.estimate).
+  double raw_i = 0.0, raw_j = 0.0;
+  if (op.estimate == Estimate::heading) {
+    raw_i = estimated_opinion(st.heading[j], pc.arc_j[k].bearing);
+    raw_j = estimated_opinion(st.heading[i], pc.arc_i[k].bearing);
+  } else {
+    raw_i = raw_j = rotation_estimate(pc.bearing_rate[k], m.blocking_rate_eps);
+  }
+  if (op.estimate == Estimate::blend) {  // the heading estimate for aligned traffic
+    const double w_head = blend_weight(st.heading[i], st.heading[j]);
+    raw_i = w_head * estimated_opinion(st.heading[j], pc.arc_j[k].bearing) + (1.0 - w_head) * raw_i;
+    raw_j = w_head * estimated_opinion(st.heading[i], pc.arc_i[k].bearing) + (1.0 - w_head) * raw_j;
+  }
   const double gain = w.estimate_gain;
   w.zhat_next_i[k] = ps.estimate_started ? low_pass(ps.zhat[0], raw_i, gain) : raw_i;
   w.zhat_next_j[k] = ps.estimate_started ? low_pass(ps.zhat[1], raw_j, gain) : raw_j;
+  if (op.coupling == Coupling::network) {  // the aircraft's own opinion moves in stage 4
+    w.z_next_i[k] = w.z_next_j[k] = 0.0;
+    if (!s.aircraft[i].opinion) pc.attention_i[k] = 0.0;
+    if (!s.aircraft[j].opinion) pc.attention_j[k] = 0.0;
+    return;
+  }
 
   const double dt = s.sim.dt;
   const double other_i = op.communication ? ps.z[1] : w.zhat_next_i[k];
@@ -230,12 +257,48 @@ void pair_stage(const Scenario& s, const State& st, StepScratch& w, StepOutput& 
 // Stage 4, per aircraft: the nominal heading (opinion-guided, E10), the safe heading
 // (the filter over the union of its unsafe arcs) and the mode (Def. 1).
 
-// With several pairs, the pair with the strongest opinion |tanh(kz z)| (the largest
-// |z|, the first pair on a tie) steers the nominal heading.
+// Network coupling: aircraft i's one opinion z_i (E8 with the other's opinion the mean
+// estimate over its neighbours, or their mean opinion with opinion.communication; the
+// largest attention of its pairs) and the bearing of
+// its most urgent threat, the least E5 margin on its desired heading (E10 steers from
+// it). With one neighbour this is the pair's E8 bit for bit (the sum of one estimate
+// is that estimate). Writes w.opinion_next[i]; returns z_i before the step, the bearing
+// that steers E10 and the attention.
+struct NetworkOpinion {
+  double z = 0.0, bearing = 0.0, attention = 0.0;
+};
+NetworkOpinion network_opinion(const Scenario& s, const State& st, std::size_t i, StepScratch& w,
+                               const PairCommands& pc) {
+  const int begin = w.pair_offsets[i], end = w.pair_offsets[i + 1];
+  NetworkOpinion n;
+  n.z = st.opinion[i];
+  double sum = 0.0, least_margin = kInf;
+  for (int q = begin; q < end; ++q) {
+    const int k = w.pair_index[q];
+    const PairState& ps = st.pairs[k];
+    const bool first = ps.i == static_cast<int>(i);
+    const double zhat = s.opinion.communication ? st.opinion[static_cast<std::size_t>(first ? ps.j : ps.i)]
+                        : first ? w.zhat_next_i[k] : w.zhat_next_j[k];
+    const double margin = first ? w.margin_i[k] : w.margin_j[k];
+    sum = q == begin ? zhat : sum + zhat;
+    n.attention = std::max(n.attention, first ? pc.attention_i[k] : pc.attention_j[k]);
+    if (margin < least_margin || q == begin)
+      least_margin = margin, n.bearing = first ? pc.arc_i[k].bearing : pc.arc_j[k].bearing;
+  }
+  const double other = sum / static_cast<double>(end - begin);
+  w.opinion_next[i] =
+      n.z + s.sim.dt * opinion_rate(s.opinion, n.z, other, n.attention, s.aircraft[i].bias);
+  return n;
+}
+
+// With pair coupling and several pairs, the pair with the strongest opinion
+// |tanh(kz z)| (the largest |z|, the first pair on a tie) steers the nominal heading;
+// with network coupling the aircraft's own opinion does, from its most urgent threat.
 void decide_aircraft(const Scenario& s, const State& st, std::size_t i,
-                     std::vector<UnsafeArc>& arcs, const StepScratch& w, StepOutput& out) {
+                     std::vector<UnsafeArc>& arcs, StepScratch& w, StepOutput& out) {
   Commands& c = out.commands;
   const PairCommands& pc = out.pair;
+  w.opinion_next[i] = 0.0;  // network coupling: no neighbours, no opinion (a new pair's 0)
   if (st.arrived[i]) {
     c.nominal[i] = c.safe[i] = c.desired[i];
     c.opinion[i] = c.attention[i] = 0.0;
@@ -250,12 +313,18 @@ void decide_aircraft(const Scenario& s, const State& st, std::size_t i,
   const int begin = w.pair_offsets[i], end = w.pair_offsets[i + 1];
   const std::size_t count = static_cast<std::size_t>(end - begin);
   if (arcs.size() < count) arcs.resize(count);  // grows to the most arcs an aircraft had
+  const bool guided = op.enabled && s.aircraft[i].opinion;
+  const bool network = guided && op.coupling == Coupling::network;
+  if (network && count > 0) {
+    const NetworkOpinion n = network_opinion(s, st, i, w, pc);
+    opinion = n.z, strength = std::abs(n.z), att = n.attention, steering_bearing = n.bearing;
+  }
   for (int q = begin; q < end; ++q) {
     const int k = w.pair_index[q];
     const bool first = st.pairs[k].i == static_cast<int>(i);
     const UnsafeArc& arc = first ? pc.arc_i[k] : pc.arc_j[k];
     arcs[static_cast<std::size_t>(q - begin)] = arc;
-    if (op.enabled && s.aircraft[i].opinion) {
+    if (guided && !network) {
       // |tanh(kz z)| grows with |z|: compare |z| and take tanh once, for the winner.
       const double z = st.pairs[k].z[first ? 0 : 1];
       if (std::abs(z) > strength) strength = std::abs(z), opinion = z, steering_bearing = arc.bearing;
@@ -362,6 +431,7 @@ void integrate(const Scenario& s, State& st, StepScratch& w, const StepOutput& o
 // Stage 6, per pair: the opinions computed in stage 3 become the state.
 
 void update_opinions(const Scenario& s, State& st, const StepScratch& w) {
+  if (!st.opinion.empty()) st.opinion = w.opinion_next;
   for_chunks(w.pool.get(), st.pairs.size(), kPairGrain, [&](int, std::size_t b, std::size_t e) {
     for (std::size_t k = b; k < e; ++k) {
       PairState& ps = st.pairs[k];
@@ -380,6 +450,7 @@ void step(const Scenario& s, State& st, StepWork& work) {
   StepScratch& w = *work.scratch;
   StepOutput& out = work.output;
   pair_up(s, st, w);                // 1. st.pairs: this step's pairs, and their index
+  size_opinions(s, st);
   size_arrays(s, st, w, out);
   desired_headings(s, st, w, out);  // 2. per aircraft: theta*
   pair_stage(s, st, w, out);        // 3. per pair: geometry, arcs, attention, next opinions

@@ -25,6 +25,7 @@ struct State {
   std::vector<std::uint8_t> arrived;  // 1 once within goal_tolerance of the target
   std::vector<double> arrival_time;   // s, valid where arrived
   std::vector<PairState> pairs;       // sorted by (i, j)
+  std::vector<double> opinion;        // z_i per aircraft with opinion.coupling = network, else empty
 };
 
 // The state at t = 0: aircraft at their starts, heading towards their targets

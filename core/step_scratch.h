@@ -41,6 +41,10 @@ struct StepScratch {
   // Per pair.
   std::vector<double> dx, dy, bearing;           // m, m, rad: from i to j
   std::vector<double> z_next_i, z_next_j, zhat_next_i, zhat_next_j;  // the opinions after the step
+  std::vector<double> margin_i, margin_j;        // m^2/s, E5 on each side's desired heading
+
+  // Per aircraft, network coupling.
+  std::vector<double> opinion_next;              // z_i after the step
 
   // Per chunk.
   std::vector<ChunkArcs> chunk_arcs;   // one aircraft's arcs

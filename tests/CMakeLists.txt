@@ -18,6 +18,7 @@ add_executable(sidestep_tests
   test_map_grid.cpp
   test_multi_filter.cpp
   test_normal.cpp
+  test_opinion_estimate.cpp
   test_opinion.cpp
   test_pair_update.cpp
   test_palette.cpp

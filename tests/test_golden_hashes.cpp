@@ -60,12 +60,17 @@ struct Case {
   Scenario scenario;
   std::int64_t steps;  // at most; a whole run stops at max_steps or when all arrived
   Hashes opinion, filter;
+  // The constants of the first cases were pinned with the paper's heading estimate
+  // (E11), before the rotation estimate became the default; the last test pins it.
+  Estimate estimate = Estimate::heading;
+  Coupling coupling = Coupling::pair;
 };
 
 void expect_pinned(const Case& c) {
   for (const bool enabled : {true, false}) {
     Scenario s = c.scenario;
     s.opinion.enabled = enabled;
+    s.opinion.estimate = c.estimate, s.opinion.coupling = c.coupling;
     const Hashes want = enabled ? c.opinion : c.filter;
     for (int threads : {1, 2, 3}) {
       const Hashes got = hashes(s, std::min(c.steps, max_steps(s)), threads);
@@ -118,6 +123,25 @@ TEST(GoldenHashes, RingCrowd) {
   expect_pinned({"ring of 16, all pairs", ring, 1200,
                  {0xfb980289ae4d1f46ULL, 0x28af6c9799587058ULL},
                  {0xd47abdec5bade8d9ULL, 0xbb5d523c6e35c248ULL}});
+}
+
+// The default estimate (rotation, docs/model.md "The estimate") and network coupling,
+// on the eight-aircraft swap and the ring (the filter-only hashes do not depend on them).
+TEST(GoldenHashes, RotationEstimateAndNetworkCoupling) {
+  Scenario ring = default_scenario();
+  ring.name = "ring of 16";
+  ring.aircraft = ring_crowd(16, 8.0, {0.0, 0.0}, "R");
+  ring.model.sensing_radius = default_sensing_radius(ring);
+  const Hashes eight_filter{0xb259db9dc22ae025ULL, 0xa0579a2fa71734c6ULL};
+  const Hashes ring_filter{0x3be0b9b3fe3dd735ULL, 0x69d2b922f82cbb61ULL};
+  expect_pinned({"eight.toml, rotation", testing::shipped("eight.toml"), kWholeRun,
+                 {0x7a9a41dd4529b2d2ULL, 0xe16aa95917980938ULL}, eight_filter, Estimate::rotation, Coupling::pair});
+  expect_pinned({"eight.toml, rotation, network", testing::shipped("eight.toml"), kWholeRun,
+                 {0x94a20875b0b6ac1aULL, 0xe16aa95917980938ULL}, eight_filter, Estimate::rotation, Coupling::network});
+  expect_pinned({"ring of 16, rotation", ring, 1200, {0xcc9dfdc4125e14b6ULL, 0xf7810d92db6921b2ULL},
+                 ring_filter, Estimate::rotation, Coupling::pair});
+  expect_pinned({"ring of 16, rotation, network", ring, 1200, {0x38601db0ed853f86ULL, 0xe3785fbb951d80e4ULL},
+                 ring_filter, Estimate::rotation, Coupling::network});
 }
 
 }  // namespace

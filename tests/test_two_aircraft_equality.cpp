@@ -1,6 +1,8 @@
 // With exactly two aircraft the N-aircraft step must give the two-aircraft model's
 // bits: a deliberately plain reference step (E1-E11 for one pair, written out here
-// from the model's functions) against core's step, compared bit for bit every step.
+// from the model's functions) against core's step, compared bit for bit every step,
+// with either estimate (heading, rotation) and either coupling: with two aircraft the
+// network's one opinion per aircraft is the pair's opinion.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -69,8 +71,15 @@ void reference_step(const Scenario& s, Reference& r) {
       const double g1 = 0.5 * m.cbf_alpha * h + 2.0 * v[1] * (rx * ux[1] + ry * uy[1]);
       const double u[2] = {attention(op, g0 < 0.0, beta_dot), attention(op, g1 < 0.0, beta_dot)};
       const double gain = low_pass_gain(op.estimate_tau, dt);
-      const double raw[2] = {estimated_opinion(r.heading[1], arc[1].bearing),
-                             estimated_opinion(r.heading[0], arc[0].bearing)};
+      const double turn = rotation_estimate(beta_dot, m.blocking_rate_eps);
+      const double of_heading[2] = {estimated_opinion(r.heading[1], arc[1].bearing),
+                                    estimated_opinion(r.heading[0], arc[0].bearing)};
+      const double w = blend_weight(r.heading[0], r.heading[1]);
+      double raw[2];
+      for (int i = 0; i < 2; ++i)
+        raw[i] = op.estimate == Estimate::heading    ? of_heading[i]
+                 : op.estimate == Estimate::rotation ? turn
+                                                     : w * of_heading[i] + (1.0 - w) * turn;
       for (int i = 0; i < 2; ++i) {
         zhat_next[i] = r.estimate_started ? low_pass(r.zhat[i], raw[i], gain) : raw[i];
         const double other = op.communication ? r.z[1 - i] : zhat_next[i];
@@ -127,9 +136,12 @@ void expect_equal_runs(const Scenario& s, int threads) {
     }
     if (!st.pairs.empty()) {
       ASSERT_TRUE(r.paired);
-      for (int i = 0; i < 2; ++i)
-        ASSERT_TRUE(same_bits(st.pairs[0].z[i], r.z[i]) && same_bits(st.pairs[0].zhat[i], r.zhat[i]))
+      const bool network = uses_aircraft_opinions(s.opinion);  // else the pair holds them
+      for (int i = 0; i < 2; ++i) {
+        const double z = network ? st.opinion[static_cast<std::size_t>(i)] : st.pairs[0].z[i];
+        ASSERT_TRUE(same_bits(z, r.z[i]) && same_bits(st.pairs[0].zhat[i], r.zhat[i]))
             << s.name << " seed " << s.sim.seed << ": opinion " << i << " differs at step " << k;
+      }
     }
   }
   EXPECT_TRUE(all_arrived(st) || st.step == steps);
@@ -146,12 +158,17 @@ TEST(TwoAircraftEquality, ScenariosMatchThePlainReferenceBitForBit) {
     for (int seed : {1, 2})
       for (const char* mode : {"opinion.enabled=true", "opinion.enabled=false",
                                "opinion.communication=true"})
-        expect_equal_runs(load(file, {"sim.seed=" + std::to_string(seed), mode}), 1);
+        for (const char* estimate : {"opinion.estimate=heading", "opinion.estimate=rotation",
+                                     "opinion.estimate=blend"})
+          for (const char* coupling : {"opinion.coupling=pair", "opinion.coupling=network"})
+            expect_equal_runs(
+                load(file, {"sim.seed=" + std::to_string(seed), mode, estimate, coupling}), 1);
 }
 
 TEST(TwoAircraftEquality, HeadingLagTurnLimitAndThreadsMatchToo) {
   expect_equal_runs(load("blocking.toml", {"model.heading_gain=5", "model.max_turn_rate=1"}), 1);
   expect_equal_runs(load("symmetric.toml", {"sim.seed=5"}), 3);
+  expect_equal_runs(load("symmetric.toml", {"sim.seed=5", "opinion.coupling=network"}), 3);
 }
 
 // The state hash after a whole run, step against reference, as the one number that
