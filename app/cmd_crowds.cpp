@@ -12,7 +12,7 @@
 #include "core/run.h"
 #include "core/scenario_io.h"
 #include "options.h"
-#include "progress_bar.h"
+#include "run_progress.h"
 
 namespace sidestep::app {
 
@@ -72,13 +72,9 @@ std::vector<CrowdCase> chosen_cases(const std::optional<std::string>& only) {
 CrowdRow fly(const CrowdCase& c, const Scenario& s, int threads, bool quiet) {
   const std::int64_t steps = max_steps(s);
   ProgressBar bar(std::string(c.name) + (s.opinion.enabled ? " opinions" : " filter"),
-                  quiet ? 0 : static_cast<long>(steps));
+                  static_cast<long>(steps), progress_style(quiet));
   const auto t0 = std::chrono::steady_clock::now();
-  const RunResult r = run(
-      s, [&](const State& before, const StepOutput&) {
-        if (!quiet && before.step % 100 == 0) bar.update(static_cast<long>(before.step));
-      },
-      threads);
+  const RunResult r = run(s, with_progress(bar), threads);
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return crowd_row(c.name, s, r.summary, wall);
 }

@@ -10,6 +10,7 @@
 #include "core/summary_json.h"
 #include "output_note.h"
 #include "scenario_options.h"
+#include "run_progress.h"
 #include "summary_output.h"
 #include "trace_csv.h"
 
@@ -93,7 +94,10 @@ int run_command(const Args& args) {
       base.opinion.enabled = false;
       Scenario with = load.scenario;
       with.opinion.enabled = true;
-      const Summary a = run(base, {}, threads).summary, b = run(with, {}, threads).summary;
+      ProgressBar bar_a("filter only", static_cast<long>(max_steps(base)), progress_style(quiet));
+      const Summary a = run(base, with_progress(bar_a), threads).summary;
+      ProgressBar bar_b("with opinions", static_cast<long>(max_steps(with)), progress_style(quiet));
+      const Summary b = run(with, with_progress(bar_b), threads).summary;
       if (!quiet) {
         print_summary(stdout, a), std::fputc('\n', stdout);
         print_summary(stdout, b), std::fputc('\n', stdout);
@@ -109,7 +113,9 @@ int run_command(const Args& args) {
           write_trace_rows(csv->stream(), before, out.commands);
         };
       }
-      const Summary s = run(load.scenario, observer, threads).summary;
+      ProgressBar bar(load.scenario.name, static_cast<long>(max_steps(load.scenario)),
+                      progress_style(quiet));
+      const Summary s = run(load.scenario, with_progress(bar, std::move(observer)), threads).summary;
       if (!quiet) print_summary(stdout, s);
       out = outputs::summary_json(s);
       passed = check_passed(s);

@@ -21,6 +21,14 @@ void print_summary(std::FILE* to, const Summary& s) {
   }
   std::fprintf(to, "  min separation %.3f m (radius %g m), safety violations %lld\n",
                s.min_separation, s.radius, static_cast<long long>(s.safety_violations));
+  std::size_t arrived = 0;
+  for (const AircraftSummary& a : s.aircraft) arrived += a.arrived ? 1 : 0;
+  std::fprintf(to, "  arrived %zu of %zu, longest blocking spell %.2f s, pairs that lost separation %zu, "
+               "infeasible aircraft-steps %lld\n", arrived, s.aircraft.size(), s.longest_blocking,
+               s.lost_pairs.size(), static_cast<long long>(s.infeasible_steps));
+  if (arrived < s.aircraft.size())
+    std::fprintf(to, "  NOT FINISHED: %zu aircraft still flying when sim.duration stopped the run at "
+                 "%.2f s (a jam, or too short a duration)\n", s.aircraft.size() - arrived, s.time);
   for (const std::string& w : s.warnings) std::fprintf(to, "  warning: %s\n", w.c_str());
 }
 
