@@ -11,6 +11,7 @@ add_executable(sidestep_bench_crowd
   bench_crowd.cpp
 )
 target_link_libraries(sidestep_bench_crowd PRIVATE sidestep_core sidestep_warnings benchmark::benchmark_main)
+target_compile_definitions(sidestep_bench_crowd PRIVATE SIDESTEP_SCENARIOS="${PROJECT_SOURCE_DIR}/scenarios")
 
 # The renderer's frame rate offscreen. Run: build/bin/sidestep_render_bench
 add_executable(sidestep_render_bench bench_render.cpp)

@@ -1,9 +1,13 @@
 // The step on dense random crowds (core/generators.h benchmark_crowd: one aircraft per
-// 100 m^2) from 100 to 100,000 aircraft, on one and two threads.
+// 100 m^2) from 100 to 100,000 aircraft, on one and two threads, and inside the
+// conflicts of the crowd set (ring-1000 at its centre, the dense airspace) on one.
 // Run: tests/bench/run_crowd_bench (writes tests/bench/results/).
 #include <benchmark/benchmark.h>
 
+#include <string>
+
 #include "core/generators.h"
+#include "core/scenario_io.h"
 #include "core/simulation.h"
 
 namespace {
@@ -29,6 +33,55 @@ void BM_CrowdStep(benchmark::State& bench) {
 BENCHMARK(BM_CrowdStep)
     ->ArgsProduct({{100, 1000, 10000, 100000}, {1, 2}})
     ->ArgNames({"aircraft", "threads"})
+    ->UseRealTime()
+    ->Unit(benchmark::kMicrosecond);
+
+}  // namespace
+
+namespace {
+
+// The step inside a conflict: a case of the crowd set (docs/crowds.md) flown to the
+// moment it is densest, then timed for a fixed number of steps (the conflict lasts
+// far longer than that). Arguments: the case and the time it is advanced to (s).
+struct ConflictCase {
+  const char* file;
+  double dense_at;  // s
+};
+constexpr ConflictCase kConflicts[] = {
+    {"crowds/ring-1000.toml", 290.0},  // radius 300 m at 1 m/s: the centre at ~300 s
+    {"crowds/dense-high.toml", 30.0},  // 400 in 120 m, most infeasible steps early
+};
+
+void BM_ConflictStep(benchmark::State& bench) {
+  const ConflictCase& c = kConflicts[bench.range(0)];
+  const sidestep::ScenarioLoad load =
+      sidestep::load_scenario_file(std::string(SIDESTEP_SCENARIOS) + "/" + c.file);
+  if (!load.ok()) {
+    bench.SkipWithError(load.error.c_str());
+    return;
+  }
+  const sidestep::Scenario& s = load.scenario;
+  sidestep::State st = sidestep::initial_state(s);
+  sidestep::StepWork work(1);
+  while (st.time < c.dense_at) sidestep::step(s, st, work);
+  std::int64_t infeasible = 0;
+  for (auto _ : bench) {
+    sidestep::step(s, st, work);
+    infeasible += work.output.infeasible_count;
+    benchmark::DoNotOptimize(st.x.data());
+  }
+  const double n = static_cast<double>(s.aircraft.size());
+  const double aircraft_steps = static_cast<double>(bench.iterations()) * n;
+  bench.SetLabel(c.file);
+  bench.counters["ns_per_aircraft_step"] =
+      benchmark::Counter(aircraft_steps, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  bench.counters["pairs_per_aircraft"] = static_cast<double>(st.pairs.size()) / n;
+  bench.counters["infeasible_share"] = static_cast<double>(infeasible) / aircraft_steps;
+}
+BENCHMARK(BM_ConflictStep)
+    ->DenseRange(0, 1)
+    ->ArgName("case")
+    ->Iterations(500)
     ->UseRealTime()
     ->Unit(benchmark::kMicrosecond);
 
