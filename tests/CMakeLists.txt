@@ -6,6 +6,7 @@ add_executable(sidestep_tests
   test_chart.cpp
   test_cli.cpp
   test_cli_messages.cpp
+  test_crowds_cli.cpp
   test_commands_repro.cpp
   test_crowd_metrics.cpp
   test_determinism.cpp

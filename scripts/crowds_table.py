@@ -1,0 +1,34 @@
+#!/usr/bin/env python3
+"""Prints the rows of `sidestep crowds --json FILE` as the markdown table of docs/crowds.md.
+
+    build/bin/sidestep crowds --json crowds.json && python3 scripts/crowds_table.py crowds.json
+"""
+import json
+import sys
+
+
+def cell(v, fmt):
+    return "-" if v is None else fmt.format(v)
+
+
+def main():
+    if len(sys.argv) != 2:
+        sys.exit("usage: crowds_table.py ROWS.json")
+    with open(sys.argv[1]) as f:
+        rows = json.load(f)["rows"]
+    print("| case | model | arrived | makespan / straight | mean flight / straight | "
+          "loss steps | loss pairs | closest (m) | longest blocking (s) | infeasible "
+          "aircraft-steps | ns per aircraft-step | wall (s) |")
+    print("| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |")
+    for r in rows:
+        print("| {} | {} | {}/{} | {} | {} | {} | {} | {} | {} | {} | {} | {} |".format(
+            r["case"], "opinions" if r["opinion"] else "filter only", r["arrived"],
+            r["aircraft"], cell(r["makespan_ratio"], "{:.3f}"),
+            cell(r["mean_flight_ratio"], "{:.3f}"), r["separation_loss_steps"],
+            r["separation_loss_pairs"], cell(r["min_separation"], "{:.3f}"),
+            cell(r["longest_blocking"], "{:.2f}"), r["infeasible_steps"],
+            cell(r["ns_per_aircraft_step"], "{:.0f}"), cell(r["wall"], "{:.1f}")))
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,58 @@
+// `sidestep crowds`: the table and its JSON rows, the case filter and its errors.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "cli_fixture.h"
+
+namespace sidestep::testing {
+namespace {
+
+using ::testing::HasSubstr;
+using CrowdsCli = CliTest;
+
+TEST_F(CrowdsCli, OneCaseBothModesIntoTheTableAndTheJson) {
+  const CliOutput o = sidestep("crowds --only ring-8 --json " + path("rows.json"));
+  ASSERT_EQ(o.code, 0) << o.err;
+  EXPECT_THAT(o.out, HasSubstr("ring-8"));
+  EXPECT_THAT(o.out, HasSubstr("8/8"));
+  const nlohmann::json rows = nlohmann::json::parse(slurp(path("rows.json")))["rows"];
+  ASSERT_EQ(rows.size(), 2u);
+  EXPECT_EQ(rows[0]["case"], "ring-8");
+  EXPECT_TRUE(rows[0]["opinion"].get<bool>());
+  EXPECT_FALSE(rows[1]["opinion"].get<bool>());
+  for (const auto& r : rows) {
+    EXPECT_EQ(r["aircraft"], 8);
+    EXPECT_EQ(r["arrived"], 8);
+    EXPECT_GE(r["makespan_ratio"].get<double>(), 1.0);  // nobody beats the straight line
+    EXPECT_GE(r["makespan_ratio"].get<double>(), r["mean_flight_ratio"].get<double>() - 0.5);
+  }
+  EXPECT_EQ(rows[0]["separation_loss_steps"], 0);
+}
+
+TEST_F(CrowdsCli, SetReachesEveryCaseAndOpinionsOnlySkipsTheFilter) {
+  const CliOutput a = sidestep("crowds --only ring-8,eight --opinions-only --quiet --json -");
+  const CliOutput b = sidestep(
+      "crowds --only ring-8,eight --opinions-only --quiet --json - --set opinion.estimate=heading");
+  ASSERT_EQ(a.code, 0) << a.err;
+  ASSERT_EQ(b.code, 0) << b.err;
+  const auto ra = nlohmann::json::parse(a.out)["rows"], rb = nlohmann::json::parse(b.out)["rows"];
+  ASSERT_EQ(ra.size(), 2u);
+  EXPECT_EQ(ra[1]["case"], "eight");
+  EXPECT_NE(ra[0]["mean_flight_ratio"], rb[0]["mean_flight_ratio"]);  // the override flew
+}
+
+TEST_F(CrowdsCli, BadOptionsExitTwoNamingThem) {
+  const CliOutput unknown = sidestep("crowds --only ring-8,nope");
+  EXPECT_EQ(unknown.code, 2);
+  EXPECT_THAT(unknown.err, HasSubstr("'nope'"));
+  const CliOutput bad_set = sidestep("crowds --only ring-8 --set opinion.bogus=1");
+  EXPECT_EQ(bad_set.code, 2);
+  EXPECT_THAT(bad_set.err, HasSubstr("opinion.bogus"));
+  EXPECT_EQ(sidestep("crowds --json ''").code, 2);
+  EXPECT_EQ(sidestep("crowds extra").code, 2);
+  EXPECT_FALSE(fs::exists(path("rows.json")));
+}
+
+}  // namespace
+}  // namespace sidestep::testing
