@@ -4,6 +4,8 @@
 #include <cmath>
 #include <cstdio>
 
+#include "printed.h"
+
 namespace sidestep {
 
 CrowdRow crowd_row(const std::string& case_name, const Scenario& s, const Summary& summary,
@@ -37,17 +39,6 @@ CrowdRow crowd_row(const std::string& case_name, const Scenario& s, const Summar
   return r;
 }
 
-namespace {
-
-std::string format(const char* f, double v) {
-  if (std::isnan(v)) return "-";
-  char buf[64];
-  std::snprintf(buf, sizeof buf, f, v);
-  return buf;
-}
-
-}  // namespace
-
 std::string crowd_table_text(const std::vector<CrowdRow>& rows) {
   char line[512];
   std::string out;
@@ -59,12 +50,12 @@ std::string crowd_table_text(const std::vector<CrowdRow>& rows) {
     const std::string arrived = std::to_string(r.arrived) + "/" + std::to_string(r.aircraft);
     std::snprintf(line, sizeof line, "%-11s %-8s %10s %9s %7s %8lld %6lld %8s %9s %10lld %8s %8s\n",
                   r.case_name.c_str(), r.opinion ? "opinions" : "filter", arrived.c_str(),
-                  format("%.3fx", r.makespan_ratio).c_str(),
-                  format("%.3fx", r.mean_flight_ratio).c_str(),
+                  printed("%.3fx", r.makespan_ratio).c_str(),
+                  printed("%.3fx", r.mean_flight_ratio).c_str(),
                   static_cast<long long>(r.loss_steps), static_cast<long long>(r.loss_pairs),
-                  format("%.3f", r.closest).c_str(), format("%.2f s", r.longest_blocking).c_str(),
-                  static_cast<long long>(r.infeasible), format("%.0f", r.ns_per_aircraft_step).c_str(),
-                  format("%.1f", r.wall).c_str());
+                  printed("%.3f", r.closest).c_str(), printed("%.2f s", r.longest_blocking).c_str(),
+                  static_cast<long long>(r.infeasible), printed("%.0f", r.ns_per_aircraft_step).c_str(),
+                  printed("%.1f", r.wall).c_str());
     out += line;
   }
   return out;

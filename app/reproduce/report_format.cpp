@@ -3,18 +3,9 @@
 #include <cmath>
 #include <cstdio>
 
+#include "core/printed.h"
+
 namespace sidestep::app::repro {
-
-namespace {
-
-std::string printed(const char* format, double v) {
-  if (std::isnan(v)) return "-";
-  char buf[64];
-  std::snprintf(buf, sizeof buf, format, v);
-  return buf;
-}
-
-}  // namespace
 
 std::string fixed(double v, int decimals) {
   if (std::isnan(v)) return "-";
