@@ -14,8 +14,18 @@ add_library(sidestep_render STATIC
   renderer.cpp
   scene_painter.cpp
 )
-target_include_directories(sidestep_render PUBLIC ${PROJECT_SOURCE_DIR})
+target_include_directories(sidestep_render PUBLIC ${PROJECT_SOURCE_DIR}
+                           PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_compile_definitions(sidestep_render PRIVATE SIDESTEP_FONT="${SIDESTEP_FONT_FILE}")
+
+# The GLSL shaders live in assets/shaders/ and are embedded as strings (render/shaders.h,
+# generated); editing one re-runs this step.
+set(SIDESTEP_SHADER_DIR ${PROJECT_SOURCE_DIR}/assets/shaders)
+file(READ ${SIDESTEP_SHADER_DIR}/scene.vert SIDESTEP_VERTEX_SHADER)
+file(READ ${SIDESTEP_SHADER_DIR}/scene.frag SIDESTEP_FRAGMENT_SHADER)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS
+             ${SIDESTEP_SHADER_DIR}/scene.vert ${SIDESTEP_SHADER_DIR}/scene.frag)
+configure_file(shaders.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/render/shaders.h @ONLY)
 target_link_libraries(sidestep_render PUBLIC sidestep_core PRIVATE sidestep_warnings sidestep_stb)
 
 # The stb implementations (Debian's libstb-dev headers), without our warning flags.

@@ -5,33 +5,11 @@
 
 #include "legend.h"
 #include "painters.h"
+#include "render/shaders.h"  // generated from assets/shaders/
 
 namespace sidestep::render {
 
 namespace {
-
-constexpr const char* kVertexShader = R"(#version 330 core
-layout(location = 0) in vec2 position;  // pixels, y down
-layout(location = 1) in vec2 uv;
-layout(location = 2) in vec4 colour;
-uniform vec2 framebuffer_size;
-out vec2 v_uv;
-out vec4 v_colour;
-void main() {
-  vec2 ndc = position / framebuffer_size * 2.0 - 1.0;
-  gl_Position = vec4(ndc.x, -ndc.y, 0.0, 1.0);
-  v_uv = uv;
-  v_colour = colour;
-}
-)";
-
-constexpr const char* kFragmentShader = R"(#version 330 core
-in vec2 v_uv;
-in vec4 v_colour;
-uniform sampler2D atlas;  // coverage in red; white where shapes sample it
-out vec4 frag;
-void main() { frag = vec4(v_colour.rgb, v_colour.a * texture(atlas, v_uv).r); }
-)";
 
 std::string compile(const GlApi& gl, GLenum kind, const char* source, GLuint& shader) {
   shader = gl.CreateShader(kind);
