@@ -319,11 +319,12 @@ void decide_aircraft(const Scenario& s, const State& st, std::size_t i,
     const NetworkOpinion n = network_opinion(s, st, i, w, pc);
     opinion = n.z, strength = std::abs(n.z), att = n.attention, steering_bearing = n.bearing;
   }
+  std::size_t unsafe = 0;  // arcs[0, unsafe): the non-empty arcs, in pair order
   for (int q = begin; q < end; ++q) {
     const int k = w.pair_index[q];
     const bool first = st.pairs[k].i == static_cast<int>(i);
     const UnsafeArc& arc = first ? pc.arc_i[k] : pc.arc_j[k];
-    arcs[static_cast<std::size_t>(q - begin)] = arc;
+    if (arc.half_width > 0.0) arcs[unsafe++] = arc;  // an empty arc constrains nothing
     if (guided && !network) {
       // |tanh(kz z)| grows with |z|: compare |z| and take tanh once, for the winner.
       const double z = st.pairs[k].z[first ? 0 : 1];
@@ -340,7 +341,7 @@ void decide_aircraft(const Scenario& s, const State& st, std::size_t i,
     const double t = opinion == 0.0 ? opinion : tanh_by_exp(op.kz * opinion);  // tanh(+-0) = +-0
     nominal = guided_heading(desired, steering_bearing, t);
   }
-  const FilterResult f = filter_many(std::span<const UnsafeArc>(arcs.data(), count), nominal);
+  const FilterResult f = filter_many(std::span<const UnsafeArc>(arcs.data(), unsafe), nominal);
   c.nominal[i] = nominal, c.opinion[i] = opinion, c.attention[i] = att;
   c.safe[i] = f.heading, c.infeasible[i] = f.feasible ? 0 : 1;
   c.mode[i] = !desired_unsafe ? Mode::cruising : blocking ? Mode::blocking : Mode::avoiding;
