@@ -49,10 +49,14 @@ struct EditorDir {
     std::ofstream(path / name) << text;
     return path / name;
   }
+  // The first X display xvfb-run tries: apart per test process, since two xvfb-run -a
+  // started at once (ctest -j2) both pick :99 and one fails with exit code 5.
+  static int display_start() { return 100 + static_cast<int>(::getpid() % 20000) * 3; }
   // sidestep-editor ARGS in this folder, under Xvfb; stderr into err.txt.
   std::string editor(const std::string& args) const {
     return "cd '" + path.string() + "' && XDG_CONFIG_HOME='" + (path / "config").string() +
-           "' xvfb-run -a -s '-screen 0 1600x1000x24' " + kBin + "/sidestep-editor " + args + " 2>'" +
+           "' xvfb-run -a -n " + std::to_string(display_start()) + " -s '-screen 0 1600x1000x24' " +
+           kBin + "/sidestep-editor " + args + " 2>'" +
            (path / "err.txt").string() + "'";
   }
   // Runs the script on the scenario; returns the exit code (stderr in err()).
