@@ -10,6 +10,7 @@
 #include "map_run.h"
 #include "options.h"
 #include "output_files.h"
+#include "output_note.h"
 
 namespace sidestep::app {
 
@@ -43,14 +44,17 @@ options:
   --max-work N             accept up to N aircraft-steps (default 1e10;
                            docs/reliability.md)
   --threads T              worker threads (default: the number of cores)
+  --quiet                  no text on stdout, no "wrote" lines on stderr
   --help                   this text
+
+Each file written is named on stderr as "sidestep map: wrote FILE ...".
 )";
 
 }  // namespace
 
 int map_command(const Args& args) {
   try {
-    const Options opt(args, {"--help"}, {"--x", "--y", "--csv", "--threads", "--max-work"}, {"--set", "--png"});
+    const Options opt(args, {"--help", "--quiet"}, {"--x", "--y", "--csv", "--threads", "--max-work"}, {"--set", "--png"});
     if (opt.has("--help")) {
       std::fputs(kHelp, stdout);
       return 0;
@@ -98,6 +102,7 @@ int map_command(const Args& args) {
       throw UsageError{e};
     OutputFiles outputs(paths);
     const MapResult m = compute_map(opt.positionals()[0], x, y, opt.values("--set"), threads);
+    const bool quiet = opt.has("--quiet");
     for (std::size_t k = 0; k < metrics.size(); ++k) {
       const std::string bytes = chart::png_bytes(chart::draw_heat_map(map_chart(m, metrics[k]), font));
       if (bytes.empty()) throw UsageError{paths[k].path + ": cannot encode the PNG"};
@@ -105,8 +110,10 @@ int map_command(const Args& args) {
     }
     if (opt.has("--csv")) write_map_csv(outputs.stream(paths.size() - 1), m);
     outputs.commit();
-    if (!outputs.any_to_stdout())
-      std::printf("map of %d x %d cells (%d simulations) written\n", x.count, y.count, 2 * x.count * y.count);
+    for (std::size_t k = 0; k < paths.size(); ++k)
+      note_written("map", paths[k].path, k < metrics.size() ? "heat map of " + metrics[k] : "one row per cell", quiet);
+    if (!outputs.any_to_stdout() && !quiet)
+      std::printf("map of %d x %d cells (%d simulations)\n", x.count, y.count, 2 * x.count * y.count);
     return 0;
   } catch (const UsageError& e) {
     std::fprintf(stderr, "sidestep map: %s\n", e.message.c_str());

@@ -8,7 +8,9 @@
 #include "core/summary_json.h"
 #include "options.h"
 #include "output_files.h"
+#include "output_note.h"
 #include "scenario_options.h"
+#include "run_progress.h"
 #include "summary_output.h"
 #include "trace_csv.h"
 
@@ -37,8 +39,10 @@ options:
                            ('-' is standard output for --csv and --json)
   --check                  exit 1 if a pair came closer than the radius or an
                            aircraft did not arrive
-  --quiet                  no summary on stdout
+  --quiet                  no summary on stdout, no "wrote" lines on stderr
   --help                   this text
+
+Each file written is named on stderr as "sidestep run: wrote FILE ...".
 
 exit codes: 0 success, 1 a --check failed, 2 bad usage or input.
 )";
@@ -99,7 +103,10 @@ int run_command(const Args& args) {
       base.opinion.enabled = false;
       Scenario with = load.scenario;
       with.opinion.enabled = true;
-      const Summary a = run(base, {}, threads).summary, b = run(with, {}, threads).summary;
+      ProgressBar bar_a("filter only", static_cast<long>(max_steps(base)), progress_style(quiet));
+      const Summary a = run(base, with_progress(bar_a), threads).summary;
+      ProgressBar bar_b("with opinions", static_cast<long>(max_steps(with)), progress_style(quiet));
+      const Summary b = run(with, with_progress(bar_b), threads).summary;
       if (!quiet) {
         print_summary(stdout, a), std::fputc('\n', stdout);
         print_summary(stdout, b), std::fputc('\n', stdout);
@@ -115,13 +122,17 @@ int run_command(const Args& args) {
           write_trace_rows(*csv, before, step_out.commands);
         };
       }
-      const Summary s = run(load.scenario, observer, threads).summary;
+      ProgressBar bar(load.scenario.name, static_cast<long>(max_steps(load.scenario)),
+                      progress_style(quiet));
+      const Summary s = run(load.scenario, with_progress(bar, std::move(observer)), threads).summary;
       if (!quiet) print_summary(stdout, s);
       out = outputs::summary_json(s);
       passed = check_passed(s);
     }
     if (json) *json << out.dump(2) << "\n";
     files.commit();
+    if (csv) note_written("run", opt.value("--csv").value_or(""), "trace CSV, one row per aircraft per step", opt.has("--quiet"));
+    if (json) note_written("run", opt.value("--json").value_or(""), "summary JSON", opt.has("--quiet"));
     if (opt.has("--check") && !passed) {
       std::fprintf(stderr, "sidestep run: check failed (separation lost or an aircraft did "
                            "not arrive)\n");

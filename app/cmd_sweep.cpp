@@ -14,6 +14,7 @@
 #include "core/sweep_spec.h"
 #include "options.h"
 #include "output_files.h"
+#include "output_note.h"
 #include "summary_output.h"
 #include "sweep_output.h"
 
@@ -41,9 +42,10 @@ options:
   --json FILE              the summary as JSON ('-' is standard output for both)
   --max-work N             accept up to N aircraft-steps (default 1e10;
                            docs/reliability.md)
-  --quiet                  no summary on stdout
+  --quiet                  no summary on stdout, no progress bar, no "wrote" lines
   --help                   this text
 
+Progress shows on stderr when it is a terminal; each file written is named on stderr.
 exit codes: 0 success, 2 bad usage or input.
 )";
 
@@ -58,7 +60,7 @@ number), or a file is truncated.
 options:
   --csv FILE    the merged per-run CSV
   --json FILE   the summary as JSON ('-' is standard output for both)
-  --quiet       no summary on stdout
+  --quiet       no summary on stdout, no "wrote" lines on stderr
   --help        this text
 )";
 
@@ -91,9 +93,10 @@ std::vector<OutputPath> output_paths(const Options& opt) {
   return paths;
 }
 
-void write_outputs(const Options& opt, OutputFiles& files, const SweepSummary& summary,
-                   const nlohmann::json& json, const ShardHeader& header,
-                   const std::vector<RunRecord>& records, std::size_t aircraft) {
+void write_outputs(const char* cmd, const Options& opt, OutputFiles& files,
+                   const SweepSummary& summary, const nlohmann::json& json,
+                   const ShardHeader& header, const std::vector<RunRecord>& records,
+                   std::size_t aircraft) {
   const std::vector<OutputPath> paths = output_paths(opt);
   if (!opt.has("--quiet") && !files.any_to_stdout()) print_sweep_summary(stdout, summary);
   for (std::size_t k = 0; k < paths.size(); ++k) {
@@ -103,6 +106,11 @@ void write_outputs(const Options& opt, OutputFiles& files, const SweepSummary& s
       files.stream(k) << json.dump(2) << "\n";
   }
   files.commit();
+  for (const OutputPath& p : paths)
+    note_written(cmd, p.path,
+                 p.option == "--csv" ? std::to_string(records.size()) + " runs, one row each"
+                                     : "summary JSON",
+                 opt.has("--quiet"));
 }
 
 std::string read_text(const std::string& path) {
@@ -150,7 +158,7 @@ int sweep_command(const Args& args) {
 
     const auto t0 = std::chrono::steady_clock::now();
     const std::vector<RunRecord> records =
-        run_sweep_with_progress(spec, block, threads, "sweep");
+        run_sweep_with_progress(spec, block, threads, "sweep", progress_style(opt.has("--quiet")));
     const double seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     SweepSummary summary = summarise(records);
@@ -162,7 +170,7 @@ int sweep_command(const Args& args) {
     ShardHeader header;
     header.spec = path, header.spec_hash = text_hash(text), header.sets = opt.values("--set");
     header.seed = spec.seed, header.runs = spec.runs, header.shard = shard.k, header.shards = shard.n;
-    write_outputs(opt, files, summary, json, header, records, spec.base.aircraft.size());
+    write_outputs("sweep", opt, files, summary, json, header, records, spec.base.aircraft.size());
     return 0;
   } catch (const UsageError& e) {
     std::fprintf(stderr, "sidestep sweep: %s\n", e.message.c_str());
@@ -197,7 +205,7 @@ int merge_command(const Args& args) {
     OutputFiles files(output_paths(opt));
     SweepSummary summary = summarise(merged.records);
     summary.seed = merged.header.seed;
-    write_outputs(opt, files, summary, outputs::sweep_json(summary), merged.header, merged.records,
+    write_outputs("merge", opt, files, summary, outputs::sweep_json(summary), merged.header, merged.records,
                   merged.aircraft_count);
     return 0;
   } catch (const UsageError& e) {

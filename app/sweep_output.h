@@ -8,13 +8,14 @@
 #include <vector>
 
 #include "core/sweep.h"
+#include "progress_bar.h"
 
 namespace sidestep::app {
 
 void print_sweep_summary(std::FILE* to, const SweepSummary& s);
 
-// Runs the sweep, drawing a progress bar on stderr when it is a terminal.
+// Runs the sweep, showing its progress in the given style.
 std::vector<RunRecord> run_sweep_with_progress(const SweepSpec& spec, RunBlock block,
-                                               int threads, const char* label);
+                                               int threads, const char* label, ProgressStyle style);
 
 }  // namespace sidestep::app

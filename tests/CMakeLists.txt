@@ -6,7 +6,10 @@ add_executable(sidestep_tests
   test_chart.cpp
   test_cli.cpp
   test_cli_outputs.cpp
+  test_cli_messages.cpp
+  test_crowds_cli.cpp
   test_commands_repro.cpp
+  test_crowd_metrics.cpp
   test_determinism.cpp
   test_eight.cpp
   test_filter.cpp
@@ -19,8 +22,10 @@ add_executable(sidestep_tests
   test_map_grid.cpp
   test_multi_filter.cpp
   test_normal.cpp
+  test_opinion_estimate.cpp
   test_opinion.cpp
   test_pair_update.cpp
+  test_palette.cpp
   test_param_table.cpp
   test_recording.cpp
   test_render_cli.cpp
@@ -61,9 +66,9 @@ add_dependencies(sidestep_tests sidestep)
 
 # The editor's tests (under Xvfb), only where the editor is built.
 if(SIDESTEP_EDITOR)
-  add_executable(sidestep_editor_tests test_editor.cpp)
+  add_executable(sidestep_editor_tests test_editor.cpp test_editor_dialogs.cpp test_editor_run.cpp)
   sidestep_test_setup(sidestep_editor_tests)
-  add_dependencies(sidestep_editor_tests sidestep-editor)
+  add_dependencies(sidestep_editor_tests sidestep-editor sidestep)  # they run `sidestep run` too
 endif()
 
 # The Python module's pytest files, one CTest test each, run by the interpreter the
