@@ -100,7 +100,9 @@ ShardHeader read_header(const std::vector<std::string>& lines, std::size_t& next
     auto bad = [&](const char* what) { return CsvError{where + key + ": expected " + what}; };
     if (key == "spec") {
       h.spec = value;
-    } else if (key == "spec_hash") {
+    } else if (key == "spec_hash") {  // text_hash's 16 lowercase hex digits, nothing else
+      if (value.size() != 16 || value.find_first_not_of("0123456789abcdef") != std::string::npos)
+        throw bad("16 hexadecimal digits (text_hash of the spec)");
       h.spec_hash = value;
     } else if (key == "set") {
       h.sets.push_back(value);

@@ -60,6 +60,22 @@ TEST(Shards, TheHeaderReadsBack) {
   EXPECT_EQ(l.records.front().run, 1);
 }
 
+// The fuzzer's finding (tests/fuzz/corpus/shard_csv/spec-hash-escape): a spec_hash
+// with a backslash read as something the writer wrote back differently, so a shard did
+// not read back as itself. The hash is text_hash's 16 hex digits or an error.
+TEST(Shards, TheSpecHashIsSixteenHexDigits) {
+  const std::string good = shard_text(header(2, 3));
+  const std::string line = "# spec_hash: " + text_hash("spec text") + "\n";
+  ASSERT_NE(good.find(line), std::string::npos);
+  for (const std::string bad : {"c45e7b81060\\ 7a9f3", "C45E7B8106007A9F", "c45e7b81060", ""}) {
+    std::string text = good;
+    text.replace(text.find(line), line.size(), "# spec_hash: " + bad + "\n");
+    const SweepCsvLoad l = read(text);
+    EXPECT_FALSE(l.ok()) << bad;
+    EXPECT_THAT(l.error, HasSubstr("s.csv:3: spec_hash: expected 16 hexadecimal digits")) << bad;
+  }
+}
+
 TEST(Shards, EveryTruncationOfAShardIsAnError) {
   const std::string text = shard_text(header(2, 3));
   for (std::size_t n = 0; n < text.size(); ++n)
