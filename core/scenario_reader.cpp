@@ -208,8 +208,12 @@ std::vector<CrowdPlan> read_generate(Reader& r, const toml::table& root, const S
     r.read(*t, p, "kind", &kind);
     const toml::node* count_node = t->get("count");
     if (!count_node) r.fail(t->source(), p + "count", "missing required key (number of aircraft)");
+    // is_integer first: toml++ converts a float node to an integer by a plain cast, which
+    // is undefined beyond the integer's range (the fuzzer's count = 1.1e20).
+    if (!count_node->is_integer())
+      r.fail(count_node->source(), p + "count", "expected an integer from 1 to 10000000");
     const auto count = count_node->value<std::int64_t>();
-    if (!count_node->is_integer() || *count < 1 || *count > 10'000'000)
+    if (*count < 1 || *count > 10'000'000)
       r.fail(count_node->source(), p + "count", "expected an integer from 1 to 10000000");
     plan.count_node = count_node, plan.count = *count;
     std::string prefix = kind;

@@ -73,6 +73,9 @@ TEST(Generators, ErrorsNameFileLineAndKey) {
   const std::vector<Case> cases = {
       {"[[generate]]\nkind = \"ring\"\nradius = 5.0\n", "crowd.toml:1: generate.0.count: missing"},
       {"[[generate]]\nkind = \"ring\"\ncount = 0\nradius = 5.0\n", "crowd.toml:3: generate.0.count: expected an integer"},
+      // The fuzzer's input: a float beyond int64 (toml++'s conversion was undefined).
+      {"[[generate]]\nkind = \"ring\"\ncount = 111111111111111111140.0\nradius = 5.0\n", "crowd.toml:3: generate.0.count: expected an integer"},
+      {"[[generate]]\nkind = \"ring\"\ncount = 8.0\nradius = 5.0\n", "crowd.toml:3: generate.0.count: expected an integer"},
       {"[[generate]]\nkind = \"ring\"\ncount = 2.5\nradius = 5.0\n", "crowd.toml:3: generate.0.count"},
       {"[[generate]]\nkind = \"spiral\"\ncount = 5\n", "crowd.toml:2: generate.0.kind: expected \"ring\" or \"random\""},
       {"[[generate]]\ncount = 5\n", "generate.0.kind"},
