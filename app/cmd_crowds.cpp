@@ -61,9 +61,11 @@ std::vector<CrowdCase> chosen_cases(const std::optional<std::string>& only) {
   while (start <= only->size()) {
     const std::size_t comma = std::min(only->find(',', start), only->size());
     const std::string name = only->substr(start, comma - start);
-    bool found = false;
-    for (const CrowdCase& c : kCases) found = found || (name == c.name && (out.push_back(c), true));
-    if (!found) throw UsageError{"--only: no case named '" + name + "' (sidestep crowds --help)"};
+    const auto c = std::find_if(std::begin(kCases), std::end(kCases),
+                                [&](const CrowdCase& k) { return name == k.name; });
+    if (c == std::end(kCases))
+      throw UsageError{"--only: no case named '" + name + "' (sidestep crowds --help)"};
+    out.push_back(*c);
     start = comma + 1;
   }
   return out;

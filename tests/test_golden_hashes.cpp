@@ -109,13 +109,19 @@ TEST(GoldenHashes, RandomCrowds) {
                  {0x60efeaa26b650aaaULL, 0x3f5fafd7b6e32eabULL}});
 }
 
-// A ring converging on its centre: many arcs per aircraft, infeasible aircraft and
-// the least-violating heading; once through the broad phase and once all-pairs.
-TEST(GoldenHashes, RingCrowd) {
+// 16 aircraft on a circle of radius 8 m swapping sides, with the crowd's sensing radius.
+Scenario ring_of_16() {
   Scenario ring = default_scenario();
   ring.name = "ring of 16";
   ring.aircraft = ring_crowd(16, 8.0, {0.0, 0.0}, "R");
   ring.model.sensing_radius = default_sensing_radius(ring);
+  return ring;
+}
+
+// A ring converging on its centre: many arcs per aircraft, infeasible aircraft and
+// the least-violating heading; once through the broad phase and once all-pairs.
+TEST(GoldenHashes, RingCrowd) {
+  Scenario ring = ring_of_16();
   expect_pinned({"ring of 16, sensing radius", ring, 1200,
                  {0xf3dea2df4c0b5fa6ULL, 0xd53ba838f176a7e0ULL},
                  {0x3be0b9b3fe3dd735ULL, 0x69d2b922f82cbb61ULL}});
@@ -125,13 +131,10 @@ TEST(GoldenHashes, RingCrowd) {
                  {0xd47abdec5bade8d9ULL, 0xbb5d523c6e35c248ULL}});
 }
 
-// The default estimate (rotation, docs/model.md "The estimate") and network coupling,
+// The rotation estimate (docs/model.md, "The estimate") and network coupling,
 // on the eight-aircraft swap and the ring (the filter-only hashes do not depend on them).
 TEST(GoldenHashes, RotationEstimateAndNetworkCoupling) {
-  Scenario ring = default_scenario();
-  ring.name = "ring of 16";
-  ring.aircraft = ring_crowd(16, 8.0, {0.0, 0.0}, "R");
-  ring.model.sensing_radius = default_sensing_radius(ring);
+  Scenario ring = ring_of_16();
   const Hashes eight_filter{0xb259db9dc22ae025ULL, 0xa0579a2fa71734c6ULL};
   const Hashes ring_filter{0x3be0b9b3fe3dd735ULL, 0x69d2b922f82cbb61ULL};
   expect_pinned({"eight.toml, rotation", testing::shipped("eight.toml"), kWholeRun,
