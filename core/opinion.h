@@ -2,6 +2,7 @@
 // Nonlinear opinion dynamics (E8), attention (E9), the opinion-guided heading (E10)
 // and the communication-free estimate of the other's opinion (E11).
 #include <cmath>
+#include <cstddef>
 
 #include "angles.h"
 #include "params.h"
@@ -29,6 +30,14 @@ inline double attention(const OpinionParams& p, bool desired_unsafe, double bear
 // theta_n = theta* + |t| wrap(beta - theta*) + t pi/2 with t = tanh(kz z) (E10), in rad.
 inline double guided_heading(double desired, double bearing, double t) {
   return desired + std::abs(t) * wrap(bearing - desired) + t * (kPi / 2.0);
+}
+
+// Keep right in a crowd: the heading E10 steers from. With two or more unsafe arcs
+// (threats within the filter's reach) the desired heading turns clockwise by detour (rad,
+// below pi/2, so the aircraft still closes on its target); with fewer it is unchanged,
+// so one encounter at a time is the paper's model. docs/model.md, "Many aircraft".
+inline double crowd_goal(double desired, std::size_t threats, double detour) {
+  return threats >= 2 && detour != 0.0 ? wrap(desired - detour) : desired;
 }
 
 // zhat_j = wrap(theta_j - beta_j^i) (E11): j's heading relative to its bearing to i.

@@ -336,10 +336,12 @@ void decide_aircraft(const Scenario& s, const State& st, std::size_t i,
       if (std::abs(pc.bearing_rate[k]) < s.model.blocking_rate_eps) blocking = true;
     }
   }
-  double nominal = desired;
+  // The mode above is judged on the desired heading; the guidance steers from the goal.
+  const double goal = guided ? crowd_goal(desired, unsafe, op.crowd_detour) : desired;
+  double nominal = goal;
   if (strength >= 0.0) {
     const double t = opinion == 0.0 ? opinion : tanh_by_exp(op.kz * opinion);  // tanh(+-0) = +-0
-    nominal = guided_heading(desired, steering_bearing, t);
+    nominal = guided_heading(goal, steering_bearing, t);
   }
   const FilterResult f = filter_many(std::span<const UnsafeArc>(arcs.data(), unsafe), nominal);
   c.nominal[i] = nominal, c.opinion[i] = opinion, c.attention[i] = att;

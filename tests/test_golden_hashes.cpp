@@ -64,6 +64,8 @@ struct Case {
   // (E11), before the rotation estimate became the default; the last test pins it.
   Estimate estimate = Estimate::heading;
   Coupling coupling = Coupling::pair;
+  // And before the keep-right rule (opinion.crowd_detour) joined the defaults.
+  double crowd_detour = 0.0;  // rad
 };
 
 void expect_pinned(const Case& c) {
@@ -71,6 +73,7 @@ void expect_pinned(const Case& c) {
     Scenario s = c.scenario;
     s.opinion.enabled = enabled;
     s.opinion.estimate = c.estimate, s.opinion.coupling = c.coupling;
+    s.opinion.crowd_detour = c.crowd_detour;
     const Hashes want = enabled ? c.opinion : c.filter;
     for (int threads : {1, 2, 3}) {
       const Hashes got = hashes(s, std::min(c.steps, max_steps(s)), threads);
@@ -145,6 +148,21 @@ TEST(GoldenHashes, RotationEstimateAndNetworkCoupling) {
                  ring_filter, Estimate::rotation, Coupling::pair});
   expect_pinned({"ring of 16, rotation, network", ring, 1200, {0x38601db0ed853f86ULL, 0xe3785fbb951d80e4ULL},
                  ring_filter, Estimate::rotation, Coupling::network});
+}
+
+// Today's defaults in crowds: the blend estimate and the keep-right rule
+// (docs/model.md, "Many aircraft"). Encounters one at a time (the shipped ones above)
+// never have two unsafe arcs, so the rule leaves their hashes alone.
+TEST(GoldenHashes, DefaultsInCrowds) {
+  const Scenario defaults = default_scenario();
+  const Hashes ring_filter{0x3be0b9b3fe3dd735ULL, 0x69d2b922f82cbb61ULL};
+  const Hashes crowd_filter{0xcc100e648fa94cf8ULL, 0xd346628af2243bacULL};
+  expect_pinned({"ring of 16, defaults", ring_of_16(), 1200, {0x03871fc759866858ULL, 0x7e50ab6022e2ccc8ULL}, ring_filter,
+                 defaults.opinion.estimate, defaults.opinion.coupling, defaults.opinion.crowd_detour});
+  expect_pinned({"benchmark_crowd(2000), defaults", benchmark_crowd(2000), 300,
+                 {0xd81b8fee3122fc82ULL, 0x942b0e3d20476da1ULL},
+                 crowd_filter, defaults.opinion.estimate, defaults.opinion.coupling,
+                 defaults.opinion.crowd_detour});
 }
 
 }  // namespace
