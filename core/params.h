@@ -97,7 +97,7 @@ inline constexpr std::string_view kEstimateNames[] = {"heading", "rotation", "bl
     "what E11 reads: \"heading\" (the paper's), \"rotation\" (the line of sight's turn) or \"blend\" (weighted by how alike the headings are; docs/model.md)") \
   X(Coupling, coupling, Coupling::pair, "", one_of(kCouplingNames),                        \
     "\"pair\": an opinion per encounter (the paper's); \"network\": one per aircraft over its neighbours") \
-  X(double, crowd_detour, 0.5, "rad", within(0.0, 1.5),                                   \
+  X(double, crowd_detour, 0.8, "rad", within(0.0, 1.5),                                   \
     "keep right in a crowd: while an aircraft has two or more unsafe arcs, E10 steers from its desired heading turned this much clockwise (0: off; docs/model.md)")
 
 // [[aircraft]], one table per aircraft.

@@ -157,10 +157,10 @@ TEST(GoldenHashes, DefaultsInCrowds) {
   const Scenario defaults = default_scenario();
   const Hashes ring_filter{0x3be0b9b3fe3dd735ULL, 0x69d2b922f82cbb61ULL};
   const Hashes crowd_filter{0xcc100e648fa94cf8ULL, 0xd346628af2243bacULL};
-  expect_pinned({"ring of 16, defaults", ring_of_16(), 1200, {0x03871fc759866858ULL, 0x7e50ab6022e2ccc8ULL}, ring_filter,
+  expect_pinned({"ring of 16, defaults", ring_of_16(), 1200, {0xa09eecb9c0fdd092ULL, 0x82d900b8502c16b1ULL}, ring_filter,
                  defaults.opinion.estimate, defaults.opinion.coupling, defaults.opinion.crowd_detour});
   expect_pinned({"benchmark_crowd(2000), defaults", benchmark_crowd(2000), 300,
-                 {0xd81b8fee3122fc82ULL, 0x942b0e3d20476da1ULL},
+                 {0xb752ee90b66355f2ULL, 0x6767182242b6841aULL},
                  crowd_filter, defaults.opinion.estimate, defaults.opinion.coupling,
                  defaults.opinion.crowd_detour});
 }

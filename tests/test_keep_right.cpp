@@ -34,7 +34,7 @@ double last_arrival(const Summary& s) {
 }
 
 // ring-32 with and without the rule: both arrive and keep separation; with it the last
-// aircraft lands sooner (1.31x against 1.53x the straight line, docs/crowds.md).
+// aircraft lands sooner (1.30x against 1.53x the straight line, docs/crowds.md).
 TEST(KeepRight, RingGetsThroughSoonerAndKeepsSeparation) {
   Scenario with = testing::shipped("crowds/ring-32.toml");
   ASSERT_GT(with.opinion.crowd_detour, 0.0);  // the default
