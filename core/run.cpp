@@ -30,21 +30,39 @@ static void add_warnings(const Scenario& s, Summary& out) {
   }
 }
 
-RunResult run(const Scenario& s, const StepObserver& observer, int threads) {
-  RunResult r{start_summary(s), initial_state(s)};
-  State& st = r.final_state;
-  StepWork work(threads);
-  State before;
-  const std::int64_t n = max_steps(s);
-  for (std::int64_t k = 0; k < n && !all_arrived(st); ++k) {
-    if (observer) before = st;
-    step(s, st, work);
-    accumulate(s, work.output, r.summary);
-    if (observer) observer(before, work.output);
+SteppedRun::SteppedRun(const Scenario& s, int threads)
+    : s_(&s), result_{start_summary(s), initial_state(s)},
+      work_(std::make_unique<StepWork>(threads)), max_steps_(max_steps(s)) {}
+
+SteppedRun::~SteppedRun() = default;
+SteppedRun::SteppedRun(SteppedRun&&) noexcept = default;
+
+bool SteppedRun::done() const { return steps_ >= max_steps_ || all_arrived(result_.final_state); }
+
+void SteppedRun::advance_to(double t, const StepObserver& observer) {
+  State& st = result_.final_state;
+  while (!done() && st.time <= t + 1e-9) {
+    if (observer) before_ = st;
+    step(*s_, st, *work_);
+    ++steps_;
+    accumulate(*s_, work_->output, result_.summary);
+    if (observer) observer(before_, work_->output);
   }
-  finish_summary(st, r.summary);
-  add_warnings(s, r.summary);
-  return r;
+}
+
+const Summary& SteppedRun::finish() {
+  if (!finished_) {
+    finish_summary(result_.final_state, result_.summary);
+    add_warnings(*s_, result_.summary);
+    finished_ = true;
+  }
+  return result_.summary;
+}
+
+RunResult run(const Scenario& s, const StepObserver& observer, int threads) {
+  SteppedRun r(s, threads);
+  r.advance_to(kInf, observer);
+  return r.take();
 }
 
 }  // namespace sidestep
