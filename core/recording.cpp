@@ -19,7 +19,7 @@ Recorder::Recorder(const Scenario& s, double interval)
 }
 
 void Recorder::observe(const State& before, const StepOutput& step) {
-  if (finished_ || before.time + 1e-9 < next_time_) return;
+  if (!due(before)) return;
   append_frame(rec_, before, &step);
   // Keep the sample times on the grid k * interval even when dt does not divide it.
   while (next_time_ <= before.time + 1e-9) next_time_ += interval_ > 0.0 ? interval_ : 1e-300;
@@ -85,6 +85,41 @@ void append_frame(Recording& r, const State& st, const StepOutput* step, PairsKe
     }
   }
   r.pair_begin.push_back(static_cast<int>(r.pairs.size()));
+}
+
+void keep_frames(Recording& r, std::size_t frames) {
+  if (frames >= r.frames()) return;
+  const std::size_t values = frames * r.aircraft;
+  r.time.resize(frames);
+  for (auto* v : {&r.x, &r.y, &r.heading, &r.desired, &r.nominal, &r.safe, &r.opinion})
+    v->resize(values);
+  r.mode.resize(values);
+  r.pair_begin.resize(frames + 1);
+  r.pairs.resize(static_cast<std::size_t>(r.pair_begin.back()));
+}
+
+void thin_frames(Recording& r) {
+  const std::size_t frames = r.frames(), n = r.aircraft;
+  if (frames < 3) return;
+  std::size_t kept = 0;
+  std::vector<RecordedPair> pairs;
+  for (std::size_t f = 0; f < frames; ++f) {
+    if (f % 2 != 0 && f + 1 != frames) continue;
+    // In place: kept <= f, so frame f is read before anything overwrites it.
+    r.time[kept] = r.time[f];
+    for (auto* v : {&r.x, &r.y, &r.heading, &r.desired, &r.nominal, &r.safe, &r.opinion})
+      std::copy_n(v->begin() + static_cast<std::ptrdiff_t>(f * n), n,
+                  v->begin() + static_cast<std::ptrdiff_t>(kept * n));
+    std::copy_n(r.mode.begin() + static_cast<std::ptrdiff_t>(f * n), n,
+                r.mode.begin() + static_cast<std::ptrdiff_t>(kept * n));
+    const int begin = r.pair_begin[f], end = r.pair_begin[f + 1];
+    r.pair_begin[kept] = static_cast<int>(pairs.size());
+    pairs.insert(pairs.end(), r.pairs.begin() + begin, r.pairs.begin() + end);
+    ++kept;
+  }
+  r.pair_begin[kept] = static_cast<int>(pairs.size());
+  r.pairs = std::move(pairs);
+  keep_frames(r, kept);
 }
 
 RecordedRun record_run(const Scenario& s, double interval) {

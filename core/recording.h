@@ -47,6 +47,12 @@ enum class PairsKept { all, opinion_active };
 void append_frame(Recording& r, const State& st, const StepOutput* step,
                   PairsKept kept = PairsKept::all);
 
+// Keeps the first `frames` frames (and their pairs), dropping the later ones.
+void keep_frames(Recording& r, std::size_t frames);
+// Keeps frame 0, every other frame after it (2, 4, ...) and the newest frame, with
+// their pairs: about half the frames, still in time order.
+void thin_frames(Recording& r);
+
 // Builds a recording step by step: feed it every step's (before, output) from a run's
 // observer, then finish() with the final state. Frames are kept every interval
 // seconds (0: every step).
@@ -54,8 +60,11 @@ class Recorder {
  public:
   Recorder(const Scenario& s, double interval);
   void observe(const State& before, const StepOutput& step);
+  // Whether observe() takes a frame of this state (the next on the interval grid).
+  bool due(const State& before) const { return !finished_ && before.time + 1e-9 >= next_time_; }
   void finish(const State& final_state);
   Recording& recording() { return rec_; }
+  const Recording& recording() const { return rec_; }
 
  private:
   Recording rec_;

@@ -10,17 +10,6 @@ void append_live_frame(Recording& r, const State& st, const StepOutput* step) {
                          r.aircraft <= kAllPairsUpTo ? PairsKept::all : PairsKept::opinion_active);
 }
 
-void keep_frames(Recording& r, std::size_t frames) {
-  if (frames >= r.frames()) return;
-  const std::size_t values = frames * r.aircraft;
-  r.time.resize(frames);
-  for (auto* v : {&r.x, &r.y, &r.heading, &r.desired, &r.nominal, &r.safe, &r.opinion})
-    v->resize(values);
-  r.mode.resize(values);
-  r.pair_begin.resize(frames + 1);
-  r.pairs.resize(static_cast<std::size_t>(r.pair_begin.back()));
-}
-
 Recording preview_recording(const Scenario& s) {
   Recording r;
   r.aircraft = s.aircraft.size();
