@@ -4,6 +4,7 @@ add_library(sidestep_core STATIC
   batch_math.cpp
   bifurcation.cpp
   bifurcation_json.cpp
+  bounded_recording.cpp
   broad_phase.cpp
   crowd_table.cpp
   encounters.cpp

@@ -2,6 +2,7 @@ add_executable(sidestep_tests
   test_batch_math.cpp
   test_bench_cli.cpp
   test_bifurcation.cpp
+  test_bounded_recording.cpp
   test_broad_phase.cpp
   test_chart.cpp
   test_cli.cpp
