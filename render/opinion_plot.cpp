@@ -16,8 +16,13 @@ double nice_step(double range, int ticks) {
 }
 
 double opinion_limit(const Recording& rec) {
-  double z = 0.1;
-  for (float v : rec.opinion) z = std::max(z, static_cast<double>(std::abs(v)));
+  float largest = 0.0f;
+  for (float v : rec.opinion) largest = std::max(largest, std::abs(v));
+  return opinion_limit(largest);
+}
+
+double opinion_limit(double largest_abs_z) {
+  const double z = std::max(0.1, largest_abs_z);
   const double step = nice_step(z, 4);
   return std::ceil(z / step - 1e-9) * step;
 }

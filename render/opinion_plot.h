@@ -23,5 +23,7 @@ double nice_step(double range, int ticks);
 
 // The largest |z| of the run (at least 0.1), rounded up to a nice number.
 double opinion_limit(const Recording& rec);
+// The same from the largest |z| (e.g. RunExtent::largest_opinion of a streamed run).
+double opinion_limit(double largest_abs_z);
 
 }  // namespace sidestep::render

@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "camera.h"
+#include "core/bounded_recording.h"
 #include "core/params.h"
 #include "core/recording.h"
 #include "draw_list.h"
@@ -123,6 +124,8 @@ class Renderer {
 Viewport scene_viewport(const Viewport& vp, const DrawOptions& options, const FontAtlas& font);
 // The starts, targets and every recorded position of the run (if any).
 Bounds run_bounds(const Scenario& s, const Recording* run);
+// The same for a streamed run: every position it sampled, kept or thinned away.
+Bounds run_bounds(const Scenario& s, const RunExtent& extent);
 // The camera that shows the starts, targets and every recorded position in vp.
 Camera fit_run(const Scenario& s, const Recording* run, const Viewport& scene_vp);
 

@@ -169,9 +169,20 @@ Viewport scene_viewport(const Viewport& vp, const DrawOptions& o, const FontAtla
   return v;
 }
 
-Bounds run_bounds(const Scenario& s, const Recording* run) {
+static Bounds marker_bounds(const Scenario& s) {
   Bounds b;
   for (const AircraftDef& a : s.aircraft) b.add(a.start[0], a.start[1]), b.add(a.target[0], a.target[1]);
+  return b;
+}
+
+Bounds run_bounds(const Scenario& s, const RunExtent& extent) {
+  Bounds b = marker_bounds(s);
+  if (!extent.empty) b.add(extent.min_x, extent.min_y), b.add(extent.max_x, extent.max_y);
+  return b;
+}
+
+Bounds run_bounds(const Scenario& s, const Recording* run) {
+  Bounds b = marker_bounds(s);
   if (run)
     for (std::size_t k = 0; k < run->x.size(); ++k) b.add(run->x[k], run->y[k]);
   return b;

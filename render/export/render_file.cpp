@@ -6,7 +6,7 @@
 #include <memory>
 #include <vector>
 
-#include "core/recording.h"
+#include "core/bounded_recording.h"
 #include "frame_output.h"
 #include "render/frame_target.h"
 #include "render/offscreen/osmesa_context.h"
@@ -22,7 +22,6 @@ constexpr double kMaxFps = 240.0;
 
 struct Panel {
   Scenario scenario;
-  RecordedRun run;
   std::string label, note;
 };
 
@@ -62,72 +61,95 @@ std::string flight_times(const Summary& s) {
   return out;
 }
 
-// The recording interval: every video frame, but at most ~20 M aircraft-frames kept.
-double record_interval(const Scenario& s, double wanted) {
-  const double steps = s.sim.duration / s.sim.dt;
-  const double budget = 2.0e7 / std::max<double>(1.0, static_cast<double>(s.aircraft.size()));
-  return std::max({wanted, s.sim.dt, s.sim.duration / std::max(1.0, std::min(steps, budget))});
+// The recording interval: every video frame (stills: every 0.02 s for the trails).
+double record_interval(const Scenario& s, const RenderRequest& request, OutputKind kind) {
+  return std::max(s.sim.dt, kind == OutputKind::mp4 ? request.speed / request.fps : 0.02);
 }
 
+// The panels and the ghost, and what their whole runs provide before the first
+// frame is drawn (take_whole_runs).
 struct Job {
   std::vector<Panel> panels;
-  std::optional<RecordedRun> ghost;  // the other mode, drawn faintly behind (ghost)
+  std::optional<Scenario> ghost;  // the other mode, drawn faintly behind (ghost)
   int width = 1280, height = 720;
   int selected = -1;
   bool figure = false;
+  double interval = 0.0;   // s between recorded frames
+  render::Bounds bounds;   // the world of all runs, one camera for all panels
+  double time_span = 0.0;  // s, the panels' longest run: the opinion plot's x axis
+  double z_limit = 0.0;    // the opinion plot's y axis, over all panels
+  double end = 0.0;        // s, the end of the longest run drawn, the ghost's too
 };
 
-// Draws all panels side by side at time t into the bound framebuffer.
-void draw_frame(render::Renderer& r, const Job& job, double t, float pixel_ratio) {
+// One run per panel, then the ghost's, each with its bounded recording.
+std::vector<StreamedRun> start_runs(const Job& job, const HistoryLimits& limits) {
+  std::vector<StreamedRun> runs;
+  runs.reserve(job.panels.size() + 1);
+  for (const Panel& p : job.panels) runs.emplace_back(p.scenario, job.interval, limits);
+  if (job.ghost) runs.emplace_back(*job.ghost, job.interval, limits);
+  return runs;
+}
+
+void advance_runs(std::vector<StreamedRun>& runs, double t) {
+  for (StreamedRun& r : runs) r.advance_to(t);
+}
+
+// The camera bounds, plot scales, end and flight times, from runs that are over.
+void take_whole_runs(Job& job, std::vector<StreamedRun>& runs) {
+  for (std::size_t k = 0; k < runs.size(); ++k) {
+    const RunExtent& e = runs[k].extent();
+    const bool panel = k < job.panels.size();
+    const render::Bounds b = render::run_bounds(panel ? job.panels[k].scenario : *job.ghost, e);
+    job.bounds.add(b.min_x, b.min_y), job.bounds.add(b.max_x, b.max_y);
+    job.end = std::max(job.end, e.end_time);
+    if (!panel) continue;
+    job.time_span = std::max(job.time_span, e.end_time);
+    job.z_limit = std::max(job.z_limit, render::opinion_limit(e.largest_opinion));
+    job.panels[k].note = flight_times(runs[k].finish());
+  }
+}
+
+// Draws all panels side by side at time t into the bound framebuffer; runs holds
+// one recording per panel, then the ghost's.
+void draw_frame(render::Renderer& r, const Job& job, const std::vector<StreamedRun>& runs, double t,
+                float pixel_ratio) {
   r.begin_frame(job.width, job.height, pixel_ratio);
   const int count = static_cast<int>(job.panels.size());
   const int w = job.width / count;
   int divider_bottom = job.height;
   // One world scale and one plot scale for all panels, so they compare directly.
-  render::Bounds bounds;
-  double span = 0.0, zl = 0.0;
-  for (const Panel& p : job.panels) {
-    const render::Bounds b = render::run_bounds(p.scenario, &p.run.recording);
-    bounds.add(b.min_x, b.min_y), bounds.add(b.max_x, b.max_y);
-    span = std::max(span, p.run.recording.end_time());
-    zl = std::max(zl, render::opinion_limit(p.run.recording));
-  }
   if (job.figure) {
     for (int k = 0; k < count; ++k) {
       const Panel& p = job.panels[static_cast<std::size_t>(k)];
       render::FigureInput fig;
       fig.scenario = &p.scenario;
-      fig.run = &p.run.recording;
+      fig.run = &runs[static_cast<std::size_t>(k)].recording();
       fig.title = p.label;
       fig.subtitle = p.note;
-      fig.bounds = bounds;
-      fig.time_span = span, fig.z_limit = zl;
+      fig.bounds = job.bounds;
+      fig.time_span = job.time_span, fig.z_limit = job.z_limit;
       r.draw_figure(fig, {k * w, 0, w, job.height});
     }
   } else {
     render::DrawOptions options;
     options.selected = job.selected;
-    options.plot_time_span = span, options.plot_z_limit = zl;
+    options.plot_time_span = job.time_span, options.plot_z_limit = job.z_limit;
     // Side by side, one legend strip under all panels; alone, the panel has its own.
     const int legend_h = count > 1 ? r.legend_height(job.width, options) : 0;
     const int panel_h = job.height - legend_h;
     options.legend = count == 1;
     const render::Viewport first{0, 0, w, panel_h};
     const render::Viewport scene = r.scene_viewport(first, options);
-    if (job.ghost) {
-      const render::Bounds b = render::run_bounds(job.panels[0].scenario, &job.ghost->recording);
-      bounds.add(b.min_x, b.min_y), bounds.add(b.max_x, b.max_y);
-    }
-    const render::Camera cam = render::fit_camera(bounds, scene, render::fit_margin(scene));
+    const render::Camera cam = render::fit_camera(job.bounds, scene, render::fit_margin(scene));
     for (int k = 0; k < count; ++k) {
       const Panel& p = job.panels[static_cast<std::size_t>(k)];
       render::FrameInput in;
       in.scenario = &p.scenario;
-      in.run = &p.run.recording;
+      in.run = &runs[static_cast<std::size_t>(k)].recording();
       in.time = t;
       in.label = p.label, in.note = p.note;
       in.options = options;
-      if (job.ghost) in.ghost = &job.ghost->recording;
+      if (job.ghost) in.ghost = &runs.back().recording();
       // The camera is relative to each panel's scene, so one camera is one world scale.
       r.draw(in, {k * w, 0, w, panel_h}, cam);
     }
@@ -145,14 +167,13 @@ void draw_frame(render::Renderer& r, const Job& job, double t, float pixel_ratio
   }
 }
 
-// The panels (and the ghost) of the request, each simulated and recorded.
-Job simulate(const Scenario& s, const RenderRequest& request, OutputKind kind) {
+// The panels (and the ghost) of the request, not yet simulated.
+Job make_job(const Scenario& s, const RenderRequest& request, OutputKind kind) {
   Job job;
   job.width = request.width, job.height = request.height;
   job.figure = request.figure;
   job.selected = request.select.value_or(s.aircraft.size() <= 4 ? 0 : -1);
-  const double interval =
-      record_interval(s, kind == OutputKind::mp4 ? request.speed / request.fps : 0.02);
+  job.interval = record_interval(s, request, kind);
   const auto add_panel = [&](bool opinion, const char* label) {
     Panel& p = job.panels.emplace_back();
     p.scenario = s;
@@ -166,28 +187,38 @@ Job simulate(const Scenario& s, const RenderRequest& request, OutputKind kind) {
     add_panel(s.opinion.enabled, s.opinion.enabled ? "with opinions" : "filter only");
   }
   if (request.ghost) {
-    Scenario other = s;
-    other.opinion.enabled = !other.opinion.enabled;
-    job.ghost = record_run(other, interval);
-    job.panels[0].label += other.opinion.enabled ? " (grey: with opinions)" : " (grey: filter only)";
-  }
-  for (Panel& p : job.panels) {
-    p.run = record_run(p.scenario, interval);
-    p.note = flight_times(p.run.summary);
+    job.ghost = s;
+    job.ghost->opinion.enabled = !s.opinion.enabled;
+    job.panels[0].label += job.ghost->opinion.enabled ? " (grey: with opinions)" : " (grey: filter only)";
   }
   return job;
 }
 
-// Draws the job's frames into output; "" or an error.
-// The end of the longest run drawn (s).
-double end_of(const Job& job) {
-  double end = job.ghost ? job.ghost->recording.end_time() : 0.0;
-  for (const Panel& p : job.panels) end = std::max(end, p.run.recording.end_time());
-  return end;
+// The runs drawn, simulated as far as the first frame needs: a still's are over (one
+// pass, recording up to the moment shown); a video's start at t = 0, after a first
+// pass that only gathers the whole runs' extents (see docs/rendering.md, "Streaming").
+std::vector<StreamedRun> simulate(Job& job, const RenderRequest& request, OutputKind kind) {
+  const std::size_t aircraft = job.panels[0].scenario.aircraft.size();
+  HistoryLimits limits{history_frames(aircraft), job.figure, kInf};
+  if (kind == OutputKind::png) {
+    if (!job.figure) limits.keep_until = request.time.value_or(kInf);
+    std::vector<StreamedRun> runs = start_runs(job, limits);
+    advance_runs(runs, kInf);
+    take_whole_runs(job, runs);
+    return runs;
+  }
+  {
+    std::vector<StreamedRun> first = start_runs(job, {3, false, -kInf});  // keeps no frame
+    advance_runs(first, kInf);
+    take_whole_runs(job, first);
+  }
+  return start_runs(job, limits);
 }
 
-std::string draw_frames(const Job& job, const RenderRequest& request, OutputKind kind,
-                        FrameOutput& output, const RenderProgress& progress, long& frames) {
+// Draws the job's frames into output, simulating on as they need; "" or an error.
+std::string draw_frames(const Job& job, std::vector<StreamedRun>& runs, const RenderRequest& request,
+                        OutputKind kind, FrameOutput& output, const RenderProgress& progress,
+                        long& frames) {
   std::string err;
   auto context = offscreen::OsmesaContext::create(job.width, job.height, err);
   if (!context) return err;
@@ -202,16 +233,16 @@ std::string draw_frames(const Job& job, const RenderRequest& request, OutputKind
   if (!target.error().empty()) return target.error();
   target.bind();
 
-  const double end = end_of(job);
   render::Image image{job.width, job.height, {}};
   frames = kind == OutputKind::png
                ? 1
-               : std::max(1L, std::lround((end / request.speed + request.hold) * request.fps));
+               : std::max(1L, std::lround((job.end / request.speed + request.hold) * request.fps));
   for (long k = 0; k < frames && err.empty(); ++k) {
     const double t = kind == OutputKind::png
-                         ? request.time.value_or(end)
-                         : std::min(end, static_cast<double>(k) / request.fps * request.speed);
-    draw_frame(*renderer, job, t, target.scale());
+                         ? request.time.value_or(job.end)
+                         : std::min(job.end, static_cast<double>(k) / request.fps * request.speed);
+    advance_runs(runs, t);
+    draw_frame(*renderer, job, runs, t, target.scale());
     target.read_rgba(image.rgba);
     err = output.write(image);
     if (progress) progress(k + 1, frames);
@@ -277,8 +308,9 @@ RenderDone render_to_file(const Scenario& s, const RenderRequest& request,
   std::unique_ptr<FrameOutput> output =
       open_output(kind, request.out, request.width, request.height, request.fps, done.error);
   if (!output) return done;
-  const Job job = simulate(s, request, kind);
-  if (const double end = end_of(job); request.time && *request.time > end) {
+  Job job = make_job(s, request, kind);
+  std::vector<StreamedRun> runs = simulate(job, request, kind);
+  if (const double end = job.end; request.time && *request.time > end) {
     char text[160];
     std::snprintf(text, sizeof text, "time %g: past the end of the run, which lasts %.2f s%s", *request.time,
                   end, job.panels.size() > 1 || job.ghost ? " (the longer of the runs drawn)" : "");
@@ -286,7 +318,7 @@ RenderDone render_to_file(const Scenario& s, const RenderRequest& request,
     done.time_past_end = true;
     return done;
   }
-  done.error = draw_frames(job, request, kind, *output, progress, done.frames);
+  done.error = draw_frames(job, runs, request, kind, *output, progress, done.frames);
   return done;
 }
 
