@@ -8,7 +8,7 @@ namespace sidestep {
 namespace {
 
 constexpr double kAircraftFrames = 2e6;  // kept per run (7 floats and a mode each)
-constexpr std::size_t kLeastFrames = 2048;
+constexpr std::size_t kLeastFrames = 64;  // even for 100,000 aircraft (190 MB)
 
 void extend(RunExtent& e, const Recording& r, std::size_t f) {
   for (std::size_t i = 0; i < r.aircraft; ++i) {

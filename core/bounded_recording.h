@@ -24,13 +24,13 @@ struct RunExtent {
 };
 
 struct HistoryLimits {
-  std::size_t max_frames = 2048;     // frames kept; beyond, the history is thinned
+  std::size_t max_frames = 2000;     // frames kept; beyond, the history is thinned
   bool older_active_pairs = false;   // older frames keep their opinion-active pairs
   double keep_until = kInf;          // s; later frames count in the extent, not kept
 };
 
-// Frames kept for a run of n aircraft: 2e6 aircraft-frames (~60 MB), at least 2048,
-// so that a small scenario's history is never thinned.
+// Frames kept for a run of n aircraft: 2e6 aircraft-frames (~60 MB), at least 64.
+// A small scenario's history is never thinned (the eight: 250,000 frames).
 std::size_t history_frames(std::size_t aircraft);
 
 class BoundedRecorder {

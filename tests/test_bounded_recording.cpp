@@ -211,11 +211,11 @@ TEST(BoundedRecording, ARunSteppedInPiecesIsTheRunBitForBit) {
 // The cap render relies on for ring-1000 (docs/rendering.md): bounded per aircraft,
 // never thinning a small scenario.
 TEST(BoundedRecording, HistoryFramesBoundAircraftFrames) {
-  EXPECT_EQ(history_frames(1000), 2048u);
-  EXPECT_LE(history_frames(1000) * 1000, 2.1e6);
-  EXPECT_LE(history_frames(250) * 250, 2.0e6 + 250);
+  for (std::size_t n : {250u, 1000u, 10000u}) EXPECT_LE(history_frames(n) * n, 2e6) << n;
+  EXPECT_GE(history_frames(1000), 1000u);
+  EXPECT_EQ(history_frames(100000), 64u);  // scenarios/crowd-100k.toml: 6.4e6 aircraft-frames
   EXPECT_GE(history_frames(8) * 0.02, 3600.0);  // an hour of the eight at 50 frames a second
-  EXPECT_GE(history_frames(0), 2048u);
+  EXPECT_GE(history_frames(0), 64u);
 }
 
 }  // namespace
