@@ -105,13 +105,15 @@ void thin_frames(Recording& r) {
   std::vector<RecordedPair> pairs;
   for (std::size_t f = 0; f < frames; ++f) {
     if (f % 2 != 0 && f + 1 != frames) continue;
-    // In place: kept <= f, so frame f is read before anything overwrites it.
-    r.time[kept] = r.time[f];
-    for (auto* v : {&r.x, &r.y, &r.heading, &r.desired, &r.nominal, &r.safe, &r.opinion})
-      std::copy_n(v->begin() + static_cast<std::ptrdiff_t>(f * n), n,
-                  v->begin() + static_cast<std::ptrdiff_t>(kept * n));
-    std::copy_n(r.mode.begin() + static_cast<std::ptrdiff_t>(f * n), n,
-                r.mode.begin() + static_cast<std::ptrdiff_t>(kept * n));
+    // In place, moving frame f down to kept < f (frame 0 stays where it is).
+    if (kept < f) {
+      r.time[kept] = r.time[f];
+      for (auto* v : {&r.x, &r.y, &r.heading, &r.desired, &r.nominal, &r.safe, &r.opinion})
+        std::copy_n(v->begin() + static_cast<std::ptrdiff_t>(f * n), n,
+                    v->begin() + static_cast<std::ptrdiff_t>(kept * n));
+      std::copy_n(r.mode.begin() + static_cast<std::ptrdiff_t>(f * n), n,
+                  r.mode.begin() + static_cast<std::ptrdiff_t>(kept * n));
+    }
     const int begin = r.pair_begin[f], end = r.pair_begin[f + 1];
     r.pair_begin[kept] = static_cast<int>(pairs.size());
     pairs.insert(pairs.end(), r.pairs.begin() + begin, r.pairs.begin() + end);
