@@ -111,12 +111,19 @@ int render_command(const Args& args) {
     const auto t0 = std::chrono::steady_clock::now();
     const bool quiet = opt.has("--quiet");
     const ProgressStyle style = progress_style(quiet, opt.has("--progress-lines"));
-    std::optional<ProgressBar> bar;
-    const outputs::RenderDone done =
-        outputs::render_to_file(load.scenario, request, [&](long k, long total) {
+    std::optional<ProgressBar> bar, simulating;
+    const outputs::RenderDone done = outputs::render_to_file(
+        load.scenario, request,
+        [&](long k, long total) {
+          simulating.reset();
           if (total > 1 && !bar) bar.emplace("rendering", total, style);
           if (bar) bar->update(k);
+        },
+        [&](long k, long total) {  // a bar on a terminal, never --progress-lines (frames only)
+          if (!simulating) simulating.emplace("simulating", total, progress_style(quiet));
+          simulating->update(k);
         });
+    simulating.reset();
     bar.reset();
     if (!done.error.empty()) {
       // The run's length is known once it is simulated: a --time past it is bad usage.

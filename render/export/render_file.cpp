@@ -94,6 +94,20 @@ void advance_runs(std::vector<StreamedRun>& runs, double t) {
   for (StreamedRun& r : runs) r.advance_to(t);
 }
 
+// Simulates the runs to their end in slices of sim.duration / 1000, telling progress.
+void advance_to_end(std::vector<StreamedRun>& runs, double duration, const RenderProgress& progress) {
+  constexpr long kSlices = 1000;
+  const auto all_done = [&] {
+    return std::all_of(runs.begin(), runs.end(), [](const StreamedRun& r) { return r.done(); });
+  };
+  for (long k = 1; k < kSlices && !all_done(); ++k) {
+    advance_runs(runs, duration * static_cast<double>(k) / kSlices);
+    if (progress) progress(k, kSlices);
+  }
+  advance_runs(runs, kInf);
+  if (progress) progress(kSlices, kSlices);
+}
+
 // The camera bounds, plot scales, end and flight times, from runs that are over.
 void take_whole_runs(Job& job, std::vector<StreamedRun>& runs) {
   for (std::size_t k = 0; k < runs.size(); ++k) {
@@ -197,19 +211,21 @@ Job make_job(const Scenario& s, const RenderRequest& request, OutputKind kind) {
 // The runs drawn, simulated as far as the first frame needs: a still's are over (one
 // pass, recording up to the moment shown); a video's start at t = 0, after a first
 // pass that only gathers the whole runs' extents (see docs/rendering.md, "Streaming").
-std::vector<StreamedRun> simulate(Job& job, const RenderRequest& request, OutputKind kind) {
+std::vector<StreamedRun> simulate(Job& job, const RenderRequest& request, OutputKind kind,
+                                  const RenderProgress& simulating) {
   const std::size_t aircraft = job.panels[0].scenario.aircraft.size();
+  const double duration = job.panels[0].scenario.sim.duration;
   HistoryLimits limits{history_frames(aircraft), job.figure, kInf};
   if (kind == OutputKind::png) {
     if (!job.figure) limits.keep_until = request.time.value_or(kInf);
     std::vector<StreamedRun> runs = start_runs(job, limits);
-    advance_runs(runs, kInf);
+    advance_to_end(runs, duration, simulating);
     take_whole_runs(job, runs);
     return runs;
   }
   {
     std::vector<StreamedRun> first = start_runs(job, {3, false, -kInf});  // keeps no frame
-    advance_runs(first, kInf);
+    advance_to_end(first, duration, simulating);
     take_whole_runs(job, first);
   }
   return start_runs(job, limits);
@@ -299,7 +315,7 @@ std::string render_over_limit(const RenderRequest& r, const Scenario& s, const W
 }
 
 RenderDone render_to_file(const Scenario& s, const RenderRequest& request,
-                          const RenderProgress& progress) {
+                          const RenderProgress& progress, const RenderProgress& simulating) {
   RenderDone done;
   const OutputKind kind = output_kind(request.out, done.error);
   if (!done.error.empty()) return done;
@@ -309,7 +325,7 @@ RenderDone render_to_file(const Scenario& s, const RenderRequest& request,
       open_output(kind, request.out, request.width, request.height, request.fps, done.error);
   if (!output) return done;
   Job job = make_job(s, request, kind);
-  std::vector<StreamedRun> runs = simulate(job, request, kind);
+  std::vector<StreamedRun> runs = simulate(job, request, kind, simulating);
   if (const double end = job.end; request.time && *request.time > end) {
     char text[160];
     std::snprintf(text, sizeof text, "time %g: past the end of the run, which lasts %.2f s%s", *request.time,

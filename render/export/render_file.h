@@ -47,12 +47,14 @@ struct RenderDone {
                                // (the message starts "time T: ...", for the caller's prefix)
 };
 
-// Called after each frame with (frames done, frames in all).
+// Called after each frame with (frames done, frames in all); or, while the runs are
+// simulated ahead of drawing, with (thousandths of sim.duration simulated, 1000).
 using RenderProgress = std::function<void(long done, long total)>;
 
 // Simulates s (both modes with compare, the other one too with ghost) and draws it
 // into request.out. The request must have passed check_render_request.
 RenderDone render_to_file(const Scenario& s, const RenderRequest& request,
-                          const RenderProgress& progress = {});
+                          const RenderProgress& progress = {},
+                          const RenderProgress& simulating = {});
 
 }  // namespace sidestep::outputs
