@@ -3,7 +3,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
 #include <random>
+#include <vector>
 
 #include "core/angles.h"
 #include "core/safety_filter.h"
@@ -157,6 +159,30 @@ TEST(Angles, WrapMapsIntoHalfOpenInterval) {
     EXPECT_NEAR(std::remainder(w - a, 2.0 * kPi), 0.0, 1e-9);
   }
   EXPECT_DOUBLE_EQ(wrap(kPi), -kPi);
+}
+
+// The fast paths of wrap are the paper's fmod formula bit for bit, on both sides of
+// every branch boundary and on random angles of a few turns.
+TEST(Angles, WrapFastPathsAreTheFmodFormulaBitForBit) {
+  const auto by_fmod = [](double a) {
+    double m = std::fmod(a + kPi, 2.0 * kPi);
+    if (m < 0.0) m += 2.0 * kPi;
+    return m - kPi;
+  };
+  std::vector<double> angles;
+  constexpr double kHuge = 1e300;
+  for (double edge : {-5.0 * kPi, -3.0 * kPi, -kPi, kPi, 3.0 * kPi}) {
+    double up = edge, down = edge;
+    for (int k = 0; k < 8; ++k, up = std::nextafter(up, kHuge), down = std::nextafter(down, -kHuge))
+      angles.push_back(up), angles.push_back(down);
+  }
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> turns(-6.0 * kPi, 6.0 * kPi);
+  for (int k = 0; k < 100000; ++k) angles.push_back(turns(rng));
+  for (double a : angles) {
+    const double fast = wrap(a), slow = by_fmod(a);
+    EXPECT_EQ(std::memcmp(&fast, &slow, sizeof fast), 0) << a;
+  }
 }
 
 }  // namespace
