@@ -64,7 +64,8 @@ static double least_violating(std::span<const UnsafeArc> arcs, double theta_nom)
 FilterResult filter_union(std::span<const UnsafeArc> arcs, double theta_nom) {
   if (!inside_any(arcs, theta_nom)) return {theta_nom, false, true};
   // The nearest safe heading is an arc end that no other arc covers. An end is not
-  // tested against its own arc: rounding in wrap() can put it a hair inside.
+  // tested against its own arc: rounding in wrap() can put it a hair inside. Whether
+  // an end is covered (O(k) each) is asked only of an end nearer than the best so far.
   bool found = false;
   double best = 0.0, best_dist = 0.0, best_signed = 0.0;
   for (std::size_t k = 0; k < arcs.size(); ++k) {
@@ -72,15 +73,14 @@ FilterResult filter_union(std::span<const UnsafeArc> arcs, double theta_nom) {
     if (a.half_width <= 0.0) continue;
     for (double side : {+1.0, -1.0}) {
       const double c = wrap(a.bearing + side * a.half_width);
+      const double signed_dist = wrap(c - theta_nom);
+      const double dist = std::abs(signed_dist);
+      if (found && !(dist < best_dist || (dist == best_dist && signed_dist > best_signed)))
+        continue;
       bool covered = false;
       for (std::size_t other = 0; other < arcs.size() && !covered; ++other)
         covered = other != k && inside(arcs[other], c);
-      if (covered) continue;
-      const double signed_dist = wrap(c - theta_nom);
-      const double dist = std::abs(signed_dist);
-      if (!found || dist < best_dist || (dist == best_dist && signed_dist > best_signed)) {
-        found = true, best = c, best_dist = dist, best_signed = signed_dist;
-      }
+      if (!covered) found = true, best = c, best_dist = dist, best_signed = signed_dist;
     }
   }
   if (!found) return {least_violating(arcs, theta_nom), true, false};
