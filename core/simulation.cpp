@@ -319,17 +319,26 @@ void decide_aircraft(const Scenario& s, const State& st, std::size_t i,
     const NetworkOpinion n = network_opinion(s, st, i, w, pc);
     opinion = n.z, strength = std::abs(n.z), att = n.attention, steering_bearing = n.bearing;
   }
+  // Which side of pair k aircraft i is picks its arc and attention by index, and the
+  // loop selects instead of branching: both sides and both outcomes are coin tosses.
+  const UnsafeArc* const side_arc[2] = {pc.arc_i.data(), pc.arc_j.data()};
+  const double* const side_attention[2] = {pc.attention_i.data(), pc.attention_j.data()};
   std::size_t unsafe = 0;  // arcs[0, unsafe): the non-empty arcs, in pair order
   for (int q = begin; q < end; ++q) {
     const int k = w.pair_index[q];
-    const bool first = st.pairs[k].i == static_cast<int>(i);
-    const UnsafeArc& arc = first ? pc.arc_i[k] : pc.arc_j[k];
-    if (arc.half_width > 0.0) arcs[unsafe++] = arc;  // an empty arc constrains nothing
+    const PairState& ps = st.pairs[k];
+    const int side = ps.i == static_cast<int>(i) ? 0 : 1;
+    const UnsafeArc arc = side_arc[side][k];
+    arcs[unsafe] = arc;  // kept only when not empty: an empty arc constrains nothing
+    unsafe += arc.half_width > 0.0 ? 1 : 0;
     if (guided && !network) {
       // |tanh(kz z)| grows with |z|: compare |z| and take tanh once, for the winner.
-      const double z = st.pairs[k].z[first ? 0 : 1];
-      if (std::abs(z) > strength) strength = std::abs(z), opinion = z, steering_bearing = arc.bearing;
-      att = std::max(att, first ? pc.attention_i[k] : pc.attention_j[k]);
+      const double z = ps.z[side];
+      const bool stronger = std::abs(z) > strength;
+      strength = stronger ? std::abs(z) : strength;
+      opinion = stronger ? z : opinion;
+      steering_bearing = stronger ? arc.bearing : steering_bearing;
+      att = std::max(att, side_attention[side][k]);
     }
     if (inside(arc, desired)) {
       desired_unsafe = true;
