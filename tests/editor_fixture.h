@@ -50,12 +50,18 @@ struct EditorDir {
     return path / name;
   }
   // The first X display xvfb-run tries: apart per test process, since two xvfb-run -a
-  // started at once (ctest -j2) both pick :99 and one fails with exit code 5.
+  // started at once (ctest -j2) both pick :99 and one fails.
   static int display_start() { return 100 + static_cast<int>(::getpid() % 20000) * 3; }
+  // xvfb-run's options: the first display to try, and the X authority file in this
+  // folder. Without -f it makes a temporary folder of its own and, under load, its
+  // `rm -r` of it can fail as the editor exits, which turns any exit code into 5.
+  std::string xvfb_options() const {
+    return "-a -n " + std::to_string(display_start()) + " -f '" + (path / "Xauthority").string() + "'";
+  }
   // sidestep-editor ARGS in this folder, under Xvfb; stderr into err.txt.
   std::string editor(const std::string& args) const {
     return "cd '" + path.string() + "' && XDG_CONFIG_HOME='" + (path / "config").string() +
-           "' xvfb-run -a -n " + std::to_string(display_start()) + " -s '-screen 0 1600x1000x24' " +
+           "' xvfb-run " + xvfb_options() + " -s '-screen 0 1600x1000x24' " +
            kBin + "/sidestep-editor " + args + " 2>'" +
            (path / "err.txt").string() + "'";
   }

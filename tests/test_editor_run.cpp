@@ -188,7 +188,7 @@ TEST(EditorRun, TheWindowsContentScaleScalesTextAndWidgets) {
   ASSERT_EQ(exit_code(dir.editor(kScenarios + "/symmetric.toml --screenshot " + one.string())), 0) << dir.err();
   // Xft.dpi 192 is a 2x screen for GLFW (its content scale); -noreset keeps the setting.
   const std::string hidpi = "cd '" + dir.path.string() + "' && XDG_CONFIG_HOME='" + (dir.path / "config").string() +
-                            "' xvfb-run -a -s '-screen 0 3000x2000x24 -noreset' sh -c 'echo Xft.dpi: 192 | xrdb -merge && " +
+                            "' xvfb-run " + dir.xvfb_options() + " -s '-screen 0 3000x2000x24 -noreset' sh -c 'echo Xft.dpi: 192 | xrdb -merge && " +
                             kBin + "/sidestep-editor " + kScenarios + "/symmetric.toml --screenshot " + two.string() +
                             "' 2>'" + (dir.path / "err.txt").string() + "'";
   ASSERT_EQ(exit_code(hidpi), 0) << dir.err();
