@@ -1,6 +1,7 @@
 #include "recording.h"
 
 #include <algorithm>
+#include <array>
 
 #include "run.h"
 
@@ -87,12 +88,20 @@ void append_frame(Recording& r, const State& st, const StepOutput* step, PairsKe
   r.pair_begin.push_back(static_cast<int>(r.pairs.size()));
 }
 
+namespace {
+
+// The per-aircraft float columns of a recording (mode is the one of another type).
+std::array<std::vector<float>*, 7> float_columns(Recording& r) {
+  return {&r.x, &r.y, &r.heading, &r.desired, &r.nominal, &r.safe, &r.opinion};
+}
+
+}  // namespace
+
 void keep_frames(Recording& r, std::size_t frames) {
   if (frames >= r.frames()) return;
   const std::size_t values = frames * r.aircraft;
   r.time.resize(frames);
-  for (auto* v : {&r.x, &r.y, &r.heading, &r.desired, &r.nominal, &r.safe, &r.opinion})
-    v->resize(values);
+  for (std::vector<float>* v : float_columns(r)) v->resize(values);
   r.mode.resize(values);
   r.pair_begin.resize(frames + 1);
   r.pairs.resize(static_cast<std::size_t>(r.pair_begin.back()));
@@ -108,7 +117,7 @@ void thin_frames(Recording& r) {
     // In place, moving frame f down to kept < f (frame 0 stays where it is).
     if (kept < f) {
       r.time[kept] = r.time[f];
-      for (auto* v : {&r.x, &r.y, &r.heading, &r.desired, &r.nominal, &r.safe, &r.opinion})
+      for (std::vector<float>* v : float_columns(r))
         std::copy_n(v->begin() + static_cast<std::ptrdiff_t>(f * n), n,
                     v->begin() + static_cast<std::ptrdiff_t>(kept * n));
       std::copy_n(r.mode.begin() + static_cast<std::ptrdiff_t>(f * n), n,
