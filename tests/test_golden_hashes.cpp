@@ -87,6 +87,12 @@ void expect_pinned(const Case& c) {
 
 constexpr std::int64_t kWholeRun = INT64_MAX;
 
+// Filter-only pins, shared by every test of the scenario: the estimate, the coupling
+// and the detour act only with opinions on.
+constexpr Hashes kEightFilterOnly{0xb259db9dc22ae025ULL, 0xa0579a2fa71734c6ULL};
+constexpr Hashes kCrowd2000FilterOnly{0xcc100e648fa94cf8ULL, 0xd346628af2243bacULL};
+constexpr Hashes kRingFilterOnly{0x3be0b9b3fe3dd735ULL, 0x69d2b922f82cbb61ULL};
+
 // Whole runs of the shipped two-aircraft encounters and of the eight-aircraft swap
 // (pairs found within a finite sensing radius, several pairs per aircraft).
 TEST(GoldenHashes, ShippedEncounters) {
@@ -98,7 +104,7 @@ TEST(GoldenHashes, ShippedEncounters) {
                  {0xb96e9388b17f658eULL, 0x24982eb86952bc02ULL}});
   expect_pinned({"eight.toml", testing::shipped("eight.toml"), kWholeRun,
                  {0x6f46b2495f975960ULL, 0x961bfa04f91a668fULL},
-                 {0xb259db9dc22ae025ULL, 0xa0579a2fa71734c6ULL}});
+                 kEightFilterOnly});
 }
 
 // Dense random crowds through the broad phase: 2,000 aircraft (every loop on one
@@ -106,7 +112,7 @@ TEST(GoldenHashes, ShippedEncounters) {
 TEST(GoldenHashes, RandomCrowds) {
   expect_pinned({"benchmark_crowd(2000)", benchmark_crowd(2000), 300,
                  {0x762559066ba3769dULL, 0x3c2e1484b8f9f266ULL},
-                 {0xcc100e648fa94cf8ULL, 0xd346628af2243bacULL}});
+                 kCrowd2000FilterOnly});
   expect_pinned({"benchmark_crowd(7000, 3)", benchmark_crowd(7000, 3), 100,
                  {0xb178d78caba18239ULL, 0x85ec4177661b99e3ULL},
                  {0x60efeaa26b650aaaULL, 0x3f5fafd7b6e32eabULL}});
@@ -127,7 +133,7 @@ TEST(GoldenHashes, RingCrowd) {
   Scenario ring = ring_of_16();
   expect_pinned({"ring of 16, sensing radius", ring, 1200,
                  {0xf3dea2df4c0b5fa6ULL, 0xd53ba838f176a7e0ULL},
-                 {0x3be0b9b3fe3dd735ULL, 0x69d2b922f82cbb61ULL}});
+                 kRingFilterOnly});
   ring.model.sensing_radius = kInf;
   expect_pinned({"ring of 16, all pairs", ring, 1200,
                  {0xfb980289ae4d1f46ULL, 0x28af6c9799587058ULL},
@@ -138,31 +144,27 @@ TEST(GoldenHashes, RingCrowd) {
 // on the eight-aircraft swap and the ring (the filter-only hashes do not depend on them).
 TEST(GoldenHashes, RotationEstimateAndNetworkCoupling) {
   Scenario ring = ring_of_16();
-  const Hashes eight_filter{0xb259db9dc22ae025ULL, 0xa0579a2fa71734c6ULL};
-  const Hashes ring_filter{0x3be0b9b3fe3dd735ULL, 0x69d2b922f82cbb61ULL};
   expect_pinned({"eight.toml, rotation", testing::shipped("eight.toml"), kWholeRun,
-                 {0x7a9a41dd4529b2d2ULL, 0xe16aa95917980938ULL}, eight_filter, Estimate::rotation, Coupling::pair});
+                 {0x7a9a41dd4529b2d2ULL, 0xe16aa95917980938ULL}, kEightFilterOnly, Estimate::rotation, Coupling::pair});
   expect_pinned({"eight.toml, rotation, network", testing::shipped("eight.toml"), kWholeRun,
-                 {0x94a20875b0b6ac1aULL, 0xe16aa95917980938ULL}, eight_filter, Estimate::rotation, Coupling::network});
+                 {0x94a20875b0b6ac1aULL, 0xe16aa95917980938ULL}, kEightFilterOnly, Estimate::rotation, Coupling::network});
   expect_pinned({"ring of 16, rotation", ring, 1200, {0xcc9dfdc4125e14b6ULL, 0xf7810d92db6921b2ULL},
-                 ring_filter, Estimate::rotation, Coupling::pair});
+                 kRingFilterOnly, Estimate::rotation, Coupling::pair});
   expect_pinned({"ring of 16, rotation, network", ring, 1200, {0x38601db0ed853f86ULL, 0xe3785fbb951d80e4ULL},
-                 ring_filter, Estimate::rotation, Coupling::network});
+                 kRingFilterOnly, Estimate::rotation, Coupling::network});
 }
 
 // Today's defaults in crowds: the blend estimate and the keep-right rule
 // (docs/model.md, "Many aircraft"). Encounters one at a time (the shipped ones above)
 // never have two unsafe arcs, so the rule leaves their hashes alone.
 TEST(GoldenHashes, DefaultsInCrowds) {
-  const Scenario defaults = default_scenario();
-  const Hashes ring_filter{0x3be0b9b3fe3dd735ULL, 0x69d2b922f82cbb61ULL};
-  const Hashes crowd_filter{0xcc100e648fa94cf8ULL, 0xd346628af2243bacULL};
-  expect_pinned({"ring of 16, defaults", ring_of_16(), 1200, {0xa09eecb9c0fdd092ULL, 0x82d900b8502c16b1ULL}, ring_filter,
-                 defaults.opinion.estimate, defaults.opinion.coupling, defaults.opinion.crowd_detour});
+  const OpinionParams op = default_scenario().opinion;
+  expect_pinned({"ring of 16, defaults", ring_of_16(), 1200,
+                 {0xa09eecb9c0fdd092ULL, 0x82d900b8502c16b1ULL}, kRingFilterOnly,
+                 op.estimate, op.coupling, op.crowd_detour});
   expect_pinned({"benchmark_crowd(2000), defaults", benchmark_crowd(2000), 300,
-                 {0xb752ee90b66355f2ULL, 0x6767182242b6841aULL},
-                 crowd_filter, defaults.opinion.estimate, defaults.opinion.coupling,
-                 defaults.opinion.crowd_detour});
+                 {0xb752ee90b66355f2ULL, 0x6767182242b6841aULL}, kCrowd2000FilterOnly,
+                 op.estimate, op.coupling, op.crowd_detour});
 }
 
 }  // namespace
