@@ -4,10 +4,10 @@
 // converges on its centre circulates counter-clockwise around it and gets through sooner.
 #include <gtest/gtest.h>
 
-#include <algorithm>
 #include <cmath>
 
 #include "core/angles.h"
+#include "core/crowd_table.h"
 #include "core/opinion.h"
 #include "core/run.h"
 #include "core/simulation.h"
@@ -27,12 +27,6 @@ TEST(KeepRight, TheGoalTurnsClockwiseOnlyInACrowd) {
   EXPECT_NEAR(crowd_goal(-3.0, 2, detour), -3.0 - detour + 2.0 * kPi, 1e-12);
 }
 
-double last_arrival(const Summary& s) {
-  double t = 0.0;
-  for (const AircraftSummary& a : s.aircraft) t = std::max(t, a.flight_time.value_or(kInf));
-  return t;
-}
-
 // ring-32 with and without the rule: both arrive and keep separation; with it the last
 // aircraft lands sooner (1.30x against 1.53x the straight line, docs/crowds.md).
 TEST(KeepRight, RingGetsThroughSoonerAndKeepsSeparation) {
@@ -45,7 +39,9 @@ TEST(KeepRight, RingGetsThroughSoonerAndKeepsSeparation) {
     EXPECT_EQ(s->safety_violations, 0);
     for (const AircraftSummary& x : s->aircraft) EXPECT_TRUE(x.arrived) << x.name;
   }
-  EXPECT_LT(last_arrival(a), 0.95 * last_arrival(b));
+  // The makespan of `sidestep crowds` (NaN, so failing, if anyone never arrived).
+  EXPECT_LT(crowd_row("with", with, a, 0.0).makespan_ratio,
+            0.95 * crowd_row("without", without, b, 0.0).makespan_ratio);
 }
 
 // The fraction of steps on which the aircraft within 15 m of the centre turn the crowd
