@@ -10,16 +10,33 @@
 
 namespace sidestep {
 
-// z_i' = -d z_i + u_i tanh(a z_i + gamma z_j + b_i) (E8), in 1/s. Inline: the step
-// calls the small functions of this header for every pair and aircraft.
-inline double opinion_rate(const OpinionParams& p, double z_self, double z_other,
-                           double attention, double bias) {
-  const double drive = p.self_weight * z_self + p.other_weight * z_other + bias;
+// An aircraft is in a crowd while it has this many non-empty unsafe arcs or more;
+// one encounter at a time (fewer) is the paper's model (docs/model.md, "Many aircraft").
+constexpr std::size_t kCrowdThreats = 2;
+
+// The a of E8 for an aircraft with `threats` non-empty unsafe arcs: the paper's
+// self_weight, or crowd_self_weight in a crowd (docs/model.md, "Many aircraft").
+inline double self_weight_for(const OpinionParams& p, std::size_t threats) {
+  return threats >= kCrowdThreats ? p.crowd_self_weight : p.self_weight;
+}
+
+// z_i' = -d z_i + u_i tanh(a z_i + gamma z_j + b_i) (E8), in 1/s, with a = self_weight
+// (-). Inline: the step calls the small functions of this header for every pair and
+// aircraft.
+inline double opinion_rate(const OpinionParams& p, double self_weight, double z_self,
+                           double z_other, double attention, double bias) {
+  const double drive = self_weight * z_self + p.other_weight * z_other + bias;
   // Without attention the drive cannot act: 0 * tanh(x) is a zero with the sign of x,
   // so skipping tanh gives the same bits (most pairs of a crowd are out of reach).
   const double pull = attention == 0.0 && !std::isnan(drive) ? std::copysign(0.0, drive)
                                                              : attention * tanh_by_exp(drive);
   return -p.damping * z_self + pull;
+}
+
+// E8 with the paper's a (p.self_weight).
+inline double opinion_rate(const OpinionParams& p, double z_self, double z_other,
+                           double attention, double bias) {
+  return opinion_rate(p, p.self_weight, z_self, z_other, attention, bias);
 }
 
 // u_i = k1 1[g(theta*) < 0] / (|beta_dot| + k2) (E9), in 1/s.
@@ -37,7 +54,7 @@ inline double guided_heading(double desired, double bearing, double t) {
 // below pi/2, so the aircraft still closes on its target); with fewer it is unchanged,
 // so one encounter at a time is the paper's model. docs/model.md, "Many aircraft".
 inline double crowd_goal(double desired, std::size_t threats, double detour) {
-  return threats >= 2 && detour != 0.0 ? wrap(desired - detour) : desired;
+  return threats >= kCrowdThreats && detour != 0.0 ? wrap(desired - detour) : desired;
 }
 
 // zhat_j = wrap(theta_j - beta_j^i) (E11): j's heading relative to its bearing to i.

@@ -98,7 +98,9 @@ inline constexpr std::string_view kEstimateNames[] = {"heading", "rotation", "bl
   X(Coupling, coupling, Coupling::pair, "", one_of(kCouplingNames),                        \
     "\"pair\": an opinion per encounter (the paper's); \"network\": one per aircraft over its neighbours") \
   X(double, crowd_detour, 0.8, "rad", within(0.0, 1.5),                                   \
-    "keep right in a crowd: while an aircraft has two or more unsafe arcs, E10 steers from its desired heading turned this much clockwise (0: off; docs/model.md)")
+    "keep right in a crowd: while an aircraft has two or more unsafe arcs, E10 steers from its desired heading turned this much clockwise (0: off; docs/model.md)") \
+  X(double, crowd_self_weight, 0.0, "-", finite(),                                        \
+    "a of E8 for an aircraft with two or more unsafe arcs: 0 lets its opinions follow the estimates instead of holding their first side; self_weight's value gives the paper's E8 in crowds too (docs/model.md)")
 
 // [[aircraft]], one table per aircraft.
 #define SIDESTEP_AIRCRAFT_PARAMS(X)                                                         \

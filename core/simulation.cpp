@@ -117,11 +117,11 @@ void size_arrays(const Scenario& s, const State& st, StepScratch& w, StepOutput&
   for (auto* v : {&c.desired, &c.nominal, &c.safe, &c.opinion, &c.attention, &w.to_target_x,
                   &w.to_target_y, &w.sin_heading, &w.cos_heading, &w.opinion_next})
     v->resize(n);
-  c.mode.resize(n), c.infeasible.resize(n);
+  c.mode.resize(n), c.infeasible.resize(n), w.unsafe_arcs.resize(n);
   p.aircraft.resize(pairs), p.arc_i.resize(pairs), p.arc_j.resize(pairs);
   for (auto* v : {&p.attention_i, &p.attention_j, &p.bearing_rate, &p.distance, &w.dx, &w.dy,
                   &w.bearing, &w.z_next_i, &w.z_next_j, &w.zhat_next_i, &w.zhat_next_j,
-                  &w.margin_i, &w.margin_j})
+                  &w.margin_i, &w.margin_j, &w.barrier})
     v->resize(pairs);
 }
 
@@ -225,14 +225,34 @@ void pair_opinions(const Scenario& s, const State& st, std::size_t k, double h, 
   const double dt = s.sim.dt;
   const double other_i = op.communication ? ps.z[1] : w.zhat_next_i[k];
   const double other_j = op.communication ? ps.z[0] : w.zhat_next_j[k];
-  w.z_next_i[k] = ps.z[0] + dt * opinion_rate(op, ps.z[0], other_i, pc.attention_i[k],
+  const double a_i = self_weight_for(op, static_cast<std::size_t>(w.unsafe_arcs[i]));
+  const double a_j = self_weight_for(op, static_cast<std::size_t>(w.unsafe_arcs[j]));
+  w.z_next_i[k] = ps.z[0] + dt * opinion_rate(op, a_i, ps.z[0], other_i, pc.attention_i[k],
                                               s.aircraft[i].bias);
-  w.z_next_j[k] = ps.z[1] + dt * opinion_rate(op, ps.z[1], other_j, pc.attention_j[k],
+  w.z_next_j[k] = ps.z[1] + dt * opinion_rate(op, a_j, ps.z[1], other_j, pc.attention_j[k],
                                               s.aircraft[j].bias);
   if (!s.aircraft[i].opinion) pc.attention_i[k] = w.z_next_i[k] = 0.0;  // flies the filter alone
   if (!s.aircraft[j].opinion) pc.attention_j[k] = w.z_next_j[k] = 0.0;
 }
 
+// How many non-empty unsafe arcs each aircraft has this step (w.unsafe_arcs): two or
+// more make it a crowd (kCrowdThreats), which changes its E8 and E10.
+void count_unsafe_arcs(const State& st, StepScratch& w, const PairCommands& pc) {
+  for_chunks(w.pool.get(), st.x.size(), kAircraftGrain, [&](int, std::size_t b, std::size_t e) {
+    for (std::size_t i = b; i < e; ++i) {
+      int count = 0;
+      for (int q = w.pair_offsets[i]; q < w.pair_offsets[i + 1]; ++q) {
+        const int k = w.pair_index[q];
+        const UnsafeArc& arc = st.pairs[k].i == static_cast<int>(i) ? pc.arc_i[k] : pc.arc_j[k];
+        count += arc.half_width > 0.0 ? 1 : 0;
+      }
+      w.unsafe_arcs[i] = count;
+    }
+  });
+}
+
+// Geometry of every pair first: the opinions of a pair need both its aircraft's arc
+// counts, which need all their pairs' arcs.
 void pair_stage(const Scenario& s, const State& st, StepScratch& w, StepOutput& out) {
   const std::size_t np = st.pairs.size();
   w.chunk_min.resize(static_cast<std::size_t>(chunk_count(w.pool.get(), np, kPairGrain)));
@@ -244,13 +264,16 @@ void pair_stage(const Scenario& s, const State& st, StepScratch& w, StepOutput& 
     batch_atan2(w.dy.data() + b, w.dx.data() + b, w.bearing.data() + b, e - b);
     double closest = kInf;
     for (std::size_t k = b; k < e; ++k) {
-      const double h = pair_geometry(s, st, k, w, out.pair);
-      pair_opinions(s, st, k, h, w, out.pair);
+      w.barrier[k] = pair_geometry(s, st, k, w, out.pair);
       closest = std::min(closest, out.pair.distance[k]);
     }
     w.chunk_min[static_cast<std::size_t>(c)] = closest;
   });
   out.min_distance = *std::min_element(w.chunk_min.begin(), w.chunk_min.end());
+  if (s.opinion.enabled) count_unsafe_arcs(st, w, out.pair);  // without opinions unused
+  for_chunks(w.pool.get(), np, kPairGrain, [&](int, std::size_t b, std::size_t e) {
+    for (std::size_t k = b; k < e; ++k) pair_opinions(s, st, k, w.barrier[k], w, out.pair);
+  });
 }
 
 // ---------------------------------------------------------------------------------
@@ -286,8 +309,9 @@ NetworkOpinion network_opinion(const Scenario& s, const State& st, std::size_t i
       least_margin = margin, n.bearing = first ? pc.arc_i[k].bearing : pc.arc_j[k].bearing;
   }
   const double other = sum / static_cast<double>(end - begin);
+  const double a = self_weight_for(s.opinion, static_cast<std::size_t>(w.unsafe_arcs[i]));
   w.opinion_next[i] =
-      n.z + s.sim.dt * opinion_rate(s.opinion, n.z, other, n.attention, s.aircraft[i].bias);
+      n.z + s.sim.dt * opinion_rate(s.opinion, a, n.z, other, n.attention, s.aircraft[i].bias);
   return n;
 }
 

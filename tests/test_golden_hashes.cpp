@@ -64,8 +64,10 @@ struct Case {
   // (E11), before the rotation estimate became the default; the last test pins it.
   Estimate estimate = Estimate::heading;
   Coupling coupling = Coupling::pair;
-  // And before the keep-right rule (opinion.crowd_detour) joined the defaults.
+  // And before the keep-right rule (opinion.crowd_detour) joined the defaults, and
+  // the crowd's self-weight (opinion.crowd_self_weight; 1 is the paper's a).
   double crowd_detour = 0.0;  // rad
+  double crowd_self_weight = 1.0;
 };
 
 void expect_pinned(const Case& c) {
@@ -74,6 +76,7 @@ void expect_pinned(const Case& c) {
     s.opinion.enabled = enabled;
     s.opinion.estimate = c.estimate, s.opinion.coupling = c.coupling;
     s.opinion.crowd_detour = c.crowd_detour;
+    s.opinion.crowd_self_weight = c.crowd_self_weight;
     const Hashes want = enabled ? c.opinion : c.filter;
     for (int threads : {1, 2, 3}) {
       const Hashes got = hashes(s, std::min(c.steps, max_steps(s)), threads);
@@ -154,17 +157,17 @@ TEST(GoldenHashes, RotationEstimateAndNetworkCoupling) {
                  kRingFilterOnly, Estimate::rotation, Coupling::network});
 }
 
-// Today's defaults in crowds: the blend estimate and the keep-right rule
-// (docs/model.md, "Many aircraft"). Encounters one at a time (the shipped ones above)
+// Today's defaults in crowds: the blend estimate, the keep-right rule and the crowd's
+// self-weight (docs/model.md, "Many aircraft"). Encounters one at a time (the shipped ones above)
 // never have two unsafe arcs, so the rule leaves their hashes alone.
 TEST(GoldenHashes, DefaultsInCrowds) {
   const OpinionParams op = default_scenario().opinion;
   expect_pinned({"ring of 16, defaults", ring_of_16(), 1200,
-                 {0xa09eecb9c0fdd092ULL, 0x82d900b8502c16b1ULL}, kRingFilterOnly,
-                 op.estimate, op.coupling, op.crowd_detour});
+                 {0x8eb504fe410eda61ULL, 0x8b272c74ff5731d4ULL}, kRingFilterOnly,
+                 op.estimate, op.coupling, op.crowd_detour, op.crowd_self_weight});
   expect_pinned({"benchmark_crowd(2000), defaults", benchmark_crowd(2000), 300,
-                 {0xb752ee90b66355f2ULL, 0x6767182242b6841aULL}, kCrowd2000FilterOnly,
-                 op.estimate, op.coupling, op.crowd_detour});
+                 {0xeadc856e403de08dULL, 0xbd44e8ce569d451eULL}, kCrowd2000FilterOnly,
+                 op.estimate, op.coupling, op.crowd_detour, op.crowd_self_weight});
 }
 
 }  // namespace
