@@ -26,12 +26,12 @@ struct Panel {
 };
 
 // The header's second line: each flight time (or a summary of many), and the
-// longest time an aircraft spent blocking.
+// longest unbroken blocking spell of any aircraft (the `longest blocking` of run and
+// crowds; an aircraft's total time blocking can be longer).
 std::string flight_times(const Summary& s) {
   char buf[160];
   std::string out;
-  double blocking = 0.0;
-  for (const AircraftSummary& a : s.aircraft) blocking = std::max(blocking, a.time_blocking);
+  const double blocking = s.longest_blocking;  // s
   if (s.aircraft.size() <= 4) {
     for (const AircraftSummary& a : s.aircraft) {
       const char* sep = out.empty() ? "flight time" : " \xC2\xB7";
@@ -55,7 +55,7 @@ std::string flight_times(const Summary& s) {
     }
   }
   if (blocking >= 0.05) {
-    std::snprintf(buf, sizeof buf, " \xC2\xB7 blocking up to %.1f s", blocking);
+    std::snprintf(buf, sizeof buf, " \xC2\xB7 longest blocking %.1f s", blocking);
     out += buf;
   }
   return out;
