@@ -117,11 +117,11 @@ void size_arrays(const Scenario& s, const State& st, StepScratch& w, StepOutput&
   for (auto* v : {&c.desired, &c.nominal, &c.safe, &c.opinion, &c.attention, &w.to_target_x,
                   &w.to_target_y, &w.sin_heading, &w.cos_heading, &w.opinion_next})
     v->resize(n);
-  c.mode.resize(n), c.infeasible.resize(n), w.unsafe_arcs.resize(n);
+  c.mode.resize(n), c.infeasible.resize(n);
   p.aircraft.resize(pairs), p.arc_i.resize(pairs), p.arc_j.resize(pairs);
   for (auto* v : {&p.attention_i, &p.attention_j, &p.bearing_rate, &p.distance, &w.dx, &w.dy,
                   &w.bearing, &w.z_next_i, &w.z_next_j, &w.zhat_next_i, &w.zhat_next_j,
-                  &w.margin_i, &w.margin_j, &w.barrier})
+                  &w.margin_i, &w.margin_j})
     v->resize(pairs);
 }
 
@@ -215,44 +215,13 @@ void pair_opinions(const Scenario& s, const State& st, std::size_t k, double h, 
   const double gain = w.estimate_gain;
   w.zhat_next_i[k] = ps.estimate_started ? low_pass(ps.zhat[0], raw_i, gain) : raw_i;
   w.zhat_next_j[k] = ps.estimate_started ? low_pass(ps.zhat[1], raw_j, gain) : raw_j;
-  if (op.coupling == Coupling::network) {  // the aircraft's own opinion moves in stage 4
-    w.z_next_i[k] = w.z_next_j[k] = 0.0;
-    if (!s.aircraft[i].opinion) pc.attention_i[k] = 0.0;
-    if (!s.aircraft[j].opinion) pc.attention_j[k] = 0.0;
-    return;
-  }
-
-  const double dt = s.sim.dt;
-  const double other_i = op.communication ? ps.z[1] : w.zhat_next_i[k];
-  const double other_j = op.communication ? ps.z[0] : w.zhat_next_j[k];
-  const double a_i = self_weight_for(op, static_cast<std::size_t>(w.unsafe_arcs[i]));
-  const double a_j = self_weight_for(op, static_cast<std::size_t>(w.unsafe_arcs[j]));
-  w.z_next_i[k] = ps.z[0] + dt * opinion_rate(op, a_i, ps.z[0], other_i, pc.attention_i[k],
-                                              s.aircraft[i].bias);
-  w.z_next_j[k] = ps.z[1] + dt * opinion_rate(op, a_j, ps.z[1], other_j, pc.attention_j[k],
-                                              s.aircraft[j].bias);
-  if (!s.aircraft[i].opinion) pc.attention_i[k] = w.z_next_i[k] = 0.0;  // flies the filter alone
-  if (!s.aircraft[j].opinion) pc.attention_j[k] = w.z_next_j[k] = 0.0;
+  // The opinions themselves (E8) move in stage 4, where each aircraft knows how many
+  // unsafe arcs it has (its a of E8 depends on it); network coupling keeps none per pair.
+  if (op.coupling == Coupling::network) w.z_next_i[k] = w.z_next_j[k] = 0.0;
+  if (!s.aircraft[i].opinion) pc.attention_i[k] = 0.0;  // flies the filter alone
+  if (!s.aircraft[j].opinion) pc.attention_j[k] = 0.0;
 }
 
-// How many non-empty unsafe arcs each aircraft has this step (w.unsafe_arcs): two or
-// more make it a crowd (kCrowdThreats), which changes its E8 and E10.
-void count_unsafe_arcs(const State& st, StepScratch& w, const PairCommands& pc) {
-  for_chunks(w.pool.get(), st.x.size(), kAircraftGrain, [&](int, std::size_t b, std::size_t e) {
-    for (std::size_t i = b; i < e; ++i) {
-      int count = 0;
-      for (int q = w.pair_offsets[i]; q < w.pair_offsets[i + 1]; ++q) {
-        const int k = w.pair_index[q];
-        const UnsafeArc& arc = st.pairs[k].i == static_cast<int>(i) ? pc.arc_i[k] : pc.arc_j[k];
-        count += arc.half_width > 0.0 ? 1 : 0;
-      }
-      w.unsafe_arcs[i] = count;
-    }
-  });
-}
-
-// Geometry of every pair first: the opinions of a pair need both its aircraft's arc
-// counts, which need all their pairs' arcs.
 void pair_stage(const Scenario& s, const State& st, StepScratch& w, StepOutput& out) {
   const std::size_t np = st.pairs.size();
   w.chunk_min.resize(static_cast<std::size_t>(chunk_count(w.pool.get(), np, kPairGrain)));
@@ -264,16 +233,13 @@ void pair_stage(const Scenario& s, const State& st, StepScratch& w, StepOutput& 
     batch_atan2(w.dy.data() + b, w.dx.data() + b, w.bearing.data() + b, e - b);
     double closest = kInf;
     for (std::size_t k = b; k < e; ++k) {
-      w.barrier[k] = pair_geometry(s, st, k, w, out.pair);
+      const double h = pair_geometry(s, st, k, w, out.pair);
+      pair_opinions(s, st, k, h, w, out.pair);
       closest = std::min(closest, out.pair.distance[k]);
     }
     w.chunk_min[static_cast<std::size_t>(c)] = closest;
   });
   out.min_distance = *std::min_element(w.chunk_min.begin(), w.chunk_min.end());
-  if (s.opinion.enabled) count_unsafe_arcs(st, w, out.pair);  // without opinions unused
-  for_chunks(w.pool.get(), np, kPairGrain, [&](int, std::size_t b, std::size_t e) {
-    for (std::size_t k = b; k < e; ++k) pair_opinions(s, st, k, w.barrier[k], w, out.pair);
-  });
 }
 
 // ---------------------------------------------------------------------------------
@@ -290,8 +256,8 @@ void pair_stage(const Scenario& s, const State& st, StepScratch& w, StepOutput& 
 struct NetworkOpinion {
   double z = 0.0, bearing = 0.0, attention = 0.0;
 };
-NetworkOpinion network_opinion(const Scenario& s, const State& st, std::size_t i, StepScratch& w,
-                               const PairCommands& pc) {
+NetworkOpinion network_opinion(const Scenario& s, const State& st, std::size_t i,
+                               std::size_t threats, StepScratch& w, const PairCommands& pc) {
   const int begin = w.pair_offsets[i], end = w.pair_offsets[i + 1];
   NetworkOpinion n;
   n.z = st.opinion[i];
@@ -309,10 +275,48 @@ NetworkOpinion network_opinion(const Scenario& s, const State& st, std::size_t i
       least_margin = margin, n.bearing = first ? pc.arc_i[k].bearing : pc.arc_j[k].bearing;
   }
   const double other = sum / static_cast<double>(end - begin);
-  const double a = self_weight_for(s.opinion, static_cast<std::size_t>(w.unsafe_arcs[i]));
+  const double a = self_weight_for(s.opinion, threats);
   w.opinion_next[i] =
       n.z + s.sim.dt * opinion_rate(s.opinion, a, n.z, other, n.attention, s.aircraft[i].bias);
   return n;
+}
+
+// Aircraft i's non-empty unsafe arcs this step: two or more make it a crowd.
+std::size_t unsafe_arc_count(const State& st, std::size_t i, const StepScratch& w,
+                             const PairCommands& pc) {
+  std::size_t count = 0;
+  for (int q = w.pair_offsets[i]; q < w.pair_offsets[i + 1]; ++q) {
+    const int k = w.pair_index[q];
+    const UnsafeArc& arc = st.pairs[k].i == static_cast<int>(i) ? pc.arc_i[k] : pc.arc_j[k];
+    count += arc.half_width > 0.0 ? 1 : 0;
+  }
+  return count;
+}
+
+// Pair coupling: aircraft i's opinion about each of its encounters after the step (E8,
+// its a from self_weight_for with `threats` unsafe arcs); zero if it flies the filter
+// alone. Each side of a pair is written by its own aircraft only, so chunks of aircraft
+// on different threads never write the same element.
+void step_pair_opinions(const Scenario& s, const State& st, std::size_t i, std::size_t threats,
+                        StepScratch& w, const PairCommands& pc) {
+  const OpinionParams& op = s.opinion;
+  const double a = self_weight_for(op, threats), dt = s.sim.dt;
+  const bool guided = s.aircraft[i].opinion;
+  for (int q = w.pair_offsets[i]; q < w.pair_offsets[i + 1]; ++q) {
+    const int k = w.pair_index[q];
+    const PairState& ps = st.pairs[k];
+    if (ps.i == static_cast<int>(i)) {
+      const double other = op.communication ? ps.z[1] : w.zhat_next_i[k];
+      w.z_next_i[k] = guided ? ps.z[0] + dt * opinion_rate(op, a, ps.z[0], other, pc.attention_i[k],
+                                                           s.aircraft[i].bias)
+                             : 0.0;
+    } else {
+      const double other = op.communication ? ps.z[0] : w.zhat_next_j[k];
+      w.z_next_j[k] = guided ? ps.z[1] + dt * opinion_rate(op, a, ps.z[1], other, pc.attention_j[k],
+                                                           s.aircraft[i].bias)
+                             : 0.0;
+    }
+  }
 }
 
 // With pair coupling and several pairs, the pair with the strongest opinion
@@ -322,6 +326,9 @@ void decide_aircraft(const Scenario& s, const State& st, std::size_t i,
                      std::vector<UnsafeArc>& arcs, StepScratch& w, StepOutput& out) {
   Commands& c = out.commands;
   const PairCommands& pc = out.pair;
+  const OpinionParams& op = s.opinion;
+  const std::size_t threats = op.enabled ? unsafe_arc_count(st, i, w, pc) : 0;
+  if (op.enabled && op.coupling == Coupling::pair) step_pair_opinions(s, st, i, threats, w, pc);
   w.opinion_next[i] = 0.0;  // network coupling: no neighbours, no opinion (a new pair's 0)
   if (st.arrived[i]) {
     c.nominal[i] = c.safe[i] = c.desired[i];
@@ -329,7 +336,6 @@ void decide_aircraft(const Scenario& s, const State& st, std::size_t i,
     c.mode[i] = Mode::arrived, c.infeasible[i] = 0;
     return;
   }
-  const OpinionParams& op = s.opinion;
   const double desired = c.desired[i];
   double opinion = 0.0, strength = -1.0, att = 0.0;
   double steering_bearing = 0.0;  // rad, to the other aircraft of the strongest-opinion pair
@@ -340,7 +346,7 @@ void decide_aircraft(const Scenario& s, const State& st, std::size_t i,
   const bool guided = op.enabled && s.aircraft[i].opinion;
   const bool network = guided && op.coupling == Coupling::network;
   if (network && count > 0) {
-    const NetworkOpinion n = network_opinion(s, st, i, w, pc);
+    const NetworkOpinion n = network_opinion(s, st, i, threats, w, pc);
     opinion = n.z, strength = std::abs(n.z), att = n.attention, steering_bearing = n.bearing;
   }
   // Which side of pair k aircraft i is picks its arc and attention by index, and the

@@ -36,14 +36,12 @@ struct StepScratch {
   std::vector<double> to_target_x, to_target_y;  // unit vector to the target
   std::vector<double> sin_heading, cos_heading;  // of the new heading
   std::vector<std::uint64_t> noise_key;          // its noise stream's key
-  std::vector<int> unsafe_arcs;                  // its non-empty unsafe arcs (with opinions)
   unsigned long long noise_seed = 0;             // the seed noise_key was made for
 
   // Per pair.
   std::vector<double> dx, dy, bearing;           // m, m, rad: from i to j
   std::vector<double> z_next_i, z_next_j, zhat_next_i, zhat_next_j;  // the opinions after the step
   std::vector<double> margin_i, margin_j;        // m^2/s, E5 on each side's desired heading
-  std::vector<double> barrier;                   // m^2, h of E4
 
   // Per aircraft, network coupling.
   std::vector<double> opinion_next;              // z_i after the step
