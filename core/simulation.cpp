@@ -148,7 +148,7 @@ void desired_headings(const Scenario& s, const State& st, StepScratch& w, StepOu
 
 // ---------------------------------------------------------------------------------
 // Stage 3, per pair, from the state before the step: geometry and unsafe arcs, then
-// attention and the opinions after the step.
+// attention and the estimates after the step (the opinions follow in stage 4).
 
 // Distance, bearing rate (E7) and both unsafe arcs (E4-E6) of pair k, whose offset
 // and bearing from i to j are in w.dx, w.dy and w.bearing. Returns h (E4), m^2.
@@ -174,8 +174,10 @@ double pair_geometry(const Scenario& s, const State& st, std::size_t k, StepScra
   return h;
 }
 
-// Attention (E9, on E5 at the desired headings) and the next opinions and estimates
-// (E8, E11) of pair k, whose h (E4, m^2) pair_geometry returned; zero without opinions.
+// Attention (E9, on E5 at the desired headings) and the next estimates (E11) of pair
+// k, whose h (E4, m^2) pair_geometry returned; zero without opinions. Its next opinions
+// (E8) are zero here without opinions or with network coupling; otherwise stage 4
+// steps them (step_pair_opinions).
 void pair_opinions(const Scenario& s, const State& st, std::size_t k, double h, StepScratch& w,
                    PairCommands& pc) {
   const OpinionParams& op = s.opinion;
@@ -470,7 +472,7 @@ void integrate(const Scenario& s, State& st, StepScratch& w, const StepOutput& o
 }
 
 // ---------------------------------------------------------------------------------
-// Stage 6, per pair: the opinions computed in stage 3 become the state.
+// Stage 6, per pair: the opinions and estimates of stages 3-4 become the state.
 
 void update_opinions(const Scenario& s, State& st, const StepScratch& w) {
   if (!st.opinion.empty()) st.opinion = w.opinion_next;
