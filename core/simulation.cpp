@@ -283,18 +283,6 @@ NetworkOpinion network_opinion(const Scenario& s, const State& st, std::size_t i
   return n;
 }
 
-// Aircraft i's non-empty unsafe arcs this step: two or more make it a crowd.
-std::size_t unsafe_arc_count(const State& st, std::size_t i, const StepScratch& w,
-                             const PairCommands& pc) {
-  std::size_t count = 0;
-  for (int q = w.pair_offsets[i]; q < w.pair_offsets[i + 1]; ++q) {
-    const int k = w.pair_index[q];
-    const UnsafeArc& arc = st.pairs[k].i == static_cast<int>(i) ? pc.arc_i[k] : pc.arc_j[k];
-    count += arc.half_width > 0.0 ? 1 : 0;
-  }
-  return count;
-}
-
 // Pair coupling: aircraft i's opinion about each of its encounters after the step (E8,
 // its a from self_weight_for with `threats` unsafe arcs); zero if it flies the filter
 // alone. Each side of a pair is written by its own aircraft only, so chunks of aircraft
@@ -329,10 +317,8 @@ void decide_aircraft(const Scenario& s, const State& st, std::size_t i,
   Commands& c = out.commands;
   const PairCommands& pc = out.pair;
   const OpinionParams& op = s.opinion;
-  const std::size_t threats = op.enabled ? unsafe_arc_count(st, i, w, pc) : 0;
-  if (op.enabled && op.coupling == Coupling::pair) step_pair_opinions(s, st, i, threats, w, pc);
   w.opinion_next[i] = 0.0;  // network coupling: no neighbours, no opinion (a new pair's 0)
-  if (st.arrived[i]) {
+  if (st.arrived[i]) {  // arrived aircraft are in no pair: no opinion of theirs to step
     c.nominal[i] = c.safe[i] = c.desired[i];
     c.opinion[i] = c.attention[i] = 0.0;
     c.mode[i] = Mode::arrived, c.infeasible[i] = 0;
@@ -347,10 +333,6 @@ void decide_aircraft(const Scenario& s, const State& st, std::size_t i,
   if (arcs.size() < count) arcs.resize(count);  // grows to the most arcs an aircraft had
   const bool guided = op.enabled && s.aircraft[i].opinion;
   const bool network = guided && op.coupling == Coupling::network;
-  if (network && count > 0) {
-    const NetworkOpinion n = network_opinion(s, st, i, threats, w, pc);
-    opinion = n.z, strength = std::abs(n.z), att = n.attention, steering_bearing = n.bearing;
-  }
   // Which side of pair k aircraft i is picks its arc and attention by index, and the
   // loop selects instead of branching: both sides and both outcomes are coin tosses.
   const UnsafeArc* const side_arc[2] = {pc.arc_i.data(), pc.arc_j.data()};
@@ -376,6 +358,12 @@ void decide_aircraft(const Scenario& s, const State& st, std::size_t i,
       desired_unsafe = true;
       if (std::abs(pc.bearing_rate[k]) < s.model.blocking_rate_eps) blocking = true;
     }
+  }
+  // E8 needs the count of unsafe arcs (a crowd's a), so the opinions step after the loop.
+  if (op.enabled && op.coupling == Coupling::pair) step_pair_opinions(s, st, i, unsafe, w, pc);
+  if (network && count > 0) {
+    const NetworkOpinion n = network_opinion(s, st, i, unsafe, w, pc);
+    opinion = n.z, strength = std::abs(n.z), att = n.attention, steering_bearing = n.bearing;
   }
   // The mode above is judged on the desired heading; the guidance steers from the goal.
   const double goal = guided ? crowd_goal(desired, unsafe, op.crowd_detour) : desired;
