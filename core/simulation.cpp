@@ -292,20 +292,18 @@ void step_pair_opinions(const Scenario& s, const State& st, std::size_t i, std::
   const OpinionParams& op = s.opinion;
   const double a = self_weight_for(op, threats), dt = s.sim.dt;
   const bool guided = s.aircraft[i].opinion;
+  double* const z_next[2] = {w.z_next_i.data(), w.z_next_j.data()};
+  const double* const zhat_next[2] = {w.zhat_next_i.data(), w.zhat_next_j.data()};
+  const double* const side_attention[2] = {pc.attention_i.data(), pc.attention_j.data()};
   for (int q = w.pair_offsets[i]; q < w.pair_offsets[i + 1]; ++q) {
     const int k = w.pair_index[q];
     const PairState& ps = st.pairs[k];
-    if (ps.i == static_cast<int>(i)) {
-      const double other = op.communication ? ps.z[1] : w.zhat_next_i[k];
-      w.z_next_i[k] = guided ? ps.z[0] + dt * opinion_rate(op, a, ps.z[0], other, pc.attention_i[k],
-                                                           s.aircraft[i].bias)
-                             : 0.0;
-    } else {
-      const double other = op.communication ? ps.z[0] : w.zhat_next_j[k];
-      w.z_next_j[k] = guided ? ps.z[1] + dt * opinion_rate(op, a, ps.z[1], other, pc.attention_j[k],
-                                                           s.aircraft[i].bias)
-                             : 0.0;
-    }
+    const int side = ps.i == static_cast<int>(i) ? 0 : 1;
+    const double z = ps.z[side];
+    const double other = op.communication ? ps.z[1 - side] : zhat_next[side][k];
+    z_next[side][k] =
+        guided ? z + dt * opinion_rate(op, a, z, other, side_attention[side][k], s.aircraft[i].bias)
+               : 0.0;
   }
 }
 
