@@ -21,6 +21,23 @@ void sincos_scalar(const double* angle, double* sin_out, double* cos_out, std::s
   }
 }
 
+// One SLEEF function over an array: the AVX lanes where the CPU has AVX, then SSE2's two
+// lanes, then the scalar code for an odd last element (all three give the same bits).
+// Each element is read before it is written, so in place works.
+template <auto Scalar>
+void unary_scalar(const double* in, double* out, std::size_t n) {
+  for (std::size_t k = 0; k < n; ++k) out[k] = Scalar(in[k]);
+}
+
+#if defined(__x86_64__)
+template <auto Scalar, auto Sse2, auto Avx>
+void unary(const double* in, double* out, std::size_t n) {
+  std::size_t k = __builtin_cpu_supports("avx") ? Avx(in, out, n) : 0;
+  for (; k + 2 <= n; k += 2) _mm_storeu_pd(out + k, Sse2(_mm_loadu_pd(in + k)));
+  unary_scalar<Scalar>(in + k, out + k, n - k);
+}
+#endif
+
 #if defined(__x86_64__)
 // SSE2 is part of x86-64: two lanes, then the scalar code for an odd last element.
 void atan2_sse2(const double* y, const double* x, double* out, std::size_t n) {
@@ -48,6 +65,30 @@ void batch_atan2(const double* y, const double* x, double* out, std::size_t n) {
   atan2_sse2(y + k, x + k, out + k, n - k);
 #else
   atan2_scalar(y, x, out, n);
+#endif
+}
+
+void batch_cos(const double* angle, double* out, std::size_t n) {
+#if defined(__x86_64__)
+  unary<Sleef_cosd1_u35purec, Sleef_cosd2_u35sse2, avx::cos>(angle, out, n);
+#else
+  unary_scalar<Sleef_cosd1_u35purec>(angle, out, n);
+#endif
+}
+
+void batch_acos(const double* x, double* out, std::size_t n) {
+#if defined(__x86_64__)
+  unary<Sleef_acosd1_u35purec, Sleef_acosd2_u35sse2, avx::acos>(x, out, n);
+#else
+  unary_scalar<Sleef_acosd1_u35purec>(x, out, n);
+#endif
+}
+
+void batch_tanh(const double* x, double* out, std::size_t n) {
+#if defined(__x86_64__)
+  unary<Sleef_tanhd1_u35purec, Sleef_tanhd2_u35sse2, avx::tanh>(x, out, n);
+#else
+  unary_scalar<Sleef_tanhd1_u35purec>(x, out, n);
 #endif
 }
 

@@ -1,8 +1,9 @@
 #pragma once
-// Elementwise atan2 and sincos over arrays, by SLEEF's vector functions (error at most
-// 3.5 ulp, about 8e-16 rad on a heading). Their AVX, SSE2 and scalar versions return
-// the same bits, so results depend neither on the CPU nor on how a loop is split into
-// chunks, and four lanes cost about what one libm call does.
+// Elementwise atan2, sincos, cos, acos and tanh over arrays, by SLEEF's vector functions
+// (error at most 3.5 ulp, about 8e-16 rad on a heading). Their AVX, SSE2 and scalar
+// versions return the same bits (none uses FMA), so results depend neither on the CPU
+// nor on how a loop is split into chunks, and four lanes cost about what one libm call
+// does. glibc's libm instead picks an FMA variant on CPUs that have FMA.
 #include <cstddef>
 
 namespace sidestep {
@@ -13,11 +14,32 @@ void batch_atan2(const double* y, const double* x, double* out, std::size_t n);
 // sin_out[k] = sin(angle[k]), cos_out[k] = cos(angle[k]) for k < n.
 void batch_sincos(const double* angle, double* sin_out, double* cos_out, std::size_t n);
 
+// out[k] = cos(angle[k]), acos(x[k]) (x in [-1, 1]), tanh(x[k]) for k < n. out may be
+// the input itself (in place) but may not overlap it otherwise.
+void batch_cos(const double* angle, double* out, std::size_t n);
+void batch_acos(const double* x, double* out, std::size_t n);
+void batch_tanh(const double* x, double* out, std::size_t n);
+
 // One element with the same bits as the batches (for one-off and reference uses).
 inline double batch_atan2_one(double y, double x) {
   double out = 0.0;
   batch_atan2(&y, &x, &out, 1);
   return out;
+}
+
+inline double batch_cos_one(double angle) {
+  batch_cos(&angle, &angle, 1);
+  return angle;
+}
+
+inline double batch_acos_one(double x) {
+  batch_acos(&x, &x, 1);
+  return x;
+}
+
+inline double batch_tanh_one(double x) {
+  batch_tanh(&x, &x, 1);
+  return x;
 }
 
 struct SinCos {

@@ -22,4 +22,28 @@ std::size_t sincos(const double* angle, double* sin_out, double* cos_out, std::s
   return k;
 }
 
+namespace {
+
+// Whole vectors of one SLEEF function; each is loaded before it is stored (in place works).
+template <auto F>
+std::size_t unary(const double* in, double* out, std::size_t n) {
+  std::size_t k = 0;
+  for (; k + 4 <= n; k += 4) _mm256_storeu_pd(out + k, F(_mm256_loadu_pd(in + k)));
+  return k;
+}
+
+}  // namespace
+
+std::size_t cos(const double* angle, double* out, std::size_t n) {
+  return unary<Sleef_cosd4_u35avx>(angle, out, n);
+}
+
+std::size_t acos(const double* x, double* out, std::size_t n) {
+  return unary<Sleef_acosd4_u35avx>(x, out, n);
+}
+
+std::size_t tanh(const double* x, double* out, std::size_t n) {
+  return unary<Sleef_tanhd4_u35avx>(x, out, n);
+}
+
 }  // namespace sidestep::avx

@@ -5,6 +5,7 @@
 #include <cstddef>
 
 #include "angles.h"
+#include "batch_math.h"
 #include "params.h"
 #include "tanh_by_exp.h"
 
@@ -68,16 +69,22 @@ inline double estimated_opinion(double heading_other, double bearing_other_to_se
 // their estimates agree; the heading estimate (E11) reads the other's mirror-image
 // filter correction instead, which flips both opinions every step as the filter
 // activates (docs/model.md, "The estimate").
+inline double rotation_estimate_from_tanh(double tanh_of_ratio) {
+  return -(kPi / 2.0) * tanh_of_ratio;  // the step takes the tanh of many in one batch
+}
 inline double rotation_estimate(double bearing_rate, double eps) {
-  return -(kPi / 2.0) * tanh_by_exp(bearing_rate / eps);
+  return rotation_estimate_from_tanh(batch_tanh_one(bearing_rate / eps));
 }
 
 // The weight of the heading estimate in the blend, (1 + cos(theta_i - theta_j)) / 2:
 // 1 for aircraft flying side by side (their line of sight does not turn, so the
 // rotation estimate says nothing), 0 head-on (where the heading estimate flip-flops),
 // 1/2 crossing at right angles; the rotation estimate gets the rest.
+inline double blend_weight_from_cos(double cos_of_gap) {
+  return 0.5 * (1.0 + cos_of_gap);  // the step takes the cos of many in one batch
+}
 inline double blend_weight(double heading_i, double heading_j) {
-  return 0.5 * (1.0 + std::cos(heading_i - heading_j));
+  return blend_weight_from_cos(batch_cos_one(heading_i - heading_j));
 }
 
 // Network coupling keeps one opinion per aircraft in State::opinion; the filter alone

@@ -6,6 +6,7 @@
 #include <span>
 
 #include "angles.h"
+#include "batch_math.h"
 #include "params.h"
 
 namespace sidestep {
@@ -33,17 +34,19 @@ struct UnsafeArc {
 
 UnsafeArc unsafe_arc(Vec2 p_i, Vec2 p_j, double speed, double radius, double alpha);
 
+// cos(Delta) = alpha h / (4 v d) from the distance d (m), h = d^2 - r^2 (m^2), the
+// speed v (m/s) and alpha (1/s), clamped to [-1, 1] so that h < 0 gives Delta > pi/2
+// instead of NaN; coincident aircraft: -1 (every heading is unsafe). Its acos is the
+// half-width: 0 for 1, an empty arc (the step takes the acos of many in one batch).
+inline double half_width_cos(double distance, double h, double speed, double alpha) {
+  const double c = distance > 0.0 ? alpha * h / (4.0 * speed * distance) : -1.0;
+  return std::clamp(c, -1.0, 1.0);
+}
+
 // The same from known geometry: bearing (rad), distance (m) and h = distance^2 - r^2.
-// Inline (with filter_one): the step calls both for every pair.
 inline UnsafeArc unsafe_arc_from(double bearing, double distance, double h, double speed,
                                  double alpha) {
-  // cos(Delta) = alpha h / (4 v d), clamped to [-1, 1] so that h < 0 gives
-  // Delta > pi/2 instead of NaN; coincident aircraft: every heading is unsafe.
-  const double c = distance > 0.0 ? alpha * h / (4.0 * speed * distance) : -1.0;
-  UnsafeArc arc;
-  arc.bearing = bearing;
-  arc.half_width = c >= 1.0 ? 0.0 : std::acos(std::max(c, -1.0));
-  return arc;
+  return {bearing, batch_acos_one(half_width_cos(distance, h, speed, alpha))};
 }
 
 // E6 for one arc. Tie (theta_nom exactly on the bearing): the + side, bearing + Delta.

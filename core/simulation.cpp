@@ -121,7 +121,8 @@ void size_arrays(const Scenario& s, const State& st, StepScratch& w, StepOutput&
   p.aircraft.resize(pairs), p.arc_i.resize(pairs), p.arc_j.resize(pairs);
   for (auto* v : {&p.attention_i, &p.attention_j, &p.bearing_rate, &p.distance, &w.dx, &w.dy,
                   &w.bearing, &w.z_next_i, &w.z_next_j, &w.zhat_next_i, &w.zhat_next_j,
-                  &w.margin_i, &w.margin_j})
+                  &w.margin_i, &w.margin_j, &w.barrier_h, &w.half_width_i, &w.half_width_j,
+                  &w.heading_gap_cos, &w.rate_ratio_tanh})
     v->resize(pairs);
 }
 
@@ -150,9 +151,12 @@ void desired_headings(const Scenario& s, const State& st, StepScratch& w, StepOu
 // Stage 3, per pair, from the state before the step: geometry and unsafe arcs, then
 // attention and the estimates after the step (the opinions follow in stage 4).
 
-// Distance, bearing rate (E7) and both unsafe arcs (E4-E6) of pair k, whose offset
-// and bearing from i to j are in w.dx, w.dy and w.bearing. Returns h (E4), m^2.
-double pair_geometry(const Scenario& s, const State& st, std::size_t k, StepScratch& w,
+// Distance, bearing rate (E7) and h (E4) of pair k, whose offset and bearing from i to
+// j are in w.dx, w.dy and w.bearing, and the arguments of the functions the chunk then
+// evaluates in batches: the half-widths' cos (E6) and, for the estimates, the heading
+// gap (blend) and beta_dot / eps (rotation). Returns whether the two speeds differ (the
+// same speed gives the same half-width: one acos for both sides).
+bool pair_geometry(const Scenario& s, const State& st, std::size_t k, StepScratch& w,
                    PairCommands& pc) {
   const PairState& ps = st.pairs[k];
   const int i = ps.i, j = ps.j;
@@ -162,23 +166,25 @@ double pair_geometry(const Scenario& s, const State& st, std::size_t k, StepScra
   const double rvx = st.vx[j] - st.vx[i], rvy = st.vy[j] - st.vy[i];
   const double d2 = rx * rx + ry * ry;
   const double dist = std::sqrt(d2), h = d2 - m.radius * m.radius;  // E4
+  const double rate = d2 > 0.0 ? (rx * rvy - ry * rvx) / d2 : 0.0;  // E7
   pc.aircraft[k] = {i, j};
   pc.distance[k] = dist;
-  pc.bearing_rate[k] = d2 > 0.0 ? (rx * rvy - ry * rvx) / d2 : 0.0;  // E7
-  pc.arc_i[k] = unsafe_arc_from(bearing, dist, h, vi, m.cbf_alpha);
-  if (vj == vi) {  // the same half-width: one acos for both sides
-    pc.arc_j[k] = {wrap(bearing + kPi), pc.arc_i[k].half_width};
-  } else {
-    pc.arc_j[k] = unsafe_arc_from(wrap(bearing + kPi), dist, h, vj, m.cbf_alpha);
-  }
-  return h;
+  pc.bearing_rate[k] = rate;
+  pc.arc_i[k].bearing = bearing;
+  pc.arc_j[k].bearing = wrap(bearing + kPi);
+  w.barrier_h[k] = h;
+  w.half_width_i[k] = half_width_cos(dist, h, vi, m.cbf_alpha);
+  w.half_width_j[k] = vj == vi ? w.half_width_i[k] : half_width_cos(dist, h, vj, m.cbf_alpha);
+  w.heading_gap_cos[k] = st.heading[i] - st.heading[j];
+  w.rate_ratio_tanh[k] = rate / m.blocking_rate_eps;
+  return vj != vi;
 }
 
 // Attention (E9, on E5 at the desired headings) and the next estimates (E11) of pair
-// k, whose h (E4, m^2) pair_geometry returned; zero without opinions. Its next opinions
-// (E8) are zero here without opinions or with network coupling; otherwise stage 4
-// steps them (step_pair_opinions).
-void pair_opinions(const Scenario& s, const State& st, std::size_t k, double h, StepScratch& w,
+// k, from pair_geometry's results after their batches; zero without opinions. Its next
+// opinions (E8) are zero here without opinions or with network coupling; otherwise
+// stage 4 steps them (step_pair_opinions).
+void pair_opinions(const Scenario& s, const State& st, std::size_t k, StepScratch& w,
                    PairCommands& pc) {
   const OpinionParams& op = s.opinion;
   if (!op.enabled) {
@@ -190,7 +196,7 @@ void pair_opinions(const Scenario& s, const State& st, std::size_t k, double h, 
   const PairState& ps = st.pairs[k];
   const int i = ps.i, j = ps.j;
   const ModelParams& m = s.model;
-  const double rx = w.dx[k], ry = w.dy[k];  // from i to j
+  const double rx = w.dx[k], ry = w.dy[k], h = w.barrier_h[k];  // from i to j
   // E5 on the desired headings (p_i - p_j is -r for i and r for j).
   const double g_i = cbf_condition_toward(h, -rx, -ry, w.to_target_x[i], w.to_target_y[i],
                                           aircraft_speed(s, i), m.cbf_alpha);
@@ -207,10 +213,10 @@ void pair_opinions(const Scenario& s, const State& st, std::size_t k, double h, 
     raw_i = estimated_opinion(st.heading[j], pc.arc_j[k].bearing);
     raw_j = estimated_opinion(st.heading[i], pc.arc_i[k].bearing);
   } else {
-    raw_i = raw_j = rotation_estimate(pc.bearing_rate[k], m.blocking_rate_eps);
+    raw_i = raw_j = rotation_estimate_from_tanh(w.rate_ratio_tanh[k]);
   }
   if (op.estimate == Estimate::blend) {  // the heading estimate for aligned traffic
-    const double w_head = blend_weight(st.heading[i], st.heading[j]);
+    const double w_head = blend_weight_from_cos(w.heading_gap_cos[k]);
     raw_i = w_head * estimated_opinion(st.heading[j], pc.arc_j[k].bearing) + (1.0 - w_head) * raw_i;
     raw_j = w_head * estimated_opinion(st.heading[i], pc.arc_i[k].bearing) + (1.0 - w_head) * raw_j;
   }
@@ -233,10 +239,20 @@ void pair_stage(const Scenario& s, const State& st, StepScratch& w, StepOutput& 
       w.dx[k] = st.x[ps.j] - st.x[ps.i], w.dy[k] = st.y[ps.j] - st.y[ps.i];
     }
     batch_atan2(w.dy.data() + b, w.dx.data() + b, w.bearing.data() + b, e - b);
+    bool speeds_differ = false;
+    for (std::size_t k = b; k < e; ++k) speeds_differ |= pair_geometry(s, st, k, w, out.pair);
+    batch_acos(w.half_width_i.data() + b, w.half_width_i.data() + b, e - b);
+    if (speeds_differ) batch_acos(w.half_width_j.data() + b, w.half_width_j.data() + b, e - b);
+    const Estimate estimate = s.opinion.estimate;
+    if (s.opinion.enabled && estimate != Estimate::heading)
+      batch_tanh(w.rate_ratio_tanh.data() + b, w.rate_ratio_tanh.data() + b, e - b);
+    if (s.opinion.enabled && estimate == Estimate::blend)
+      batch_cos(w.heading_gap_cos.data() + b, w.heading_gap_cos.data() + b, e - b);
     double closest = kInf;
     for (std::size_t k = b; k < e; ++k) {
-      const double h = pair_geometry(s, st, k, w, out.pair);
-      pair_opinions(s, st, k, h, w, out.pair);
+      out.pair.arc_i[k].half_width = w.half_width_i[k];  // j's holds i's cos if not taken
+      out.pair.arc_j[k].half_width = speeds_differ ? w.half_width_j[k] : w.half_width_i[k];
+      pair_opinions(s, st, k, w, out.pair);
       closest = std::min(closest, out.pair.distance[k]);
     }
     w.chunk_min[static_cast<std::size_t>(c)] = closest;

@@ -42,6 +42,11 @@ struct StepScratch {
   std::vector<double> dx, dy, bearing;           // m, m, rad: from i to j
   std::vector<double> z_next_i, z_next_j, zhat_next_i, zhat_next_j;  // the opinions after the step
   std::vector<double> margin_i, margin_j;        // m^2/s, E5 on each side's desired heading
+  std::vector<double> barrier_h;                 // m^2, h of E4
+  // Each filled with a function's argument, then replaced by its value in one batch:
+  std::vector<double> half_width_i, half_width_j;  // cos(Delta), then Delta (rad), of each side
+  std::vector<double> heading_gap_cos;           // theta_i - theta_j (rad), then its cos
+  std::vector<double> rate_ratio_tanh;           // beta_dot / eps (-), then its tanh
 
   // Per aircraft, network coupling.
   std::vector<double> opinion_next;              // z_i after the step

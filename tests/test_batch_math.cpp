@@ -1,4 +1,4 @@
-// The batched atan2 and sincos behind the step (core/batch_math.h): accurate to the
+// The batched atan2, sincos, cos, acos and tanh behind the step (core/batch_math.h): accurate to the
 // documented 3.5 ulp, and the same bits whatever the batch length, the offset into the
 // arrays or the CPU path, which thread-count and aircraft-order independence rely on.
 #include <gtest/gtest.h>
@@ -117,5 +117,86 @@ TEST(BatchMath, AvxLanesEqualTheScalarCode) {
   }
 }
 #endif
+
+// The one-argument functions, each with its inputs: cos on heading gaps (to 2 turns),
+// acos on [-1, 1] (the half-widths' cosines, ends included), tanh on beta_dot / eps.
+struct Unary {
+  const char* name;
+  void (*batch)(const double*, double*, std::size_t);
+  long double (*exact)(long double);
+  std::vector<double> inputs;
+};
+
+std::vector<double> spread(std::size_t n, double low, double high) {
+  std::vector<double> v(n);
+  for (std::size_t k = 0; k < n; ++k) v[k] = low + (high - low) * unit_uniform(splitmix64(k + 7));
+  v[0] = low, v[1] = high, v[2] = 0.0, v[3] = -0.0;
+  return v;
+}
+
+std::vector<Unary> unaries(std::size_t n) {
+  return {{"cos", batch_cos, [](long double a) { return cosl(a); }, spread(n, -4.0 * kPi, 4.0 * kPi)},
+          {"acos", batch_acos, [](long double a) { return acosl(a); }, spread(n, -1.0, 1.0)},
+          {"tanh", batch_tanh, [](long double a) { return tanhl(a); }, spread(n, -25.0, 25.0)}};
+}
+
+TEST(BatchMath, CosAcosTanhAreWithinThreeAndAHalfUlp) {
+  for (const Unary& f : unaries(200'000)) {
+    std::vector<double> out(f.inputs.size());
+    f.batch(f.inputs.data(), out.data(), out.size());
+    double worst = 0.0;
+    for (std::size_t k = 0; k < out.size(); ++k) {
+      const long double exact = f.exact(f.inputs[k]);
+      // Away from cos's zeros, where an ulp of the result is meaningless for a weight.
+      if (std::abs(exact) > 1e-3L) worst = std::max(worst, ulps(out[k], exact));
+      else EXPECT_LE(std::abs(out[k] - exact), 5e-16L) << f.name << " " << f.inputs[k];
+    }
+    EXPECT_LE(worst, 3.5) << f.name;
+    EXPECT_GT(worst, 0.0) << f.name;
+  }
+}
+
+// An arc of half-width acos(1) is empty (the filter skips it): exactly 0, not a hair.
+TEST(BatchMath, SpecialValuesTheStepRelieson) {
+  EXPECT_EQ(batch_acos_one(1.0), 0.0);
+  EXPECT_FALSE(std::signbit(batch_acos_one(1.0)));
+  EXPECT_NEAR(batch_acos_one(-1.0), kPi, 1e-15);
+  EXPECT_TRUE(std::isnan(batch_acos_one(NAN)));
+  EXPECT_EQ(batch_cos_one(0.0), 1.0);
+  EXPECT_TRUE(std::signbit(batch_tanh_one(-0.0)));
+  EXPECT_EQ(batch_tanh_one(40.0), 1.0);
+  EXPECT_EQ(batch_tanh_one(-40.0), -1.0);
+}
+
+// Every split into batches, in place or not, and the AVX lanes give the scalar bits.
+TEST(BatchMath, CosAcosTanhSameBitsForEveryLengthOffsetAndPath) {
+  for (const Unary& f : unaries(1'000)) {
+    const std::size_t n = f.inputs.size();
+    std::vector<double> whole(n);
+    f.batch(f.inputs.data(), whole.data(), n);
+    for (std::size_t piece : {1, 2, 3, 5, 7, 64}) {
+      std::vector<double> part = f.inputs;  // in place
+      for (std::size_t b = 0; b < n; b += piece)
+        f.batch(&part[b], &part[b], std::min(piece, n - b));
+      for (std::size_t k = 0; k < n; ++k)
+        ASSERT_TRUE(same_bits(part[k], whole[k])) << f.name << " piece " << piece << " element " << k;
+    }
+  }
+#if defined(__x86_64__)
+  if (!__builtin_cpu_supports("avx")) GTEST_SKIP() << "no AVX on this CPU";
+  std::size_t (*const lanes[])(const double*, double*, std::size_t) = {avx::cos, avx::acos, avx::tanh};
+  const std::vector<Unary> fs = unaries(4'000);
+  for (std::size_t f = 0; f < fs.size(); ++f) {
+    const std::vector<double>& in = fs[f].inputs;
+    std::vector<double> out(in.size());
+    ASSERT_EQ(lanes[f](in.data(), out.data(), in.size()), in.size());
+    for (std::size_t k = 0; k < in.size(); ++k) {
+      double one = in[k];
+      fs[f].batch(&one, &one, 1);  // shorter than a vector: the scalar code
+      ASSERT_TRUE(same_bits(out[k], one)) << fs[f].name << " " << k;
+    }
+  }
+#endif
+}
 
 }  // namespace

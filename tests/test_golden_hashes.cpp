@@ -92,21 +92,21 @@ constexpr std::int64_t kWholeRun = INT64_MAX;
 
 // Filter-only pins, shared by every test of the scenario: the estimate, the coupling
 // and the detour act only with opinions on.
-constexpr Hashes kEightFilterOnly{0xb259db9dc22ae025ULL, 0xa0579a2fa71734c6ULL};
-constexpr Hashes kCrowd2000FilterOnly{0xcc100e648fa94cf8ULL, 0xd346628af2243bacULL};
-constexpr Hashes kRingFilterOnly{0x3be0b9b3fe3dd735ULL, 0x69d2b922f82cbb61ULL};
+constexpr Hashes kEightFilterOnly{0xf4a1a73fb1014eecULL, 0x123b3e07f6978812ULL};
+constexpr Hashes kCrowd2000FilterOnly{0x20a55d695813202cULL, 0xcda0cf420ca4d89aULL};
+constexpr Hashes kRingFilterOnly{0xf8c65e466dfbe382ULL, 0x36557c1e33729c31ULL};
 
 // Whole runs of the shipped two-aircraft encounters and of the eight-aircraft swap
 // (pairs found within a finite sensing radius, several pairs per aircraft).
 TEST(GoldenHashes, ShippedEncounters) {
   expect_pinned({"symmetric.toml", testing::shipped("symmetric.toml"), kWholeRun,
-                 {0x2577c417aeb49684ULL, 0x2955ef818068f42fULL},
-                 {0x8fb26768bbdd29fdULL, 0x9e60dbcaf1d58456ULL}});
+                 {0x2577c417aeb49684ULL, 0x375cfce499b70f17ULL},
+                 {0x8fb26768bbdd29fdULL, 0x7f13b75ab9fc23f4ULL}});
   expect_pinned({"blocking.toml", testing::shipped("blocking.toml"), kWholeRun,
-                 {0xed6c5375afa0ce77ULL, 0xab1c189f72cded14ULL},
-                 {0xb96e9388b17f658eULL, 0x24982eb86952bc02ULL}});
+                 {0xed6c5375afa0ce77ULL, 0x7764e46d68b6fa00ULL},
+                 {0xb96e9388b17f658eULL, 0x17d4bfd3b3d1a369ULL}});
   expect_pinned({"eight.toml", testing::shipped("eight.toml"), kWholeRun,
-                 {0x6f46b2495f975960ULL, 0x961bfa04f91a668fULL},
+                 {0x6f46b2495f975960ULL, 0x5847e5f245248fb8ULL},
                  kEightFilterOnly});
 }
 
@@ -114,11 +114,11 @@ TEST(GoldenHashes, ShippedEncounters) {
 // chunk) and 7,000 (the loops split into chunks at 2 and 3 threads).
 TEST(GoldenHashes, RandomCrowds) {
   expect_pinned({"benchmark_crowd(2000)", benchmark_crowd(2000), 300,
-                 {0x762559066ba3769dULL, 0x3c2e1484b8f9f266ULL},
+                 {0xafd9a60341541a64ULL, 0xc0c4024953d791b0ULL},
                  kCrowd2000FilterOnly});
   expect_pinned({"benchmark_crowd(7000, 3)", benchmark_crowd(7000, 3), 100,
-                 {0xb178d78caba18239ULL, 0x85ec4177661b99e3ULL},
-                 {0x60efeaa26b650aaaULL, 0x3f5fafd7b6e32eabULL}});
+                 {0x9a2ee3aaa2ec0d6eULL, 0xd3de5c7d4a3c069bULL},
+                 {0x8423e1050bc51d5cULL, 0xbb668ce75e883552ULL}});
 }
 
 // 16 aircraft on a circle of radius 8 m swapping sides, with the crowd's sensing radius.
@@ -135,12 +135,12 @@ Scenario ring_of_16() {
 TEST(GoldenHashes, RingCrowd) {
   Scenario ring = ring_of_16();
   expect_pinned({"ring of 16, sensing radius", ring, 1200,
-                 {0xf3dea2df4c0b5fa6ULL, 0xd53ba838f176a7e0ULL},
+                 {0xf037aac9ffaeb25dULL, 0x9de892072e403a0bULL},
                  kRingFilterOnly});
   ring.model.sensing_radius = kInf;
   expect_pinned({"ring of 16, all pairs", ring, 1200,
-                 {0xfb980289ae4d1f46ULL, 0x28af6c9799587058ULL},
-                 {0xd47abdec5bade8d9ULL, 0xbb5d523c6e35c248ULL}});
+                 {0x917b9325259c6d51ULL, 0x3fd45162754126c6ULL},
+                 {0x491c7d899a48006aULL, 0x189b5de82f92c339ULL}});
 }
 
 // The rotation estimate (docs/model.md, "The estimate") and network coupling,
@@ -148,12 +148,12 @@ TEST(GoldenHashes, RingCrowd) {
 TEST(GoldenHashes, RotationEstimateAndNetworkCoupling) {
   Scenario ring = ring_of_16();
   expect_pinned({"eight.toml, rotation", testing::shipped("eight.toml"), kWholeRun,
-                 {0x7a9a41dd4529b2d2ULL, 0xe16aa95917980938ULL}, kEightFilterOnly, Estimate::rotation, Coupling::pair});
+                 {0x7a9a41dd4529b2d2ULL, 0x74cfb74c65f31ffaULL}, kEightFilterOnly, Estimate::rotation, Coupling::pair});
   expect_pinned({"eight.toml, rotation, network", testing::shipped("eight.toml"), kWholeRun,
-                 {0x94a20875b0b6ac1aULL, 0xe16aa95917980938ULL}, kEightFilterOnly, Estimate::rotation, Coupling::network});
-  expect_pinned({"ring of 16, rotation", ring, 1200, {0xcc9dfdc4125e14b6ULL, 0xf7810d92db6921b2ULL},
+                 {0x94a20875b0b6ac1aULL, 0x74cfb74c65f31ffaULL}, kEightFilterOnly, Estimate::rotation, Coupling::network});
+  expect_pinned({"ring of 16, rotation", ring, 1200, {0x8cf9a6e7bc0c8ddaULL, 0x67145586d87f29afULL},
                  kRingFilterOnly, Estimate::rotation, Coupling::pair});
-  expect_pinned({"ring of 16, rotation, network", ring, 1200, {0x38601db0ed853f86ULL, 0xe3785fbb951d80e4ULL},
+  expect_pinned({"ring of 16, rotation, network", ring, 1200, {0x4fdacd50715bde48ULL, 0x8554218ccf2e41edULL},
                  kRingFilterOnly, Estimate::rotation, Coupling::network});
 }
 
@@ -163,10 +163,10 @@ TEST(GoldenHashes, RotationEstimateAndNetworkCoupling) {
 TEST(GoldenHashes, DefaultsInCrowds) {
   const OpinionParams op = default_scenario().opinion;
   expect_pinned({"ring of 16, defaults", ring_of_16(), 1200,
-                 {0x8eb504fe410eda61ULL, 0x8b272c74ff5731d4ULL}, kRingFilterOnly,
+                 {0x1d9aa6513044ba4aULL, 0x6de6007ff9be3c8dULL}, kRingFilterOnly,
                  op.estimate, op.coupling, op.crowd_detour, op.crowd_self_weight});
   expect_pinned({"benchmark_crowd(2000), defaults", benchmark_crowd(2000), 300,
-                 {0xeadc856e403de08dULL, 0xbd44e8ce569d451eULL}, kCrowd2000FilterOnly,
+                 {0xf3734481e6dccb5eULL, 0xf9fa1d65c290c97eULL}, kCrowd2000FilterOnly,
                  op.estimate, op.coupling, op.crowd_detour, op.crowd_self_weight});
 }
 
