@@ -30,11 +30,13 @@ void unary_scalar(const double* in, double* out, std::size_t n) {
 }
 
 #if defined(__x86_64__)
-template <auto Scalar, auto Sse2, auto Avx>
+// A last odd element goes through one SSE2 lane: the scalar code's bits (tested), and
+// a third faster than it (the step's per-aircraft tanh of E8 and E10 are single calls).
+template <auto Sse2, auto Avx>
 void unary(const double* in, double* out, std::size_t n) {
   std::size_t k = __builtin_cpu_supports("avx") ? Avx(in, out, n) : 0;
   for (; k + 2 <= n; k += 2) _mm_storeu_pd(out + k, Sse2(_mm_loadu_pd(in + k)));
-  unary_scalar<Scalar>(in + k, out + k, n - k);
+  if (k < n) out[k] = _mm_cvtsd_f64(Sse2(_mm_set1_pd(in[k])));
 }
 #endif
 
@@ -70,7 +72,7 @@ void batch_atan2(const double* y, const double* x, double* out, std::size_t n) {
 
 void batch_cos(const double* angle, double* out, std::size_t n) {
 #if defined(__x86_64__)
-  unary<Sleef_cosd1_u35purec, Sleef_cosd2_u35sse2, avx::cos>(angle, out, n);
+  unary<Sleef_cosd2_u35sse2, avx::cos>(angle, out, n);
 #else
   unary_scalar<Sleef_cosd1_u35purec>(angle, out, n);
 #endif
@@ -78,7 +80,7 @@ void batch_cos(const double* angle, double* out, std::size_t n) {
 
 void batch_acos(const double* x, double* out, std::size_t n) {
 #if defined(__x86_64__)
-  unary<Sleef_acosd1_u35purec, Sleef_acosd2_u35sse2, avx::acos>(x, out, n);
+  unary<Sleef_acosd2_u35sse2, avx::acos>(x, out, n);
 #else
   unary_scalar<Sleef_acosd1_u35purec>(x, out, n);
 #endif
@@ -86,11 +88,14 @@ void batch_acos(const double* x, double* out, std::size_t n) {
 
 void batch_tanh(const double* x, double* out, std::size_t n) {
 #if defined(__x86_64__)
-  unary<Sleef_tanhd1_u35purec, Sleef_tanhd2_u35sse2, avx::tanh>(x, out, n);
+  unary<Sleef_tanhd2_u35sse2, avx::tanh>(x, out, n);
 #else
   unary_scalar<Sleef_tanhd1_u35purec>(x, out, n);
 #endif
 }
+
+double portable_exp(double x) { return Sleef_expd1_u10purec(x); }
+double portable_log(double x) { return Sleef_logd1_u10purec(x); }
 
 void batch_sincos(const double* angle, double* sin_out, double* cos_out, std::size_t n) {
 #if defined(__x86_64__)

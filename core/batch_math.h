@@ -3,7 +3,9 @@
 // (error at most 3.5 ulp, about 8e-16 rad on a heading). Their AVX, SSE2 and scalar
 // versions return the same bits (none uses FMA), so results depend neither on the CPU
 // nor on how a loop is split into chunks, and four lanes cost about what one libm call
-// does. glibc's libm instead picks an FMA variant on CPUs that have FMA.
+// does. glibc's libm instead picks an FMA variant on CPUs that have FMA, so every
+// function whose result reaches a run's state comes from here (docs/scaling.md,
+// "The same bits on every CPU"); sqrt is exact in IEEE arithmetic and stays std::sqrt.
 #include <cstddef>
 
 namespace sidestep {
@@ -41,6 +43,11 @@ inline double batch_tanh_one(double x) {
   batch_tanh(&x, &x, 1);
   return x;
 }
+
+// exp and log of one value by SLEEF's scalar code (1 ulp): the same bits on every CPU,
+// where glibc's exp and log pick an FMA variant on CPUs that have FMA.
+double portable_exp(double x);
+double portable_log(double x);
 
 struct SinCos {
   double sin = 0.0, cos = 0.0;

@@ -5,6 +5,7 @@
 #include <unordered_map>
 
 #include "angles.h"
+#include "batch_math.h"
 #include "grid.h"
 #include "rng.h"
 
@@ -17,8 +18,9 @@ std::vector<AircraftDef> ring_crowd(int count, double radius, Vec2 center,
     const double a = 2.0 * kPi * k / count;
     AircraftDef& d = out[static_cast<std::size_t>(k)];
     d.name = prefix + std::to_string(k + 1);
-    d.start = {center[0] + radius * std::cos(a), center[1] + radius * std::sin(a)};
-    d.target = {center[0] - radius * std::cos(a), center[1] - radius * std::sin(a)};
+    const SinCos u = batch_sincos_one(a);
+    d.start = {center[0] + radius * u.cos, center[1] + radius * u.sin};
+    d.target = {center[0] - radius * u.cos, center[1] - radius * u.sin};
   }
   return out;
 }

@@ -7,7 +7,7 @@
 namespace sidestep {
 
 double low_pass_gain(double tau, double dt) {
-  return tau > 0.0 ? 1.0 - std::exp(-dt / tau) : 1.0;
+  return tau > 0.0 ? 1.0 - portable_exp(-dt / tau) : 1.0;
 }
 
 double critical_attention(const OpinionParams& p) {

@@ -7,7 +7,6 @@
 #include "angles.h"
 #include "batch_math.h"
 #include "params.h"
-#include "tanh_by_exp.h"
 
 namespace sidestep {
 
@@ -30,7 +29,7 @@ inline double opinion_rate(const OpinionParams& p, double self_weight, double z_
   // Without attention the drive cannot act: 0 * tanh(x) is a zero with the sign of x,
   // so skipping tanh gives the same bits (most pairs of a crowd are out of reach).
   const double pull = attention == 0.0 && !std::isnan(drive) ? std::copysign(0.0, drive)
-                                                             : attention * tanh_by_exp(drive);
+                                                             : attention * batch_tanh_one(drive);
   return -p.damping * z_self + pull;
 }
 

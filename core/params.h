@@ -12,6 +12,8 @@
 #include <limits>
 #include <optional>
 #include <string>
+
+#include "batch_math.h"
 #include <string_view>
 #include <vector>
 
@@ -170,7 +172,7 @@ inline double fastest_speed(const Scenario& s, std::size_t) { return s.model.rad
 // rad, the heading at t = 0: the given one, else towards the target.
 inline double initial_heading(const Scenario& s, std::size_t i) {
   const AircraftDef& a = s.aircraft[i];
-  return a.heading.value_or(std::atan2(a.target[1] - a.start[1], a.target[0] - a.start[0]));
+  return a.heading.value_or(batch_atan2_one(a.target[1] - a.start[1], a.target[0] - a.start[0]));
 }
 
 }  // namespace sidestep

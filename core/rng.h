@@ -6,6 +6,7 @@
 #include <cstddef>
 #include <cstdint>
 
+#include "batch_math.h"
 #include "normal_tables.h"
 
 namespace sidestep {
@@ -45,14 +46,14 @@ inline double standard_normal(std::uint64_t key, std::uint64_t counter) {
     if (layer == 0) {  // the tail beyond R (Marsaglia 1964)
       double a = 0.0, b = 0.0;
       do {
-        a = -std::log(unit_uniform(next_word())) / kTailStart;
-        b = -std::log(unit_uniform(next_word()));
+        a = -portable_log(unit_uniform(next_word())) / kTailStart;
+        b = -portable_log(unit_uniform(next_word()));
       } while (b + b < a * a);
       return sign * (kTailStart + a);
     }
     const double y = kDensity[layer] +
                      unit_uniform(next_word()) * (kDensity[layer + 1] - kDensity[layer]);
-    if (y < std::exp(-0.5 * x * x)) return sign * x;  // under the curve in the wedge
+    if (y < portable_exp(-0.5 * x * x)) return sign * x;  // under the curve in the wedge
   }
 }
 

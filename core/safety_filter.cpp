@@ -12,13 +12,14 @@ double barrier(Vec2 p_i, Vec2 p_j, double radius) {
 
 double cbf_condition(Vec2 p_i, Vec2 p_j, double theta, double speed, double radius,
                      double alpha) {
+  const SinCos u = batch_sincos_one(theta);
   return cbf_condition_toward(barrier(p_i, p_j, radius), p_i[0] - p_j[0], p_i[1] - p_j[1],
-                              std::cos(theta), std::sin(theta), speed, alpha);
+                              u.cos, u.sin, speed, alpha);
 }
 
 UnsafeArc unsafe_arc(Vec2 p_i, Vec2 p_j, double speed, double radius, double alpha) {
   const double dist = std::hypot(p_j[0] - p_i[0], p_j[1] - p_i[1]);
-  return unsafe_arc_from(std::atan2(p_j[1] - p_i[1], p_j[0] - p_i[0]), dist,
+  return unsafe_arc_from(batch_atan2_one(p_j[1] - p_i[1], p_j[0] - p_i[0]), dist,
                          barrier(p_i, p_j, radius), speed, alpha);
 }
 
@@ -31,7 +32,7 @@ static bool inside_any(std::span<const UnsafeArc> arcs, double theta) {
 static double least_margin(std::span<const UnsafeArc> arcs, double theta) {
   double m = 2.0;
   for (const UnsafeArc& a : arcs)
-    m = std::min(m, std::cos(a.half_width) - std::cos(theta - a.bearing));
+    m = std::min(m, batch_cos_one(a.half_width) - batch_cos_one(theta - a.bearing));
   return m;
 }
 
@@ -49,12 +50,12 @@ static double least_violating(std::span<const UnsafeArc> arcs, double theta_nom)
   for (std::size_t a = 0; a < arcs.size(); ++a) {
     consider(arcs[a].bearing + kPi);
     for (std::size_t b = a + 1; b < arcs.size(); ++b) {
-      const double px = std::cos(arcs[a].bearing) - std::cos(arcs[b].bearing);
-      const double py = std::sin(arcs[a].bearing) - std::sin(arcs[b].bearing);
+      const SinCos ua = batch_sincos_one(arcs[a].bearing), ub = batch_sincos_one(arcs[b].bearing);
+      const double px = ua.cos - ub.cos, py = ua.sin - ub.sin;
       const double r = std::hypot(px, py);
-      const double c = std::cos(arcs[a].half_width) - std::cos(arcs[b].half_width);
+      const double c = batch_cos_one(arcs[a].half_width) - batch_cos_one(arcs[b].half_width);
       if (r <= 0.0 || std::abs(c) > r) continue;
-      const double psi = std::atan2(py, px), off = std::acos(c / r);
+      const double psi = batch_atan2_one(py, px), off = batch_acos_one(c / r);
       consider(psi + off), consider(psi - off);
     }
   }

@@ -8,7 +8,6 @@
 #include "opinion.h"
 #include "rng.h"
 #include "step_scratch.h"
-#include "tanh_by_exp.h"
 
 namespace sidestep {
 
@@ -30,10 +29,10 @@ State initial_state(const Scenario& s) {
   for (std::size_t i = 0; i < n; ++i) {
     const AircraftDef& a = s.aircraft[i];
     st.x[i] = a.start[0], st.y[i] = a.start[1];
-    st.heading[i] = a.heading.value_or(
-        std::atan2(a.target[1] - a.start[1], a.target[0] - a.start[0]));
-    st.vx[i] = aircraft_speed(s, i) * std::cos(st.heading[i]);
-    st.vy[i] = aircraft_speed(s, i) * std::sin(st.heading[i]);
+    st.heading[i] = initial_heading(s, i);
+    const SinCos h = batch_sincos_one(st.heading[i]);
+    st.vx[i] = aircraft_speed(s, i) * h.cos;
+    st.vy[i] = aircraft_speed(s, i) * h.sin;
   }
   if (uses_aircraft_opinions(s.opinion)) st.opinion.assign(n, 0.0);
   return st;
@@ -383,7 +382,7 @@ void decide_aircraft(const Scenario& s, const State& st, std::size_t i,
   const double goal = guided ? crowd_goal(desired, unsafe, op.crowd_detour) : desired;
   double nominal = goal;
   if (strength >= 0.0) {
-    const double t = opinion == 0.0 ? opinion : tanh_by_exp(op.kz * opinion);  // tanh(+-0) = +-0
+    const double t = opinion == 0.0 ? opinion : batch_tanh_one(op.kz * opinion);  // tanh(+-0) = +-0
     nominal = guided_heading(goal, steering_bearing, t);
   }
   const FilterResult f = filter_many(std::span<const UnsafeArc>(arcs.data(), unsafe), nominal);
@@ -425,7 +424,7 @@ Flight flight(const Scenario& s) {
   const ModelParams& m = s.model;
   Flight f;
   f.dt = s.sim.dt;
-  if (std::isfinite(m.heading_gain)) f.decay = std::exp(-m.heading_gain * f.dt);
+  if (std::isfinite(m.heading_gain)) f.decay = portable_exp(-m.heading_gain * f.dt);
   if (std::isfinite(m.max_turn_rate)) f.turn_limit = m.max_turn_rate * f.dt;
   f.noise_std = m.noise_std * (m.noise_per_sqrt_time ? std::sqrt(f.dt) : 1.0);
   f.goal_tolerance2 = m.goal_tolerance * m.goal_tolerance;

@@ -41,7 +41,6 @@ add_executable(sidestep_tests
   test_step_without_pairs.cpp
   test_sweep.cpp
   test_symmetric.cpp
-  test_tanh_by_exp.cpp
   test_threads.cpp
   test_two_aircraft_equality.cpp
 )
@@ -61,9 +60,17 @@ endfunction()
 
 sidestep_test_setup(sidestep_tests)
 target_link_libraries(sidestep_tests PRIVATE sidestep_reproduce  # reproduce's experiments in-process
-                      sidestep_fuzz_inputs)  # the fuzz targets, to replay their corpus
+                      sidestep_fuzz_inputs  # the fuzz targets, to replay their corpus
+                      PkgConfig::SLEEF)  # SLEEF's scalar code, against the batches' lanes
 target_compile_definitions(sidestep_tests PRIVATE
   SIDESTEP_FUZZ_CORPUS="${CMAKE_CURRENT_SOURCE_DIR}/fuzz/corpus")
+# The same bits on every CPU (docs/scaling.md): the golden hashes and the reference step
+# again with glibc's FMA and AVX code paths off, as on a CPU without them (before every
+# function reaching the state came from SLEEF, four golden tests failed this way).
+add_test(NAME GoldenHashesWithoutFmaOrAvx
+         COMMAND sidestep_tests --gtest_filter=GoldenHashes.*:TwoAircraftEquality.*)
+set_tests_properties(GoldenHashesWithoutFmaOrAvx PROPERTIES ENVIRONMENT
+  "GLIBC_TUNABLES=glibc.cpu.hwcaps=-AVX2,-FMA,-FMA4,-AVX")
 # The end-to-end tests run the executable: build it with the tests.
 add_dependencies(sidestep_tests sidestep)
 

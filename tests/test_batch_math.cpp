@@ -5,7 +5,10 @@
 
 #include <cmath>
 #include <cstring>
+#include <string>
 #include <vector>
+
+#include <sleef.h>
 
 #include "core/angles.h"
 #include "core/batch_math.h"
@@ -157,7 +160,7 @@ TEST(BatchMath, CosAcosTanhAreWithinThreeAndAHalfUlp) {
 }
 
 // An arc of half-width acos(1) is empty (the filter skips it): exactly 0, not a hair.
-TEST(BatchMath, SpecialValuesTheStepRelieson) {
+TEST(BatchMath, SpecialValuesTheStepReliesOn) {
   EXPECT_EQ(batch_acos_one(1.0), 0.0);
   EXPECT_FALSE(std::signbit(batch_acos_one(1.0)));
   EXPECT_NEAR(batch_acos_one(-1.0), kPi, 1e-15);
@@ -166,14 +169,27 @@ TEST(BatchMath, SpecialValuesTheStepRelieson) {
   EXPECT_TRUE(std::signbit(batch_tanh_one(-0.0)));
   EXPECT_EQ(batch_tanh_one(40.0), 1.0);
   EXPECT_EQ(batch_tanh_one(-40.0), -1.0);
+  EXPECT_EQ(batch_tanh_one(INFINITY), 1.0);
+  EXPECT_EQ(batch_tanh_one(-INFINITY), -1.0);
+  EXPECT_TRUE(std::isnan(batch_tanh_one(NAN)));
+  for (double x : {1e-300, 1e-8, 0.3, 0.55, 2.0, 19.0}) EXPECT_EQ(batch_tanh_one(-x), -batch_tanh_one(x)) << x;
 }
 
-// Every split into batches, in place or not, and the AVX lanes give the scalar bits.
+// SLEEF's portable C code (the path of CPUs without SSE2 or AVX), one element at a time.
+double scalar_code(const char* name, double x) {
+  const std::string f = name;
+  return f == "cos" ? Sleef_cosd1_u35purec(x) : f == "acos" ? Sleef_acosd1_u35purec(x) : Sleef_tanhd1_u35purec(x);
+}
+
+// Every split into batches (AVX, SSE2 and one-lane tails), in place or not, gives the
+// bits of SLEEF's portable scalar code.
 TEST(BatchMath, CosAcosTanhSameBitsForEveryLengthOffsetAndPath) {
   for (const Unary& f : unaries(1'000)) {
     const std::size_t n = f.inputs.size();
     std::vector<double> whole(n);
     f.batch(f.inputs.data(), whole.data(), n);
+    for (std::size_t k = 0; k < n; ++k)
+      ASSERT_TRUE(same_bits(whole[k], scalar_code(f.name, f.inputs[k]))) << f.name << " element " << k;
     for (std::size_t piece : {1, 2, 3, 5, 7, 64}) {
       std::vector<double> part = f.inputs;  // in place
       for (std::size_t b = 0; b < n; b += piece)
@@ -197,6 +213,23 @@ TEST(BatchMath, CosAcosTanhSameBitsForEveryLengthOffsetAndPath) {
     }
   }
 #endif
+}
+
+// exp and log of one value (the noise's wedges and tail, the low-pass gain, the heading
+// decay) within 1 ulp, with the exact ends.
+TEST(BatchMath, PortableExpAndLogAreWithinOneUlp) {
+  double worst_exp = 0.0, worst_log = 0.0;
+  for (int k = 0; k < 200'000; ++k) {
+    const double u = unit_uniform(splitmix64(static_cast<std::uint64_t>(k) + 99));
+    const double x = -40.0 * u;  // exp(-x^2/2) and exp(-dt/tau): arguments <= 0
+    worst_exp = std::max(worst_exp, ulps(portable_exp(x), expl(x)));
+    if (u > 0.0) worst_log = std::max(worst_log, ulps(portable_log(u), logl(u)));
+  }
+  EXPECT_LE(worst_exp, 1.0);
+  EXPECT_LE(worst_log, 1.0);
+  EXPECT_EQ(portable_exp(0.0), 1.0);
+  EXPECT_EQ(portable_exp(-INFINITY), 0.0);
+  EXPECT_EQ(portable_log(1.0), 0.0);
 }
 
 }  // namespace

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "core/angles.h"
+#include "core/batch_math.h"
 #include "core/safety_filter.h"
 
 namespace sidestep {
@@ -114,7 +115,7 @@ TEST(SafetyFilter, CbfConditionFromGeometryIsE5) {
     const Case c = random_case(rng, n % 5 == 0);
     const double th = heading(rng);
     const double g = cbf_condition_toward(barrier(c.pi, c.pj, c.radius), c.pi[0] - c.pj[0],
-                                          c.pi[1] - c.pj[1], std::cos(th), std::sin(th),
+                                          c.pi[1] - c.pj[1], batch_sincos_one(th).cos, batch_sincos_one(th).sin,
                                           c.speed, c.alpha);
     EXPECT_EQ(g, cbf_condition(c.pi, c.pj, th, c.speed, c.radius, c.alpha));
     const UnsafeArc arc = unsafe_arc(c.pi, c.pj, c.speed, c.radius, c.alpha);

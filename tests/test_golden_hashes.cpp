@@ -92,21 +92,21 @@ constexpr std::int64_t kWholeRun = INT64_MAX;
 
 // Filter-only pins, shared by every test of the scenario: the estimate, the coupling
 // and the detour act only with opinions on.
-constexpr Hashes kEightFilterOnly{0xf4a1a73fb1014eecULL, 0x123b3e07f6978812ULL};
-constexpr Hashes kCrowd2000FilterOnly{0x20a55d695813202cULL, 0xcda0cf420ca4d89aULL};
-constexpr Hashes kRingFilterOnly{0xf8c65e466dfbe382ULL, 0x36557c1e33729c31ULL};
+constexpr Hashes kEightFilterOnly{0xf4a1a73fb1014eecULL, 0x09be145760a0895aULL};
+constexpr Hashes kCrowd2000FilterOnly{0x20a55d695813202cULL, 0xe31a2272e5d36ae7ULL};
+constexpr Hashes kRingFilterOnly{0x3d6c45c186e4e280ULL, 0xd2c278ebd1256af7ULL};
 
 // Whole runs of the shipped two-aircraft encounters and of the eight-aircraft swap
 // (pairs found within a finite sensing radius, several pairs per aircraft).
 TEST(GoldenHashes, ShippedEncounters) {
   expect_pinned({"symmetric.toml", testing::shipped("symmetric.toml"), kWholeRun,
-                 {0x2577c417aeb49684ULL, 0x375cfce499b70f17ULL},
+                 {0xb5a4f2751261121dULL, 0xd488c9ae4ad23c70ULL},
                  {0x8fb26768bbdd29fdULL, 0x7f13b75ab9fc23f4ULL}});
   expect_pinned({"blocking.toml", testing::shipped("blocking.toml"), kWholeRun,
-                 {0xed6c5375afa0ce77ULL, 0x7764e46d68b6fa00ULL},
-                 {0xb96e9388b17f658eULL, 0x17d4bfd3b3d1a369ULL}});
+                 {0xed6c5375afa0ce77ULL, 0x03f1b2e04f435214ULL},
+                 {0xb96e9388b17f658eULL, 0xbce98d35b4198207ULL}});
   expect_pinned({"eight.toml", testing::shipped("eight.toml"), kWholeRun,
-                 {0x6f46b2495f975960ULL, 0x5847e5f245248fb8ULL},
+                 {0x6f46b2495f975960ULL, 0x91c01e748d511881ULL},
                  kEightFilterOnly});
 }
 
@@ -114,11 +114,11 @@ TEST(GoldenHashes, ShippedEncounters) {
 // chunk) and 7,000 (the loops split into chunks at 2 and 3 threads).
 TEST(GoldenHashes, RandomCrowds) {
   expect_pinned({"benchmark_crowd(2000)", benchmark_crowd(2000), 300,
-                 {0xafd9a60341541a64ULL, 0xc0c4024953d791b0ULL},
+                 {0xdf911c6aa7cfbb62ULL, 0xaeccf9e91700bd23ULL},
                  kCrowd2000FilterOnly});
   expect_pinned({"benchmark_crowd(7000, 3)", benchmark_crowd(7000, 3), 100,
-                 {0x9a2ee3aaa2ec0d6eULL, 0xd3de5c7d4a3c069bULL},
-                 {0x8423e1050bc51d5cULL, 0xbb668ce75e883552ULL}});
+                 {0x24270f9c3f6ba498ULL, 0x43b45ee44c902b7fULL},
+                 {0x8423e1050bc51d5cULL, 0x3c0b2d3212ee7552ULL}});
 }
 
 // 16 aircraft on a circle of radius 8 m swapping sides, with the crowd's sensing radius.
@@ -135,12 +135,12 @@ Scenario ring_of_16() {
 TEST(GoldenHashes, RingCrowd) {
   Scenario ring = ring_of_16();
   expect_pinned({"ring of 16, sensing radius", ring, 1200,
-                 {0xf037aac9ffaeb25dULL, 0x9de892072e403a0bULL},
+                 {0xe45329cfe93c20b6ULL, 0xbecfeda825f0ab49ULL},
                  kRingFilterOnly});
   ring.model.sensing_radius = kInf;
   expect_pinned({"ring of 16, all pairs", ring, 1200,
-                 {0x917b9325259c6d51ULL, 0x3fd45162754126c6ULL},
-                 {0x491c7d899a48006aULL, 0x189b5de82f92c339ULL}});
+                 {0x34d5e2f11fffda82ULL, 0xb7a0dbfb866435a6ULL},
+                 {0x167db751dd615f98ULL, 0x193c73acb8faeaf1ULL}});
 }
 
 // The rotation estimate (docs/model.md, "The estimate") and network coupling,
@@ -148,12 +148,12 @@ TEST(GoldenHashes, RingCrowd) {
 TEST(GoldenHashes, RotationEstimateAndNetworkCoupling) {
   Scenario ring = ring_of_16();
   expect_pinned({"eight.toml, rotation", testing::shipped("eight.toml"), kWholeRun,
-                 {0x7a9a41dd4529b2d2ULL, 0x74cfb74c65f31ffaULL}, kEightFilterOnly, Estimate::rotation, Coupling::pair});
+                 {0xe1f437f7ebe0fb47ULL, 0xe856e31791c8653cULL}, kEightFilterOnly, Estimate::rotation, Coupling::pair});
   expect_pinned({"eight.toml, rotation, network", testing::shipped("eight.toml"), kWholeRun,
-                 {0x94a20875b0b6ac1aULL, 0x74cfb74c65f31ffaULL}, kEightFilterOnly, Estimate::rotation, Coupling::network});
-  expect_pinned({"ring of 16, rotation", ring, 1200, {0x8cf9a6e7bc0c8ddaULL, 0x67145586d87f29afULL},
+                 {0xce09cc9e5818aa2fULL, 0xe856e31791c8653cULL}, kEightFilterOnly, Estimate::rotation, Coupling::network});
+  expect_pinned({"ring of 16, rotation", ring, 1200, {0xf891f3984506dca9ULL, 0x019ebc3630da7d0dULL},
                  kRingFilterOnly, Estimate::rotation, Coupling::pair});
-  expect_pinned({"ring of 16, rotation, network", ring, 1200, {0x4fdacd50715bde48ULL, 0x8554218ccf2e41edULL},
+  expect_pinned({"ring of 16, rotation, network", ring, 1200, {0x25bdf1566b7f73b6ULL, 0x8e7ba73f61a8f4f0ULL},
                  kRingFilterOnly, Estimate::rotation, Coupling::network});
 }
 
@@ -163,10 +163,10 @@ TEST(GoldenHashes, RotationEstimateAndNetworkCoupling) {
 TEST(GoldenHashes, DefaultsInCrowds) {
   const OpinionParams op = default_scenario().opinion;
   expect_pinned({"ring of 16, defaults", ring_of_16(), 1200,
-                 {0x1d9aa6513044ba4aULL, 0x6de6007ff9be3c8dULL}, kRingFilterOnly,
+                 {0xac80fbe56905d65dULL, 0x198ec3dbc5dbcbf8ULL}, kRingFilterOnly,
                  op.estimate, op.coupling, op.crowd_detour, op.crowd_self_weight});
   expect_pinned({"benchmark_crowd(2000), defaults", benchmark_crowd(2000), 300,
-                 {0xf3734481e6dccb5eULL, 0xf9fa1d65c290c97eULL}, kCrowd2000FilterOnly,
+                 {0xfa1c0160725e348eULL, 0x2a5f07783d99b147ULL}, kCrowd2000FilterOnly,
                  op.estimate, op.coupling, op.crowd_detour, op.crowd_self_weight});
 }
 

@@ -16,7 +16,6 @@
 #include "core/safety_filter.h"
 #include "core/scenario_io.h"
 #include "core/simulation.h"
-#include "core/tanh_by_exp.h"
 
 namespace sidestep {
 namespace {
@@ -35,9 +34,9 @@ Reference reference_start(const Scenario& s) {
   for (int i = 0; i < 2; ++i) {
     const AircraftDef& a = s.aircraft[i];
     r.x[i] = a.start[0], r.y[i] = a.start[1];
-    r.heading[i] = std::atan2(a.target[1] - a.start[1], a.target[0] - a.start[0]);
-    r.vx[i] = aircraft_speed(s, i) * std::cos(r.heading[i]);
-    r.vy[i] = aircraft_speed(s, i) * std::sin(r.heading[i]);
+    r.heading[i] = batch_atan2_one(a.target[1] - a.start[1], a.target[0] - a.start[0]);
+    r.vx[i] = aircraft_speed(s, i) * batch_sincos_one(r.heading[i]).cos;
+    r.vy[i] = aircraft_speed(s, i) * batch_sincos_one(r.heading[i]).sin;
   }
   return r;
 }
@@ -84,7 +83,7 @@ void reference_step(const Scenario& s, Reference& r) {
         zhat_next[i] = r.estimate_started ? low_pass(r.zhat[i], raw[i], gain) : raw[i];
         const double other = op.communication ? r.z[1 - i] : zhat_next[i];
         z_next[i] = r.z[i] + dt * opinion_rate(op, r.z[i], other, u[i], s.aircraft[i].bias);
-        nominal[i] = guided_heading(desired[i], arc[i].bearing, tanh_by_exp(op.kz * r.z[i]));
+        nominal[i] = guided_heading(desired[i], arc[i].bearing, batch_tanh_one(op.kz * r.z[i]));
       }
     }
     for (int i = 0; i < 2; ++i) safe[i] = r.arrived[i] ? desired[i] : filter_one(arc[i], nominal[i]);
@@ -95,7 +94,7 @@ void reference_step(const Scenario& s, Reference& r) {
     if (r.arrived[i]) continue;
     double th = safe[i];
     if (std::isfinite(m.heading_gain))
-      th = safe[i] + wrap(r.heading[i] - safe[i]) * std::exp(-m.heading_gain * dt);
+      th = safe[i] + wrap(r.heading[i] - safe[i]) * portable_exp(-m.heading_gain * dt);
     if (std::isfinite(m.max_turn_rate))
       th = r.heading[i] + std::clamp(wrap(th - r.heading[i]), -m.max_turn_rate * dt,
                                      m.max_turn_rate * dt);
