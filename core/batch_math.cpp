@@ -21,9 +21,9 @@ void sincos_scalar(const double* angle, double* sin_out, double* cos_out, std::s
   }
 }
 
-// One SLEEF function over an array: the AVX lanes where the CPU has AVX, then SSE2's two
-// lanes, then the scalar code for an odd last element (all three give the same bits).
-// Each element is read before it is written, so in place works.
+// One SLEEF function over an array: SLEEF's portable C code (CPUs other than x86-64), or
+// the AVX lanes where the CPU has AVX, then SSE2's two lanes (below). All give the same
+// bits. Each element is read before it is written, so in place works.
 template <auto Scalar>
 void unary_scalar(const double* in, double* out, std::size_t n) {
   for (std::size_t k = 0; k < n; ++k) out[k] = Scalar(in[k]);
@@ -70,29 +70,17 @@ void batch_atan2(const double* y, const double* x, double* out, std::size_t n) {
 #endif
 }
 
-void batch_cos(const double* angle, double* out, std::size_t n) {
+// The function's whole-array path: AVX and SSE2 lanes on x86-64, the portable C code
+// elsewhere (the same bits either way).
 #if defined(__x86_64__)
-  unary<Sleef_cosd2_u35sse2, avx::cos>(angle, out, n);
+#define SIDESTEP_SLEEF_UNARY(f) unary<Sleef_##f##d2_u35sse2, avx::f>
 #else
-  unary_scalar<Sleef_cosd1_u35purec>(angle, out, n);
+#define SIDESTEP_SLEEF_UNARY(f) unary_scalar<Sleef_##f##d1_u35purec>
 #endif
-}
 
-void batch_acos(const double* x, double* out, std::size_t n) {
-#if defined(__x86_64__)
-  unary<Sleef_acosd2_u35sse2, avx::acos>(x, out, n);
-#else
-  unary_scalar<Sleef_acosd1_u35purec>(x, out, n);
-#endif
-}
-
-void batch_tanh(const double* x, double* out, std::size_t n) {
-#if defined(__x86_64__)
-  unary<Sleef_tanhd2_u35sse2, avx::tanh>(x, out, n);
-#else
-  unary_scalar<Sleef_tanhd1_u35purec>(x, out, n);
-#endif
-}
+void batch_cos(const double* angle, double* out, std::size_t n) { SIDESTEP_SLEEF_UNARY(cos)(angle, out, n); }
+void batch_acos(const double* x, double* out, std::size_t n) { SIDESTEP_SLEEF_UNARY(acos)(x, out, n); }
+void batch_tanh(const double* x, double* out, std::size_t n) { SIDESTEP_SLEEF_UNARY(tanh)(x, out, n); }
 
 double portable_exp(double x) { return Sleef_expd1_u10purec(x); }
 double portable_log(double x) { return Sleef_logd1_u10purec(x); }
