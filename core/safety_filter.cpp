@@ -49,11 +49,13 @@ static double least_violating(std::span<const UnsafeArc> arcs, double theta_nom)
   };
   for (std::size_t a = 0; a < arcs.size(); ++a) {
     consider(arcs[a].bearing + kPi);
+    const SinCos ua = batch_sincos_one(arcs[a].bearing);
+    const double cos_half_a = batch_cos_one(arcs[a].half_width);
     for (std::size_t b = a + 1; b < arcs.size(); ++b) {
-      const SinCos ua = batch_sincos_one(arcs[a].bearing), ub = batch_sincos_one(arcs[b].bearing);
+      const SinCos ub = batch_sincos_one(arcs[b].bearing);
       const double px = ua.cos - ub.cos, py = ua.sin - ub.sin;
       const double r = std::hypot(px, py);
-      const double c = batch_cos_one(arcs[a].half_width) - batch_cos_one(arcs[b].half_width);
+      const double c = cos_half_a - batch_cos_one(arcs[b].half_width);
       if (r <= 0.0 || std::abs(c) > r) continue;
       const double psi = batch_atan2_one(py, px), off = batch_acos_one(c / r);
       consider(psi + off), consider(psi - off);
