@@ -114,9 +114,10 @@ void size_arrays(const Scenario& s, const State& st, StepScratch& w, StepOutput&
   PairCommands& p = out.pair;
   if (c.desired.size() == n && p.distance.size() == pairs) return;
   for (auto* v : {&c.desired, &c.nominal, &c.safe, &c.opinion, &c.attention, &w.to_target_x,
-                  &w.to_target_y, &w.sin_heading, &w.cos_heading, &w.opinion_next})
+                  &w.to_target_y, &w.sin_heading, &w.cos_heading, &w.opinion_next,
+                  &w.target_x, &w.target_y, &w.speed, &w.bias})
     v->resize(n);
-  c.mode.resize(n), c.infeasible.resize(n);
+  c.mode.resize(n), c.infeasible.resize(n), w.guided.resize(n);
   p.aircraft.resize(pairs), p.arc_i.resize(pairs), p.arc_j.resize(pairs);
   for (auto* v : {&p.attention_i, &p.attention_j, &p.bearing_rate, &p.distance, &w.dx, &w.dy,
                   &w.bearing, &w.z_next_i, &w.z_next_j, &w.zhat_next_i, &w.zhat_next_j,
@@ -126,13 +127,17 @@ void size_arrays(const Scenario& s, const State& st, StepScratch& w, StepOutput&
 }
 
 // ---------------------------------------------------------------------------------
-// Stage 2, per aircraft: the desired heading theta* and the unit vector to the target.
+// Stage 2, per aircraft: the desired heading theta* and the unit vector to the target
+// (and the aircraft's constants, copied for the later stages).
 
 void desired_headings(const Scenario& s, const State& st, StepScratch& w, StepOutput& out) {
   for_chunks(w.pool.get(), st.x.size(), kAircraftGrain, [&](int, std::size_t b, std::size_t e) {
     for (std::size_t i = b; i < e; ++i) {  // to_target holds the offset until normalised
-      const Vec2 g = s.aircraft[i].target;
-      w.to_target_x[i] = g[0] - st.x[i], w.to_target_y[i] = g[1] - st.y[i];
+      const AircraftDef& a = s.aircraft[i];
+      w.target_x[i] = a.target[0], w.target_y[i] = a.target[1];
+      w.speed[i] = a.speed.value_or(s.model.speed);  // = aircraft_speed(s, i)
+      w.bias[i] = a.bias, w.guided[i] = a.opinion ? 1 : 0;
+      w.to_target_x[i] = a.target[0] - st.x[i], w.to_target_y[i] = a.target[1] - st.y[i];
     }
     batch_atan2(w.to_target_y.data() + b, w.to_target_x.data() + b,
                 out.commands.desired.data() + b, e - b);
@@ -159,7 +164,7 @@ bool pair_geometry(const Scenario& s, const State& st, std::size_t k, StepScratc
                    PairCommands& pc) {
   const PairState& ps = st.pairs[k];
   const int i = ps.i, j = ps.j;
-  const double vi = aircraft_speed(s, i), vj = aircraft_speed(s, j);
+  const double vi = w.speed[i], vj = w.speed[j];
   const ModelParams& m = s.model;
   const double rx = w.dx[k], ry = w.dy[k], bearing = w.bearing[k];
   const double rvx = st.vx[j] - st.vx[i], rvy = st.vy[j] - st.vy[i];
@@ -198,9 +203,9 @@ void pair_opinions(const Scenario& s, const State& st, std::size_t k, StepScratc
   const double rx = w.dx[k], ry = w.dy[k], h = w.barrier_h[k];  // from i to j
   // E5 on the desired headings (p_i - p_j is -r for i and r for j).
   const double g_i = cbf_condition_toward(h, -rx, -ry, w.to_target_x[i], w.to_target_y[i],
-                                          aircraft_speed(s, i), m.cbf_alpha);
+                                          w.speed[i], m.cbf_alpha);
   const double g_j = cbf_condition_toward(h, rx, ry, w.to_target_x[j], w.to_target_y[j],
-                                          aircraft_speed(s, j), m.cbf_alpha);
+                                          w.speed[j], m.cbf_alpha);
   w.margin_i[k] = g_i, w.margin_j[k] = g_j;
   pc.attention_i[k] = attention(op, g_i < 0.0, pc.bearing_rate[k]);
   pc.attention_j[k] = attention(op, g_j < 0.0, pc.bearing_rate[k]);
@@ -225,8 +230,8 @@ void pair_opinions(const Scenario& s, const State& st, std::size_t k, StepScratc
   // The opinions themselves (E8) move in stage 4, where each aircraft knows how many
   // unsafe arcs it has (its a of E8 depends on it); network coupling keeps none per pair.
   if (op.coupling == Coupling::network) w.z_next_i[k] = w.z_next_j[k] = 0.0;
-  if (!s.aircraft[i].opinion) pc.attention_i[k] = 0.0;  // flies the filter alone
-  if (!s.aircraft[j].opinion) pc.attention_j[k] = 0.0;
+  if (!w.guided[i]) pc.attention_i[k] = 0.0;  // flies the filter alone
+  if (!w.guided[j]) pc.attention_j[k] = 0.0;
 }
 
 void pair_stage(const Scenario& s, const State& st, StepScratch& w, StepOutput& out) {
@@ -294,7 +299,7 @@ NetworkOpinion network_opinion(const Scenario& s, const State& st, std::size_t i
   const double other = sum / static_cast<double>(end - begin);
   const double a = self_weight_for(s.opinion, threats);
   w.opinion_next[i] =
-      n.z + s.sim.dt * opinion_rate(s.opinion, a, n.z, other, n.attention, s.aircraft[i].bias);
+      n.z + s.sim.dt * opinion_rate(s.opinion, a, n.z, other, n.attention, w.bias[i]);
   return n;
 }
 
@@ -306,7 +311,8 @@ void step_pair_opinions(const Scenario& s, const State& st, std::size_t i, std::
                         StepScratch& w, const PairCommands& pc) {
   const OpinionParams& op = s.opinion;
   const double a = self_weight_for(op, threats), dt = s.sim.dt;
-  const bool guided = s.aircraft[i].opinion;
+  const bool guided = w.guided[i] != 0;
+  const double bias = w.bias[i];
   double* const z_next[2] = {w.z_next_i.data(), w.z_next_j.data()};
   const double* const zhat_next[2] = {w.zhat_next_i.data(), w.zhat_next_j.data()};
   const double* const side_attention[2] = {pc.attention_i.data(), pc.attention_j.data()};
@@ -317,7 +323,7 @@ void step_pair_opinions(const Scenario& s, const State& st, std::size_t i, std::
     const double z = ps.z[side];
     const double other = op.communication ? ps.z[1 - side] : zhat_next[side][k];
     z_next[side][k] =
-        guided ? z + dt * opinion_rate(op, a, z, other, side_attention[side][k], s.aircraft[i].bias)
+        guided ? z + dt * opinion_rate(op, a, z, other, side_attention[side][k], bias)
                : 0.0;
   }
 }
@@ -338,13 +344,19 @@ void decide_aircraft(const Scenario& s, const State& st, std::size_t i,
     return;
   }
   const double desired = c.desired[i];
+  const int begin = w.pair_offsets[i], end = w.pair_offsets[i + 1];
+  if (begin == end) {  // alone (most of a sparse crowd): the desired heading is safe
+    c.nominal[i] = c.safe[i] = desired;
+    c.opinion[i] = c.attention[i] = 0.0;
+    c.mode[i] = Mode::cruising, c.infeasible[i] = 0;
+    return;
+  }
   double opinion = 0.0, strength = -1.0, att = 0.0;
   double steering_bearing = 0.0;  // rad, to the other aircraft of the strongest-opinion pair
   bool desired_unsafe = false, blocking = false;
-  const int begin = w.pair_offsets[i], end = w.pair_offsets[i + 1];
   const std::size_t count = static_cast<std::size_t>(end - begin);
   if (arcs.size() < count) arcs.resize(count);  // grows to the most arcs an aircraft had
-  const bool guided = op.enabled && s.aircraft[i].opinion;
+  const bool guided = op.enabled && w.guided[i] != 0;
   const bool network = guided && op.coupling == Coupling::network;
   // Which side of pair k aircraft i is picks its arc and attention by index, and the
   // loop selects instead of branching: both sides and both outcomes are coin tosses.
@@ -448,15 +460,13 @@ void turn_aircraft(const Scenario& s, const Flight& f, State& st, std::size_t i,
 }
 
 // Fly one step on the new heading, whose sine and cosine are in w (E1).
-void fly_aircraft(const Scenario& s, const Flight& f, State& st, std::size_t i,
-                  const StepScratch& w) {
+void fly_aircraft(const Flight& f, State& st, std::size_t i, const StepScratch& w) {
   if (st.arrived[i]) return;
-  const double dt = f.dt, v = aircraft_speed(s, i);
+  const double dt = f.dt, v = w.speed[i];
   st.vx[i] = v * w.cos_heading[i], st.vy[i] = v * w.sin_heading[i];
   st.x[i] += dt * st.vx[i];
   st.y[i] += dt * st.vy[i];
-  const Vec2 g = s.aircraft[i].target;
-  const double gx = g[0] - st.x[i], gy = g[1] - st.y[i];
+  const double gx = w.target_x[i] - st.x[i], gy = w.target_y[i] - st.y[i];
   if (gx * gx + gy * gy <= f.goal_tolerance2) {
     st.arrived[i] = 1;
     st.arrival_time[i] = static_cast<double>(st.step + 1) * dt;
@@ -468,7 +478,7 @@ void integrate(const Scenario& s, State& st, StepScratch& w, const StepOutput& o
   for_chunks(w.pool.get(), st.x.size(), kAircraftGrain, [&](int, std::size_t b, std::size_t e) {
     for (std::size_t i = b; i < e; ++i) turn_aircraft(s, f, st, i, w, out.commands);
     batch_sincos(st.heading.data() + b, w.sin_heading.data() + b, w.cos_heading.data() + b, e - b);
-    for (std::size_t i = b; i < e; ++i) fly_aircraft(s, f, st, i, w);
+    for (std::size_t i = b; i < e; ++i) fly_aircraft(f, st, i, w);
   });
 }
 

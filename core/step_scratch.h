@@ -32,6 +32,12 @@ struct StepScratch {
   PairUpdateWork pair_update;                 // scratch of update_pairs
   BroadPhase broad_phase;                     // used when model.sensing_radius is finite
 
+  // Per aircraft: what later stages need of Scenario::aircraft, copied in stage 2 in
+  // one pass, so that the pair stages read 8-byte arrays, not 100-byte entries.
+  std::vector<double> target_x, target_y;        // m
+  std::vector<double> speed;                     // m/s, aircraft_speed
+  std::vector<double> bias;                      // -, b_i of E8
+  std::vector<std::uint8_t> guided;              // AircraftDef::opinion: flies with opinions
   // Per aircraft.
   std::vector<double> to_target_x, to_target_y;  // unit vector to the target
   std::vector<double> sin_heading, cos_heading;  // of the new heading
