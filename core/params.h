@@ -99,7 +99,7 @@ inline constexpr std::string_view kEstimateNames[] = {"heading", "rotation", "bl
     "what E11 reads: \"heading\" (the paper's), \"rotation\" (the line of sight's turn) or \"blend\" (weighted by how alike the headings are; docs/model.md)") \
   X(Coupling, coupling, Coupling::pair, "", one_of(kCouplingNames),                        \
     "\"pair\": an opinion per encounter (the paper's); \"network\": one per aircraft over its neighbours") \
-  X(double, crowd_detour, 0.8, "rad", within(0.0, 1.5),                                   \
+  X(double, crowd_detour, 0.9, "rad", within(0.0, 1.5),                                   \
     "keep right in a crowd: while an aircraft has two or more unsafe arcs, E10 steers from its desired heading turned this much clockwise (0: off; docs/model.md)") \
   X(double, crowd_self_weight, 0.0, "-", finite(),                                        \
     "a of E8 for an aircraft with two or more unsafe arcs: 0 lets its opinions follow the estimates instead of holding their first side; self_weight's value gives the paper's E8 in crowds too (docs/model.md)")

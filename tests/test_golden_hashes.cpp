@@ -158,15 +158,16 @@ TEST(GoldenHashes, RotationEstimateAndNetworkCoupling) {
 }
 
 // Today's defaults in crowds: the blend estimate, the keep-right rule and the crowd's
-// self-weight (docs/model.md, "Many aircraft"). Encounters one at a time (the shipped ones above)
+// self-weight (docs/model.md, "Many aircraft"; re-pinned 2026-12-23 when the detour's
+// default went from 0.8 to 0.9 rad, measured there). Encounters one at a time (the shipped ones above)
 // never have two unsafe arcs, so the rule leaves their hashes alone.
 TEST(GoldenHashes, DefaultsInCrowds) {
   const OpinionParams op = default_scenario().opinion;
   expect_pinned({"ring of 16, defaults", ring_of_16(), 1200,
-                 {0xac80fbe56905d65dULL, 0x198ec3dbc5dbcbf8ULL}, kRingFilterOnly,
+                 {0xcf622aadc3cb8868ULL, 0x780ad12c155a54cdULL}, kRingFilterOnly,
                  op.estimate, op.coupling, op.crowd_detour, op.crowd_self_weight});
   expect_pinned({"benchmark_crowd(2000), defaults", benchmark_crowd(2000), 300,
-                 {0xfa1c0160725e348eULL, 0x2a5f07783d99b147ULL}, kCrowd2000FilterOnly,
+                 {0xb1651595f85af2c9ULL, 0xd6f60c3cdc7b9227ULL}, kCrowd2000FilterOnly,
                  op.estimate, op.coupling, op.crowd_detour, op.crowd_self_weight});
 }
 
