@@ -27,6 +27,22 @@ double opinion_limit(double largest_abs_z) {
   return std::ceil(z / step - 1e-9) * step;
 }
 
+std::vector<float> spread_labels(const std::vector<float>& wanted, float lo, float hi,
+                                 float spacing) {
+  const std::size_t n = wanted.size();
+  if (n == 0 || static_cast<float>(n - 1) * spacing > hi - lo) return {};
+  std::vector<std::size_t> order(n);
+  for (std::size_t i = 0; i < n; ++i) order[i] = i;
+  std::stable_sort(order.begin(), order.end(), [&](auto a, auto b) { return wanted[a] < wanted[b]; });
+  std::vector<float> y(n);
+  float floor_y = lo - spacing;  // down from the top: each at least spacing below the last
+  for (std::size_t i : order) floor_y = y[i] = std::max(std::max(wanted[i], lo), floor_y + spacing);
+  float ceiling = hi + spacing;  // then up from the bottom where that ran past hi
+  for (auto it = order.rbegin(); it != order.rend(); ++it)
+    ceiling = y[*it] = std::min(y[*it], ceiling - spacing);
+  return y;
+}
+
 static std::string format_tick(double v, double step) {
   char buf[32];
   const int decimals = step >= 1.0 ? 0 : static_cast<int>(std::ceil(-std::log10(step) - 1e-9));
@@ -88,17 +104,15 @@ void paint_opinion_plot(DrawList& out, const Scenario& s, const Recording& rec,
     }
     label_at.push_back(prev);
   }
-  // Names at the line ends, pushed apart vertically so they do not overlap.
-  if (n <= 8 && n <= s.aircraft.size()) {
-    std::vector<std::size_t> order(n);
-    for (std::size_t i = 0; i < n; ++i) order[i] = i;
-    std::sort(order.begin(), order.end(), [&](auto a, auto b) { return label_at[a].y < label_at[b].y; });
-    float floor_y = -1e9f;
-    for (std::size_t i : order) {
-      const float y = std::max(label_at[i].y + 4.0f, floor_y + 13.0f);
-      out.text({label_at[i].x + 4, y}, s.aircraft[i].name, 12, series_colour(i));
-      floor_y = y;
-    }
+  // Names at the line ends, spread vertically so that they neither overlap nor leave the
+  // box (none if they do not fit: a short strip with many aircraft; none with opinions
+  // off, where every line is z = 0 under the "opinions off" note).
+  if (s.opinion.enabled && n <= 8 && n <= s.aircraft.size()) {
+    std::vector<float> wanted(n);
+    for (std::size_t i = 0; i < n; ++i) wanted[i] = label_at[i].y + 4.0f;  // baseline
+    const std::vector<float> y = spread_labels(wanted, plot.min.y + 12.0f, plot.max.y - 3.0f, 13.0f);
+    for (std::size_t i = 0; i < y.size(); ++i)
+      out.text({label_at[i].x + 4, y[i]}, s.aircraft[i].name, 12, series_colour(i));
   }
   if (plot.time_marker && rec.frames() > 0) {
     const float x = px(rec.time[last]);

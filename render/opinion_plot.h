@@ -1,6 +1,8 @@
 #pragma once
 // The opinion plot: each aircraft's z over time, with axes and tick labels. Drawn
 // below the scene in frames and figures.
+#include <vector>
+
 #include "core/recording.h"
 #include "draw_list.h"
 
@@ -17,6 +19,12 @@ struct OpinionPlot {
 
 void paint_opinion_plot(DrawList& out, const Scenario& s, const Recording& rec,
                         const OpinionPlot& plot);
+
+// Baselines for labels wanted at `wanted` (pixels, any order): the same order, at least
+// `spacing` apart, each as near its wanted place as that allows, all within [lo, hi].
+// Empty if they do not fit.
+std::vector<float> spread_labels(const std::vector<float>& wanted, float lo, float hi,
+                                 float spacing);
 
 // A round tick spacing (1, 2 or 5 times a power of ten) giving about `ticks` ticks.
 double nice_step(double range, int ticks);
