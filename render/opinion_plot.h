@@ -20,9 +20,10 @@ struct OpinionPlot {
 void paint_opinion_plot(DrawList& out, const Scenario& s, const Recording& rec,
                         const OpinionPlot& plot);
 
-// Baselines for labels wanted at `wanted` (pixels, any order): the same order, at least
-// `spacing` apart, each as near its wanted place as that allows, all within [lo, hi].
-// Empty if they do not fit.
+// Baselines for labels wanted at `wanted` (pixels, any order), in the same order: each
+// pushed down until it is `spacing` below the label above it, then all pushed up where
+// that ran past `hi`, so that they keep their order, stay `spacing` apart and lie in
+// [lo, hi]. Empty if they do not fit.
 std::vector<float> spread_labels(const std::vector<float>& wanted, float lo, float hi,
                                  float spacing);
 
