@@ -5,6 +5,7 @@
 
 #include "angles.h"
 #include "batch_math.h"
+#include "normal_batch.h"
 #include "opinion.h"
 #include "rng.h"
 #include "step_scratch.h"
@@ -115,7 +116,7 @@ void size_arrays(const Scenario& s, const State& st, StepScratch& w, StepOutput&
   if (c.desired.size() == n && p.distance.size() == pairs) return;
   for (auto* v : {&c.desired, &c.nominal, &c.safe, &c.opinion, &c.attention, &w.to_target_x,
                   &w.to_target_y, &w.sin_heading, &w.cos_heading, &w.opinion_next,
-                  &w.target_x, &w.target_y, &w.speed, &w.bias})
+                  &w.target_x, &w.target_y, &w.speed, &w.bias, &w.noise})
     v->resize(n);
   c.mode.resize(n), c.infeasible.resize(n), w.guided.resize(n);
   p.aircraft.resize(pairs), p.arc_i.resize(pairs), p.arc_j.resize(pairs);
@@ -454,8 +455,7 @@ void turn_aircraft(const Scenario& s, const Flight& f, State& st, std::size_t i,
     h = safe + wrap(previous - safe) * f.decay;
   if (std::isfinite(m.max_turn_rate))
     h = previous + std::clamp(wrap(h - previous), -f.turn_limit, f.turn_limit);
-  if (f.noise_std > 0.0)
-    h += f.noise_std * standard_normal(w.noise_key[i], static_cast<std::uint64_t>(st.step));
+  if (f.noise_std > 0.0) h += f.noise_std * w.noise[i];  // standard_normal(key, step)
   st.heading[i] = wrap(h);
 }
 
@@ -476,6 +476,9 @@ void fly_aircraft(const Flight& f, State& st, std::size_t i, const StepScratch& 
 void integrate(const Scenario& s, State& st, StepScratch& w, const StepOutput& out) {
   const Flight f = flight(s);
   for_chunks(w.pool.get(), st.x.size(), kAircraftGrain, [&](int, std::size_t b, std::size_t e) {
+    if (f.noise_std > 0.0)  // every aircraft's draw: the batch is cheaper than skipping
+      batch_standard_normal(w.noise_key.data() + b, static_cast<std::uint64_t>(st.step),
+                            w.noise.data() + b, e - b);
     for (std::size_t i = b; i < e; ++i) turn_aircraft(s, f, st, i, w, out.commands);
     batch_sincos(st.heading.data() + b, w.sin_heading.data() + b, w.cos_heading.data() + b, e - b);
     for (std::size_t i = b; i < e; ++i) fly_aircraft(f, st, i, w);

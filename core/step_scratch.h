@@ -41,6 +41,7 @@ struct StepScratch {
   // Per aircraft.
   std::vector<double> to_target_x, to_target_y;  // unit vector to the target
   std::vector<double> sin_heading, cos_heading;  // of the new heading
+  std::vector<double> noise;                     // this step's standard normal draws
   std::vector<std::uint64_t> noise_key;          // its noise stream's key
   unsigned long long noise_seed = 0;             // the seed noise_key was made for
 

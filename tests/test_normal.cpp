@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "core/angles.h"
+#include "core/normal_batch.h"
 #include "core/normal_tables.h"
 #include "core/rng.h"
 
@@ -75,6 +76,34 @@ TEST(Normal, SymmetricAndIndependentOfOtherStreams) {
   }
   EXPECT_NEAR(negative, 50'000, 5.0 * std::sqrt(25'000.0));
   EXPECT_EQ(same, 0);
+}
+
+// The step draws every aircraft's noise in one batch (AVX2 lanes for the rectangle test,
+// the scalar code for the wedges and the tail): the same bits as standard_normal for
+// every stream, counter and batch length, the slow draws included.
+TEST(Normal, BatchEqualsTheScalarDrawBitForBit) {
+  std::vector<std::uint64_t> keys(4099);
+  for (std::size_t i = 0; i < keys.size(); ++i) keys[i] = stream_key(7, i);
+  std::vector<double> out(keys.size());
+  int slow = 0;  // draws outside their layer's rectangle, checked too
+  for (std::uint64_t counter : {0ULL, 1ULL, 12345ULL, 0xffffffffffffffffULL}) {
+    batch_standard_normal(keys.data(), counter, out.data(), keys.size());
+    for (std::size_t i = 0; i < keys.size(); ++i) {
+      const double want = standard_normal(keys[i], counter);
+      ASSERT_EQ(std::signbit(out[i]), std::signbit(want)) << "stream " << i;
+      ASSERT_EQ(out[i], want) << "stream " << i << ", counter " << counter;
+      const std::uint64_t bits = splitmix64(keys[i] ^ counter);
+      const std::size_t layer = bits & 0xff;
+      slow += static_cast<double>(bits >> 11) * 0x1p-53 * nt::kWidth[layer] >= nt::kWidth[layer + 1];
+    }
+  }
+  EXPECT_GT(slow, 50);  // about 1.2 % of 16,396
+  for (std::size_t n = 0; n <= 9; ++n) {  // partial vectors at every offset
+    for (std::size_t offset = 0; offset < 4; ++offset) {
+      batch_standard_normal(keys.data() + offset, 99, out.data(), n);
+      for (std::size_t i = 0; i < n; ++i) ASSERT_EQ(out[i], standard_normal(keys[offset + i], 99));
+    }
+  }
 }
 
 }  // namespace
