@@ -97,7 +97,7 @@ TEST(Normal, BatchEqualsTheScalarDrawBitForBit) {
       slow += static_cast<double>(bits >> 11) * 0x1p-53 * nt::kWidth[layer] >= nt::kWidth[layer + 1];
     }
   }
-  EXPECT_GT(slow, 50);  // about 1.2 % of 16,396
+  EXPECT_GT(slow, 100);  // 244 of the 16,396 (1.5 %)
   for (std::size_t n = 0; n <= 9; ++n) {  // partial vectors at every offset
     for (std::size_t offset = 0; offset < 4; ++offset) {
       batch_standard_normal(keys.data() + offset, 99, out.data(), n);
