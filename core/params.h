@@ -12,10 +12,10 @@
 #include <limits>
 #include <optional>
 #include <string>
-
-#include "batch_math.h"
 #include <string_view>
 #include <vector>
+
+#include "batch_math.h"
 
 namespace sidestep {
 

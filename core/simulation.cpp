@@ -136,7 +136,7 @@ void desired_headings(const Scenario& s, const State& st, StepScratch& w, StepOu
     for (std::size_t i = b; i < e; ++i) {  // to_target holds the offset until normalised
       const AircraftDef& a = s.aircraft[i];
       w.target_x[i] = a.target[0], w.target_y[i] = a.target[1];
-      w.speed[i] = a.speed.value_or(s.model.speed);  // = aircraft_speed(s, i)
+      w.speed[i] = aircraft_speed(s, i);
       w.bias[i] = a.bias, w.guided[i] = a.opinion ? 1 : 0;
       w.to_target_x[i] = a.target[0] - st.x[i], w.to_target_y[i] = a.target[1] - st.y[i];
     }
@@ -476,7 +476,7 @@ void fly_aircraft(const Flight& f, State& st, std::size_t i, const StepScratch& 
 void integrate(const Scenario& s, State& st, StepScratch& w, const StepOutput& out) {
   const Flight f = flight(s);
   for_chunks(w.pool.get(), st.x.size(), kAircraftGrain, [&](int, std::size_t b, std::size_t e) {
-    if (f.noise_std > 0.0)  // every aircraft's draw: the batch is cheaper than skipping
+    if (f.noise_std > 0.0)  // arrived aircraft draw too, unused: the lanes do not branch
       batch_standard_normal(w.noise_key.data() + b, static_cast<std::uint64_t>(st.step),
                             w.noise.data() + b, e - b);
     for (std::size_t i = b; i < e; ++i) turn_aircraft(s, f, st, i, w, out.commands);
