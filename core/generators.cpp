@@ -50,19 +50,6 @@ class SpacedPoints {
   std::unordered_map<std::uint64_t, std::vector<Vec2>> cells_;
 };
 
-// Interleaved bits of p's cell on a 65536 x 65536 grid over the box [lower, upper].
-std::uint64_t z_order(Vec2 p, Vec2 lower, Vec2 upper) {
-  auto cell = [](double v, double lo, double hi) {
-    const double t = hi > lo ? (v - lo) / (hi - lo) : 0.0;
-    return static_cast<std::uint64_t>(std::clamp(t, 0.0, 1.0) * 65535.0);
-  };
-  const std::uint64_t x = cell(p[0], lower[0], upper[0]), y = cell(p[1], lower[1], upper[1]);
-  std::uint64_t key = 0;
-  for (int bit = 0; bit < 16; ++bit)
-    key |= ((x >> bit) & 1u) << (2 * bit) | ((y >> bit) & 1u) << (2 * bit + 1);
-  return key;
-}
-
 }  // namespace
 
 std::vector<AircraftDef> random_crowd(int count, Vec2 lower, Vec2 upper, double min_distance,
@@ -94,7 +81,8 @@ std::vector<AircraftDef> random_crowd(int count, Vec2 lower, Vec2 upper, double 
   // its pairs reach into what the other thread just wrote (100k aircraft: 2 threads
   // 1.9x one, against 1.1-1.4x in draw order; docs/scaling.md).
   std::vector<std::pair<std::uint64_t, std::size_t>> order(out.size());
-  for (std::size_t k = 0; k < out.size(); ++k) order[k] = {z_order(out[k].start, lower, upper), k};
+  for (std::size_t k = 0; k < out.size(); ++k)
+    order[k] = {z_order(out[k].start[0], out[k].start[1], lower[0], lower[1], upper[0], upper[1]), k};
   std::sort(order.begin(), order.end());
   std::vector<AircraftDef> sorted;
   sorted.reserve(out.size());
@@ -114,6 +102,14 @@ double default_sensing_radius(const Scenario& s) {
   double fastest = s.model.speed;
   for (const AircraftDef& a : s.aircraft) fastest = std::max(fastest, a.speed.value_or(0.0));
   return 1.5 * filter_reach(s.model, fastest);
+}
+
+Scenario in_random_order(Scenario s, std::uint64_t seed) {
+  for (std::size_t k = s.aircraft.size(); k > 1; --k) {
+    const std::size_t pick = splitmix64(seed + k) % k;
+    std::swap(s.aircraft[k - 1], s.aircraft[pick]);
+  }
+  return s;
 }
 
 Scenario benchmark_crowd(int count, std::uint64_t seed) {

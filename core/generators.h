@@ -26,6 +26,10 @@ std::vector<AircraftDef> random_crowd(int count, Vec2 lower, Vec2 upper, double 
 // the default sensing radius and the default model otherwise.
 Scenario benchmark_crowd(int count, std::uint64_t seed = 1);
 
+// s with its aircraft listed in a fixed random order (Fisher-Yates on splitmix64 from
+// seed), as a hand-written or exported file may list them.
+Scenario in_random_order(Scenario s, std::uint64_t seed);
+
 // Beyond this distance (m) the unsafe arc of an aircraft flying at `speed` is empty:
 // Delta > 0 iff alpha (d^2 - r^2) < 4 v d, i.e. d < 2v/alpha + sqrt(4v^2/alpha^2 + r^2).
 double filter_reach(const ModelParams& m, double speed);

@@ -22,4 +22,21 @@ inline std::uint64_t grid_key(long cx, long cy) {
   return (static_cast<std::uint64_t>(cx) << 32) ^ (static_cast<std::uint64_t>(cy) & 0xffffffffULL);
 }
 
+// Interleaved bits of (x, y)'s cell on a 65536 x 65536 grid over the box [lower,
+// upper] (m): points near in space get near keys (the crowd generator's numbering and
+// the order large scenarios are stepped in, core/aircraft_order.h). Outside the box and
+// NaN go to its edge cells.
+inline std::uint64_t z_order(double x, double y, double lower_x, double lower_y, double upper_x,
+                             double upper_y) {
+  auto cell = [](double v, double lo, double hi) {
+    const double t = hi > lo ? (v - lo) / (hi - lo) : 0.0;
+    return static_cast<std::uint64_t>((t >= 0.0 ? std::min(t, 1.0) : 0.0) * 65535.0);  // NaN: 0
+  };
+  const std::uint64_t cx = cell(x, lower_x, upper_x), cy = cell(y, lower_y, upper_y);
+  std::uint64_t key = 0;
+  for (int bit = 0; bit < 16; ++bit)
+    key |= ((cx >> bit) & 1u) << (2 * bit) | ((cy >> bit) & 1u) << (2 * bit + 1);
+  return key;
+}
+
 }  // namespace sidestep
