@@ -3,8 +3,10 @@
 
 #include <chrono>
 #include <cstdio>
+#include <utility>
 
 #include "commands.h"
+#include "core/aircraft_order.h"
 #include "core/generators.h"
 #include "core/scenario_io.h"
 #include "core/simulation.h"
@@ -14,7 +16,8 @@ namespace sidestep::app {
 
 namespace {
 
-constexpr const char* kHelp = R"(usage: sidestep bench [--aircraft N] [--steps S] [--threads T] [SCENARIO]
+constexpr const char* kHelp = R"(usage: sidestep bench [--aircraft N] [--steps S] [--threads T] [--shuffle]
+                      [SCENARIO]
 
 Time S steps (after one warm-up step) of N aircraft in a dense random crowd (one
 aircraft per 100 m^2, starts and targets 3 m apart, the default sensing radius),
@@ -26,6 +29,9 @@ options:
   --steps S      steps to time (default 200)
   --threads T    threads to step on (default 1)
   --seed N       crowd layout seed (default 1)
+  --shuffle      list the aircraft in a fixed random order first, as a file may;
+                 like run, bench steps 4096 or more aircraft in the spatial order of
+                 their starts (docs/scaling.md, "Files in random order")
   --help         this text
 
 exit codes: 0 success, 2 bad usage or input.
@@ -41,7 +47,8 @@ double peak_rss_mb() {
 
 int bench_command(const Args& args) {
   try {
-    const Options opt(args, {"--help"}, {"--aircraft", "--steps", "--threads", "--seed"});
+    const Options opt(args, {"--help", "--shuffle"},
+                      {"--aircraft", "--steps", "--threads", "--seed"});
     if (opt.has("--help")) {
       std::fputs(kHelp, stdout);
       return 0;
@@ -67,8 +74,11 @@ int bench_command(const Args& args) {
       }
       s = load.scenario;
     }
+    if (opt.has("--shuffle")) s = in_random_order(std::move(s), 0x5eed0000ULL);
+    const AircraftOrder order = spatial_order(s);  // as SteppedRun steps it
+    if (!order.identity()) s = in_stepped_order(s, order);
     State st = initial_state(s);
-    StepWork work(static_cast<int>(threads));
+    StepWork work(static_cast<int>(threads), order.file);
     step(s, st, work);  // warm-up: builds the broad phase and sizes the scratch
     const auto t0 = std::chrono::steady_clock::now();
     for (long long k = 0; k < steps; ++k) step(s, st, work);
@@ -79,6 +89,7 @@ int bench_command(const Args& args) {
     const double peak = peak_rss_mb();
     std::printf("sidestep bench: %s, %.0f aircraft, %lld steps, %lld thread%s\n", s.name.c_str(),
                 n, steps, threads, threads == 1 ? "" : "s");
+    if (!order.identity()) std::printf("stepped in the spatial order of the starts\n");
     std::printf("%.0f aircraft-steps/s\n", aircraft_steps / seconds);
     std::printf("%.1f ns per aircraft-step\n", 1e9 * seconds / aircraft_steps);
     std::printf("%zu pairs at the end (%.2f per aircraft), %d infeasible\n", st.pairs.size(),

@@ -1,5 +1,6 @@
 # The model as a library: no OpenGL, no GLFW, no ImGui.
 add_library(sidestep_core STATIC
+  aircraft_order.cpp
   atomic_file.cpp
   batch_math.cpp
   bifurcation.cpp

@@ -31,32 +31,63 @@ static void add_warnings(const Scenario& s, Summary& out) {
 }
 
 SteppedRun::SteppedRun(const Scenario& s, int threads)
-    : s_(&s), result_{start_summary(s), initial_state(s)},
-      work_(std::make_unique<StepWork>(threads)), max_steps_(max_steps(s)) {}
+    : s_(&s), order_(spatial_order(s)),
+      stepped_(order_.identity() ? Scenario{} : in_stepped_order(s, order_)),
+      run_(order_.identity() ? s_ : &stepped_), result_{start_summary(*run_), initial_state(*run_)},
+      work_(std::make_unique<StepWork>(threads, order_.file)), max_steps_(max_steps(s)) {}
 
 SteppedRun::~SteppedRun() = default;
-SteppedRun::SteppedRun(SteppedRun&&) noexcept = default;
+SteppedRun::SteppedRun(SteppedRun&& other) noexcept
+    : s_(other.s_), order_(std::move(other.order_)), stepped_(std::move(other.stepped_)),
+      run_(order_.identity() ? s_ : &stepped_), result_(std::move(other.result_)),
+      work_(std::move(other.work_)), before_(std::move(other.before_)),
+      file_before_(std::move(other.file_before_)), file_output_(std::move(other.file_output_)),
+      file_state_(std::move(other.file_state_)), file_state_step_(other.file_state_step_),
+      steps_(other.steps_), max_steps_(other.max_steps_), finished_(other.finished_) {}
 
 bool SteppedRun::done() const { return steps_ >= max_steps_ || all_arrived(result_.final_state); }
+
+const State& SteppedRun::state() const {
+  if (order_.identity()) return result_.final_state;
+  if (file_state_step_ != result_.final_state.step) {
+    file_state_ = in_file_order(result_.final_state, order_);
+    file_state_step_ = result_.final_state.step;
+  }
+  return file_state_;
+}
 
 void SteppedRun::advance_to(double t, const StepObserver& observer) {
   State& st = result_.final_state;
   while (!done() && st.time <= t + 1e-9) {
     if (observer) before_ = st;
-    step(*s_, st, *work_);
+    step(*run_, st, *work_);
     ++steps_;
-    accumulate(*s_, work_->output, result_.summary);
-    if (observer) observer(before_, work_->output);
+    accumulate(*run_, work_->output, result_.summary);
+    if (!observer) continue;
+    if (order_.identity()) {
+      observer(before_, work_->output);
+    } else {
+      file_before_ = in_file_order(before_, order_);
+      in_file_order(work_->output, order_, file_output_);
+      observer(file_before_, file_output_);
+    }
   }
 }
 
 const Summary& SteppedRun::finish() {
   if (!finished_) {
     finish_summary(result_.final_state, result_.summary);
+    in_file_order(result_.summary, order_);
     add_warnings(*s_, result_.summary);
     finished_ = true;
   }
   return result_.summary;
+}
+
+RunResult SteppedRun::take() {
+  finish();
+  if (!order_.identity()) result_.final_state = in_file_order(result_.final_state, order_);
+  return std::move(result_);
 }
 
 RunResult run(const Scenario& s, const StepObserver& observer, int threads) {

@@ -4,6 +4,7 @@
 #include <memory>
 #include <utility>
 
+#include "aircraft_order.h"
 #include "metrics.h"
 #include "params.h"
 #include "state.h"
@@ -33,25 +34,33 @@ class SteppedRun {
   SteppedRun(SteppedRun&&) noexcept;
   SteppedRun& operator=(SteppedRun&&) = delete;
 
+  // Steps a large scenario in the spatial order of its starts (core/aircraft_order.h);
+  // the states, outputs and summaries it gives are in the file's order, with the same
+  // bits as stepping in that order.
+  //
   // Everyone has arrived or the step bound is reached.
   bool done() const;
   // Steps while not done and the state's time is at most t (s, 1e-9 s slack, as
   // Recording::frame_at), so every state up to t has been stepped from and observed.
   void advance_to(double t, const StepObserver& observer = {});
-  const State& state() const { return result_.final_state; }
+  const State& state() const;
   // Completes the summary with arrivals and warnings (once; call it when done).
   const Summary& finish();
   // The finished run, moved out.
-  RunResult take() {
-    finish();
-    return std::move(result_);
-  }
+  RunResult take();
 
  private:
-  const Scenario* s_;
-  RunResult result_;
+  const Scenario* s_;      // as the file has it
+  AircraftOrder order_;    // the order it is stepped in
+  Scenario stepped_;       // s_ in that order, when it is not the file's
+  const Scenario* run_;    // what is stepped: s_ or &stepped_
+  RunResult result_;       // in the stepped order until finish() and take()
   std::unique_ptr<StepWork> work_;
   State before_;
+  State file_before_;                    // before_ in the file's order, for observers
+  StepOutput file_output_;               // the step's output in the file's order
+  mutable State file_state_;             // state() in the file's order
+  mutable std::int64_t file_state_step_ = -1;  // the step file_state_ was made at
   std::int64_t steps_ = 0, max_steps_ = 0;
   bool finished_ = false;
 };

@@ -43,11 +43,13 @@ bool all_arrived(const State& st) {
   return std::all_of(st.arrived.begin(), st.arrived.end(), [](auto a) { return a != 0; });
 }
 
-StepScratch::StepScratch(int threads) {
+StepScratch::StepScratch(int threads, std::vector<int> file_index_)
+    : file_index(std::move(file_index_)) {
   if (threads > 1) pool = std::make_unique<ThreadPool>(threads);
 }
 
-StepWork::StepWork(int threads) : scratch(std::make_unique<StepScratch>(threads)) {}
+StepWork::StepWork(int threads, std::vector<int> file_index)
+    : scratch(std::make_unique<StepScratch>(threads, std::move(file_index))) {}
 StepWork::~StepWork() = default;
 StepWork::StepWork(StepWork&&) noexcept = default;
 StepWork& StepWork::operator=(StepWork&&) noexcept = default;
@@ -104,7 +106,9 @@ void size_arrays(const Scenario& s, const State& st, StepScratch& w, StepOutput&
   const std::size_t n = st.x.size(), pairs = st.pairs.size();
   if (w.noise_key.size() != n || w.noise_seed != s.sim.seed) {
     w.noise_key.resize(n);
-    for (std::size_t i = 0; i < n; ++i) w.noise_key[i] = stream_key(s.sim.seed, i);
+    for (std::size_t i = 0; i < n; ++i)
+      w.noise_key[i] = stream_key(
+          s.sim.seed, w.file_index.empty() ? i : static_cast<std::size_t>(w.file_index[i]));
     w.noise_seed = s.sim.seed;
   }
   if (w.gain_tau != s.opinion.estimate_tau || w.gain_dt != s.sim.dt) {
@@ -118,7 +122,7 @@ void size_arrays(const Scenario& s, const State& st, StepScratch& w, StepOutput&
                   &w.to_target_y, &w.sin_heading, &w.cos_heading, &w.opinion_next,
                   &w.target_x, &w.target_y, &w.speed, &w.bias, &w.noise})
     v->resize(n);
-  c.mode.resize(n), c.infeasible.resize(n), w.guided.resize(n);
+  c.mode.resize(n), c.infeasible.resize(n), w.guided.resize(n), w.flipped.resize(pairs);
   p.aircraft.resize(pairs), p.arc_i.resize(pairs), p.arc_j.resize(pairs);
   for (auto* v : {&p.attention_i, &p.attention_j, &p.bearing_rate, &p.distance, &w.dx, &w.dy,
                   &w.bearing, &w.z_next_i, &w.z_next_j, &w.zhat_next_i, &w.zhat_next_j,
@@ -156,31 +160,41 @@ void desired_headings(const Scenario& s, const State& st, StepScratch& w, StepOu
 // Stage 3, per pair, from the state before the step: geometry and unsafe arcs, then
 // attention and the estimates after the step (the opinions follow in stage 4).
 
-// Distance, bearing rate (E7) and h (E4) of pair k, whose offset and bearing from i to
-// j are in w.dx, w.dy and w.bearing, and the arguments of the functions the chunk then
+// Distance, bearing rate (E7) and h (E4) of pair k, whose offset and bearing are in
+// w.dx, w.dy and w.bearing, and the arguments of the functions the chunk then
 // evaluates in batches: the half-widths' cos (E6) and, for the estimates, the heading
 // gap (blend) and beta_dot / eps (rotation). Returns whether the two speeds differ (the
-// same speed gives the same half-width: one acos for both sides).
+// same speed gives the same half-width: one acos for both sides). Reordered: the
+// aircraft are stepped in another order than the file's (StepWork's file_index).
+template <bool Reordered>
 bool pair_geometry(const Scenario& s, const State& st, std::size_t k, StepScratch& w,
                    PairCommands& pc) {
   const PairState& ps = st.pairs[k];
   const int i = ps.i, j = ps.j;
   const double vi = w.speed[i], vj = w.speed[j];
   const ModelParams& m = s.model;
-  const double rx = w.dx[k], ry = w.dy[k], bearing = w.bearing[k];
-  const double rvx = st.vx[j] - st.vx[i], rvy = st.vy[j] - st.vy[i];
+  // w.dx, w.dy and w.bearing run from the pair's first aircraft in the file to its
+  // second (from j to i when flipped): the geometry is computed that way round, as a
+  // step in file order computes it, and each side takes its own. (Turning it round
+  // after is not exact: x_i - x_j and -(x_j - x_i) differ in the sign of zero.)
+  const int flipped = Reordered ? w.flipped[k] : 0;
+  const int ends[2] = {i, j};  // selected by index: flipped is a coin toss in a random file
+  const int first = ends[flipped], second = ends[1 - flipped];
+  const double rx = w.dx[k], ry = w.dy[k];
+  const double bearings[2] = {w.bearing[k], wrap(w.bearing[k] + kPi)};  // first's, second's
+  const double rvx = st.vx[second] - st.vx[first], rvy = st.vy[second] - st.vy[first];
   const double d2 = rx * rx + ry * ry;
   const double dist = std::sqrt(d2), h = d2 - m.radius * m.radius;  // E4
   const double rate = d2 > 0.0 ? (rx * rvy - ry * rvx) / d2 : 0.0;  // E7
   pc.aircraft[k] = {i, j};
   pc.distance[k] = dist;
   pc.bearing_rate[k] = rate;
-  pc.arc_i[k].bearing = bearing;
-  pc.arc_j[k].bearing = wrap(bearing + kPi);
+  pc.arc_i[k].bearing = bearings[flipped];
+  pc.arc_j[k].bearing = bearings[1 - flipped];
   w.barrier_h[k] = h;
   w.half_width_i[k] = half_width_cos(dist, h, vi, m.cbf_alpha);
   w.half_width_j[k] = vj == vi ? w.half_width_i[k] : half_width_cos(dist, h, vj, m.cbf_alpha);
-  w.heading_gap_cos[k] = st.heading[i] - st.heading[j];
+  w.heading_gap_cos[k] = st.heading[first] - st.heading[second];
   w.rate_ratio_tanh[k] = rate / m.blocking_rate_eps;
   return vj != vi;
 }
@@ -189,6 +203,7 @@ bool pair_geometry(const Scenario& s, const State& st, std::size_t k, StepScratc
 // k, from pair_geometry's results after their batches; zero without opinions. Its next
 // opinions (E8) are zero here without opinions or with network coupling; otherwise
 // stage 4 steps them (step_pair_opinions).
+template <bool Reordered>
 void pair_opinions(const Scenario& s, const State& st, std::size_t k, StepScratch& w,
                    PairCommands& pc) {
   const OpinionParams& op = s.opinion;
@@ -201,7 +216,12 @@ void pair_opinions(const Scenario& s, const State& st, std::size_t k, StepScratc
   const PairState& ps = st.pairs[k];
   const int i = ps.i, j = ps.j;
   const ModelParams& m = s.model;
-  const double rx = w.dx[k], ry = w.dy[k], h = w.barrier_h[k];  // from i to j
+  // From i to j: w.dx, w.dy turned round when flipped, by negation, which the
+  // file-order step applies to the same value (exact, the sign of zero included).
+  const double sign = Reordered ? 1.0 - 2.0 * w.flipped[k] : 1.0;
+  const double rx = Reordered ? sign * w.dx[k] : w.dx[k];
+  const double ry = Reordered ? sign * w.dy[k] : w.dy[k];
+  const double h = w.barrier_h[k];
   // E5 on the desired headings (p_i - p_j is -r for i and r for j).
   const double g_i = cbf_condition_toward(h, -rx, -ry, w.to_target_x[i], w.to_target_y[i],
                                           w.speed[i], m.cbf_alpha);
@@ -235,32 +255,49 @@ void pair_opinions(const Scenario& s, const State& st, std::size_t k, StepScratc
   if (!w.guided[j]) pc.attention_j[k] = 0.0;
 }
 
+// Chunk c of the pairs, [b, e): stage 3 (compiled twice, so that a step in file order
+// pays nothing for the other).
+template <bool Reordered>
+void pair_chunk(const Scenario& s, const State& st, StepScratch& w, StepOutput& out, int c,
+                std::size_t b, std::size_t e) {
+  const std::vector<int>& file = w.file_index;
+  for (std::size_t k = b; k < e; ++k) {  // from the first in the file to the second
+    const PairState& ps = st.pairs[k];
+    const std::size_t i = static_cast<std::size_t>(ps.i), j = static_cast<std::size_t>(ps.j);
+    const int flipped = Reordered && file[i] > file[j] ? 1 : 0;
+    const std::size_t ends[2] = {i, j};  // selected by index, as in pair_geometry
+    const std::size_t first = ends[flipped], second = ends[1 - flipped];
+    if constexpr (Reordered) w.flipped[k] = static_cast<std::uint8_t>(flipped);
+    w.dx[k] = st.x[second] - st.x[first], w.dy[k] = st.y[second] - st.y[first];
+  }
+  batch_atan2(w.dy.data() + b, w.dx.data() + b, w.bearing.data() + b, e - b);
+  bool speeds_differ = false;
+  for (std::size_t k = b; k < e; ++k)
+    speeds_differ |= pair_geometry<Reordered>(s, st, k, w, out.pair);
+  batch_acos(w.half_width_i.data() + b, w.half_width_i.data() + b, e - b);
+  if (speeds_differ) batch_acos(w.half_width_j.data() + b, w.half_width_j.data() + b, e - b);
+  const Estimate estimate = s.opinion.estimate;
+  if (s.opinion.enabled && estimate != Estimate::heading)
+    batch_tanh(w.rate_ratio_tanh.data() + b, w.rate_ratio_tanh.data() + b, e - b);
+  if (s.opinion.enabled && estimate == Estimate::blend)
+    batch_cos(w.heading_gap_cos.data() + b, w.heading_gap_cos.data() + b, e - b);
+  double closest = kInf;
+  for (std::size_t k = b; k < e; ++k) {
+    out.pair.arc_i[k].half_width = w.half_width_i[k];  // j's holds i's cos if not taken
+    out.pair.arc_j[k].half_width = speeds_differ ? w.half_width_j[k] : w.half_width_i[k];
+    pair_opinions<Reordered>(s, st, k, w, out.pair);
+    closest = std::min(closest, out.pair.distance[k]);
+  }
+  w.chunk_min[static_cast<std::size_t>(c)] = closest;
+}
+
 void pair_stage(const Scenario& s, const State& st, StepScratch& w, StepOutput& out) {
   const std::size_t np = st.pairs.size();
   w.chunk_min.resize(static_cast<std::size_t>(chunk_count(w.pool.get(), np, kPairGrain)));
+  const bool reordered = !w.file_index.empty();
   for_chunks(w.pool.get(), np, kPairGrain, [&](int c, std::size_t b, std::size_t e) {
-    for (std::size_t k = b; k < e; ++k) {
-      const PairState& ps = st.pairs[k];
-      w.dx[k] = st.x[ps.j] - st.x[ps.i], w.dy[k] = st.y[ps.j] - st.y[ps.i];
-    }
-    batch_atan2(w.dy.data() + b, w.dx.data() + b, w.bearing.data() + b, e - b);
-    bool speeds_differ = false;
-    for (std::size_t k = b; k < e; ++k) speeds_differ |= pair_geometry(s, st, k, w, out.pair);
-    batch_acos(w.half_width_i.data() + b, w.half_width_i.data() + b, e - b);
-    if (speeds_differ) batch_acos(w.half_width_j.data() + b, w.half_width_j.data() + b, e - b);
-    const Estimate estimate = s.opinion.estimate;
-    if (s.opinion.enabled && estimate != Estimate::heading)
-      batch_tanh(w.rate_ratio_tanh.data() + b, w.rate_ratio_tanh.data() + b, e - b);
-    if (s.opinion.enabled && estimate == Estimate::blend)
-      batch_cos(w.heading_gap_cos.data() + b, w.heading_gap_cos.data() + b, e - b);
-    double closest = kInf;
-    for (std::size_t k = b; k < e; ++k) {
-      out.pair.arc_i[k].half_width = w.half_width_i[k];  // j's holds i's cos if not taken
-      out.pair.arc_j[k].half_width = speeds_differ ? w.half_width_j[k] : w.half_width_i[k];
-      pair_opinions(s, st, k, w, out.pair);
-      closest = std::min(closest, out.pair.distance[k]);
-    }
-    w.chunk_min[static_cast<std::size_t>(c)] = closest;
+    if (reordered) pair_chunk<true>(s, st, w, out, c, b, e);
+    else pair_chunk<false>(s, st, w, out, c, b, e);
   });
   out.min_distance = *std::min_element(w.chunk_min.begin(), w.chunk_min.end());
 }
@@ -329,6 +366,22 @@ void step_pair_opinions(const Scenario& s, const State& st, std::size_t i, std::
   }
 }
 
+// Aircraft a's row of pairs in the order of its partners' file indices, the order a
+// step in file order lists them in (its pairs are sorted by file index), when the
+// aircraft are stepped in another order. Rows stay sorted until the index is rebuilt,
+// so insertion sort mostly compares; decide_aircraft reads these pairs next anyway.
+void sort_row_by_file_index(const State& st, std::size_t a, StepScratch& w) {
+  int* const row = w.pair_index.data() + w.pair_offsets[a];
+  const int length = w.pair_offsets[a + 1] - w.pair_offsets[a];
+  auto partner = [&](int k) {
+    const PairState& ps = st.pairs[static_cast<std::size_t>(k)];
+    return w.file_index[static_cast<std::size_t>(ps.i == static_cast<int>(a) ? ps.j : ps.i)];
+  };
+  for (int q = 1; q < length; ++q)
+    for (int r = q; r > 0 && partner(row[r]) < partner(row[r - 1]); --r)
+      std::swap(row[r], row[r - 1]);
+}
+
 // With pair coupling and several pairs, the pair with the strongest opinion
 // |tanh(kz z)| (the largest |z|, the first pair on a tie) steers the nominal heading;
 // with network coupling the aircraft's own opinion does, from its most urgent threat.
@@ -352,6 +405,7 @@ void decide_aircraft(const Scenario& s, const State& st, std::size_t i,
     c.mode[i] = Mode::cruising, c.infeasible[i] = 0;
     return;
   }
+  if (!w.file_index.empty() && end - begin > 1) sort_row_by_file_index(st, i, w);
   double opinion = 0.0, strength = -1.0, att = 0.0;
   double steering_bearing = 0.0;  // rad, to the other aircraft of the strongest-opinion pair
   bool desired_unsafe = false, blocking = false;

@@ -3,6 +3,7 @@
 // every aircraft decides its command from the state before the step only, then all
 // integrate (RVO2's doStep). Aircraft order never changes the result.
 #include <memory>
+#include <vector>
 
 #include "params.h"
 #include "state.h"
@@ -16,7 +17,11 @@ struct StepScratch;  // core/step_scratch.h: the step's private working memory
 // allocation. The scratch owns the worker threads of the parallel step: every
 // thread count gives the same bits.
 struct StepWork {
-  explicit StepWork(int threads = 1);
+  // file_index[i]: the index in the scenario's file of the i-th aircraft stepped, when
+  // SteppedRun steps them in another order (core/aircraft_order.h); empty: the same.
+  // It keys the noise streams and orients and orders each aircraft's pairs, so the
+  // bits do not depend on the order the aircraft are stepped in.
+  explicit StepWork(int threads = 1, std::vector<int> file_index = {});
   ~StepWork();
   StepWork(StepWork&&) noexcept;
   StepWork& operator=(StepWork&&) noexcept;

@@ -22,7 +22,10 @@ struct alignas(64) ChunkArcs {
 };
 
 struct StepScratch {
-  explicit StepScratch(int threads);
+  StepScratch(int threads, std::vector<int> file_index);
+
+  // Per aircraft: its index in the file (StepWork); empty when stepped in file order.
+  std::vector<int> file_index;
 
   // Who interacts this step.
   FoundPairs found;                           // this step's pairs, = State::pairs (i, j)
@@ -46,7 +49,8 @@ struct StepScratch {
   unsigned long long noise_seed = 0;             // the seed noise_key was made for
 
   // Per pair.
-  std::vector<double> dx, dy, bearing;           // m, m, rad: from i to j
+  std::vector<double> dx, dy, bearing;           // m, m, rad: from the first in the file to
+  std::vector<std::uint8_t> flipped;             //   the second; flipped 1: from j to i
   std::vector<double> z_next_i, z_next_j, zhat_next_i, zhat_next_j;  // the opinions after the step
   std::vector<double> margin_i, margin_j;        // m^2/s, E5 on each side's desired heading
   std::vector<double> barrier_h;                 // m^2, h of E4

@@ -1,4 +1,5 @@
 add_executable(sidestep_tests
+  test_aircraft_order.cpp
   test_batch_math.cpp
   test_bench_cli.cpp
   test_bifurcation.cpp

@@ -32,6 +32,16 @@ TEST(BenchCli, PrintsRateNanosecondsAndMemory) {
   EXPECT_TRUE(std::regex_search(o.out, std::regex("peak memory [0-9.]+ MB"))) << o.out;
 }
 
+TEST(BenchCli, ShuffledCrowdIsSteppedInTheSpatialOrder) {
+  // 4096 aircraft or more in a file's random order: stepped in the Z-order of the starts.
+  const Output o = sidestep("bench --aircraft 5000 --steps 3 --shuffle");
+  ASSERT_EQ(o.code, 0) << o.out;
+  EXPECT_NE(o.out.find("stepped in the spatial order of the starts"), std::string::npos) << o.out;
+  const Output small = sidestep("bench --aircraft 300 --steps 3 --shuffle");
+  ASSERT_EQ(small.code, 0) << small.out;
+  EXPECT_EQ(small.out.find("spatial order"), std::string::npos) << small.out;  // one chunk
+}
+
 TEST(BenchCli, BadOptionsExitTwoAndNameTheOption) {
   for (const char* args : {"bench --aircraft 1", "bench --threads 0", "bench --steps x",
                            "bench --bogus", "run " SIDESTEP_SCENARIOS "/eight.toml --threads 0"}) {

@@ -5,33 +5,26 @@
 #include <benchmark/benchmark.h>
 
 #include <string>
-#include <utility>
 
+#include "core/aircraft_order.h"
 #include "core/generators.h"
-#include "core/rng.h"
 #include "core/scenario_io.h"
 #include "core/simulation.h"
 
 namespace {
-
-// The crowd's aircraft listed in a fixed random order (Fisher-Yates on splitmix64), as a
-// hand-written or exported file may list them, against the generator's spatial order.
-sidestep::Scenario shuffled(sidestep::Scenario s) {
-  for (std::size_t k = s.aircraft.size(); k > 1; --k) {
-    const std::size_t pick = sidestep::splitmix64(0x5eed0000ULL + k) % k;
-    std::swap(s.aircraft[k - 1], s.aircraft[pick]);
-  }
-  return s;
-}
 
 // Arguments: aircraft, threads, and 1 to list them in random order.
 void BM_CrowdStep(benchmark::State& bench) {
   const int count = static_cast<int>(bench.range(0));
   const int threads = static_cast<int>(bench.range(1));
   const sidestep::Scenario spatial = sidestep::benchmark_crowd(count);
-  const sidestep::Scenario s = bench.range(2) != 0 ? shuffled(spatial) : spatial;
+  const sidestep::Scenario listed =
+      bench.range(2) != 0 ? sidestep::in_random_order(spatial, 0x5eed0000ULL) : spatial;
+  // Stepped as SteppedRun steps it: in the spatial order of the starts.
+  const sidestep::AircraftOrder order = sidestep::spatial_order(listed);
+  const sidestep::Scenario s = sidestep::in_stepped_order(listed, order);
   sidestep::State st = sidestep::initial_state(s);
-  sidestep::StepWork work(threads);
+  sidestep::StepWork work(threads, order.file);
   for (int k = 0; k < 5; ++k) sidestep::step(s, st, work);  // build the tree, size the scratch
   for (auto _ : bench) {
     sidestep::step(s, st, work);

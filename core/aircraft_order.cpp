@@ -1,0 +1,168 @@
+#include "aircraft_order.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <utility>
+
+#include "grid.h"
+
+namespace sidestep {
+
+AircraftOrder order_from(std::vector<int> file) {
+  AircraftOrder o;
+  o.stepped.assign(file.size(), 0);
+  for (std::size_t i = 0; i < file.size(); ++i)
+    o.stepped[static_cast<std::size_t>(file[i])] = static_cast<int>(i);
+  o.file = std::move(file);
+  return o;
+}
+
+AircraftOrder spatial_order(const Scenario& s) {
+  const std::size_t n = s.aircraft.size();
+  if (n < kSpatialOrderFrom) return {};
+  double lower_x = kInf, lower_y = kInf, upper_x = -kInf, upper_y = -kInf;
+  for (const AircraftDef& a : s.aircraft) {  // NaN is left out (z_order puts it at an edge)
+    lower_x = std::min(lower_x, a.start[0]), upper_x = std::max(upper_x, a.start[0]);
+    lower_y = std::min(lower_y, a.start[1]), upper_y = std::max(upper_y, a.start[1]);
+  }
+  std::vector<std::pair<std::uint64_t, int>> keyed(n);
+  for (std::size_t u = 0; u < n; ++u) {
+    const Vec2 p = s.aircraft[u].start;
+    keyed[u] = {z_order(p[0], p[1], lower_x, lower_y, upper_x, upper_y), static_cast<int>(u)};
+  }
+  std::sort(keyed.begin(), keyed.end());
+  std::vector<int> file(n);
+  for (std::size_t i = 0; i < n; ++i) file[i] = keyed[i].second;
+  // A file whose neighbours in the list are about as near in space as the Z-order's
+  // (the generated crowds, numbered along a Z-order of their own box) keeps its order:
+  // nothing to translate, and the step skips the order's bookkeeping.
+  auto path = [&](auto at) {  // m, from each listed start to the next
+    double sum = 0.0;
+    for (std::size_t k = 1; k < n; ++k) {
+      const Vec2 p = s.aircraft[at(k - 1)].start, q = s.aircraft[at(k)].start;
+      sum += std::hypot(q[0] - p[0], q[1] - p[1]);
+    }
+    return sum;
+  };
+  const double listed = path([](std::size_t k) { return k; });
+  const double z = path([&](std::size_t k) { return static_cast<std::size_t>(file[k]); });
+  if (listed <= kKeepOrderPath * z) return {};
+  return order_from(std::move(file));
+}
+
+Scenario in_stepped_order(const Scenario& s, const AircraftOrder& o) {
+  if (o.identity()) return s;
+  Scenario out = s;
+  for (std::size_t i = 0; i < o.file.size(); ++i)
+    out.aircraft[i] = s.aircraft[static_cast<std::size_t>(o.file[i])];
+  return out;
+}
+
+namespace {
+
+// v[file[i]] = stepped[i] for every i (v sized like stepped).
+template <class T>
+void to_file(const std::vector<T>& stepped, const AircraftOrder& o, std::vector<T>& v) {
+  v.resize(stepped.size());
+  if (stepped.size() != o.file.size()) {  // not per aircraft (empty opinions): as it is
+    v = stepped;
+    return;
+  }
+  for (std::size_t i = 0; i < stepped.size(); ++i)
+    v[static_cast<std::size_t>(o.file[i])] = stepped[i];
+}
+
+// The pair (i, j) of the stepped order named by file index, and whether that turns it
+// round (the file's i is the stepped j).
+struct FilePair {
+  AircraftPair pair;
+  bool turned;
+};
+FilePair file_pair(int i, int j, const AircraftOrder& o) {
+  const int fi = o.file[static_cast<std::size_t>(i)], fj = o.file[static_cast<std::size_t>(j)];
+  return fi < fj ? FilePair{{fi, fj}, false} : FilePair{{fj, fi}, true};
+}
+
+// The permutation that sorts the pairs by their file names.
+std::vector<std::size_t> sorted_by_file_pair(const std::vector<FilePair>& named) {
+  std::vector<std::size_t> by(named.size());
+  for (std::size_t k = 0; k < by.size(); ++k) by[k] = k;
+  std::sort(by.begin(), by.end(),
+            [&](std::size_t a, std::size_t b) { return named[a].pair < named[b].pair; });
+  return by;
+}
+
+}  // namespace
+
+State in_file_order(const State& st, const AircraftOrder& o) {
+  if (o.identity()) return st;
+  State out;
+  out.time = st.time, out.step = st.step;
+  to_file(st.x, o, out.x), to_file(st.y, o, out.y), to_file(st.heading, o, out.heading);
+  to_file(st.vx, o, out.vx), to_file(st.vy, o, out.vy);
+  to_file(st.arrived, o, out.arrived), to_file(st.arrival_time, o, out.arrival_time);
+  to_file(st.opinion, o, out.opinion);
+  std::vector<FilePair> named(st.pairs.size());
+  for (std::size_t k = 0; k < named.size(); ++k)
+    named[k] = file_pair(st.pairs[k].i, st.pairs[k].j, o);
+  out.pairs.resize(st.pairs.size());
+  const std::vector<std::size_t> by = sorted_by_file_pair(named);
+  for (std::size_t q = 0; q < by.size(); ++q) {
+    const PairState& p = st.pairs[by[q]];
+    const FilePair& f = named[by[q]];
+    PairState& t = out.pairs[q];
+    t = p;
+    t.i = f.pair.first, t.j = f.pair.second;
+    if (f.turned) std::swap(t.z[0], t.z[1]), std::swap(t.zhat[0], t.zhat[1]);
+  }
+  return out;
+}
+
+void in_file_order(const StepOutput& in, const AircraftOrder& o, StepOutput& out) {
+  if (o.identity()) {
+    out = in;
+    return;
+  }
+  const Commands& c = in.commands;
+  Commands& t = out.commands;
+  to_file(c.desired, o, t.desired), to_file(c.nominal, o, t.nominal), to_file(c.safe, o, t.safe);
+  to_file(c.opinion, o, t.opinion), to_file(c.attention, o, t.attention);
+  to_file(c.mode, o, t.mode), to_file(c.infeasible, o, t.infeasible);
+  const PairCommands& p = in.pair;
+  PairCommands& q = out.pair;
+  const std::size_t pairs = p.aircraft.size();
+  std::vector<FilePair> named(pairs);
+  for (std::size_t k = 0; k < pairs; ++k)
+    named[k] = file_pair(p.aircraft[k].first, p.aircraft[k].second, o);
+  const std::vector<std::size_t> by = sorted_by_file_pair(named);
+  q.aircraft.resize(pairs), q.arc_i.resize(pairs), q.arc_j.resize(pairs);
+  q.attention_i.resize(pairs), q.attention_j.resize(pairs);
+  q.bearing_rate.resize(pairs), q.distance.resize(pairs);
+  for (std::size_t r = 0; r < pairs; ++r) {
+    const std::size_t k = by[r];
+    const bool turned = named[k].turned;
+    q.aircraft[r] = named[k].pair;
+    q.arc_i[r] = turned ? p.arc_j[k] : p.arc_i[k], q.arc_j[r] = turned ? p.arc_i[k] : p.arc_j[k];
+    q.attention_i[r] = turned ? p.attention_j[k] : p.attention_i[k];
+    q.attention_j[r] = turned ? p.attention_i[k] : p.attention_j[k];
+    q.bearing_rate[r] = p.bearing_rate[k];  // the same for both sides, either way round
+    q.distance[r] = p.distance[k];
+  }
+  out.min_distance = in.min_distance, out.infeasible_count = in.infeasible_count;
+}
+
+void in_file_order(Summary& s, const AircraftOrder& o) {
+  if (o.identity()) return;
+  std::vector<AircraftSummary> aircraft(s.aircraft.size());
+  for (std::size_t i = 0; i < s.aircraft.size(); ++i) {
+    const std::size_t u = static_cast<std::size_t>(o.file[i]);
+    aircraft[u] = std::move(s.aircraft[i]);
+    aircraft[u].id = static_cast<int>(u);
+  }
+  s.aircraft = std::move(aircraft);
+  for (AircraftPair& p : s.lost_pairs) p = file_pair(p.first, p.second, o).pair;
+  std::sort(s.lost_pairs.begin(), s.lost_pairs.end());
+}
+
+}  // namespace sidestep
