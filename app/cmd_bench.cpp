@@ -79,6 +79,7 @@ int bench_command(const Args& args) {
     if (!order.identity()) s = in_stepped_order(s, order);
     State st = initial_state(s);
     StepWork work(static_cast<int>(threads), order.file);
+    fix_aircraft(s, work);
     step(s, st, work);  // warm-up: builds the broad phase and sizes the scratch
     const auto t0 = std::chrono::steady_clock::now();
     for (long long k = 0; k < steps; ++k) step(s, st, work);

@@ -34,7 +34,9 @@ SteppedRun::SteppedRun(const Scenario& s, int threads)
     : s_(&s), order_(spatial_order(s)),
       stepped_(order_.identity() ? Scenario{} : in_stepped_order(s, order_)),
       run_(order_.identity() ? s_ : &stepped_), result_{start_summary(*run_), initial_state(*run_)},
-      work_(std::make_unique<StepWork>(threads, order_.file)), max_steps_(max_steps(s)) {}
+      work_(std::make_unique<StepWork>(threads, order_.file)), max_steps_(max_steps(s)) {
+  fix_aircraft(*run_, *work_);
+}
 
 SteppedRun::~SteppedRun() = default;
 SteppedRun::SteppedRun(SteppedRun&& other) noexcept

@@ -26,7 +26,7 @@ RunResult run(const Scenario& s, const StepObserver& observer = {}, int threads 
 struct StepWork;  // core/simulation.h
 
 // A run advanced piece by piece (render draws frame by frame while it simulates);
-// run() is one advance to the end. The scenario must outlive it.
+// run() is one advance to the end. The scenario must outlive it and not change.
 class SteppedRun {
  public:
   explicit SteppedRun(const Scenario& s, int threads = 1);

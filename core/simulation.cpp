@@ -135,14 +135,21 @@ void size_arrays(const Scenario& s, const State& st, StepScratch& w, StepOutput&
 // Stage 2, per aircraft: the desired heading theta* and the unit vector to the target
 // (and the aircraft's constants, copied for the later stages).
 
+// Aircraft [b, e)'s constants into the scratch's arrays.
+void copy_aircraft(const Scenario& s, StepScratch& w, std::size_t b, std::size_t e) {
+  for (std::size_t i = b; i < e; ++i) {
+    const AircraftDef& a = s.aircraft[i];
+    w.target_x[i] = a.target[0], w.target_y[i] = a.target[1];
+    w.speed[i] = aircraft_speed(s, i);
+    w.bias[i] = a.bias, w.guided[i] = a.opinion ? 1 : 0;
+  }
+}
+
 void desired_headings(const Scenario& s, const State& st, StepScratch& w, StepOutput& out) {
   for_chunks(w.pool.get(), st.x.size(), kAircraftGrain, [&](int, std::size_t b, std::size_t e) {
+    if (!w.aircraft_fixed) copy_aircraft(s, w, b, e);
     for (std::size_t i = b; i < e; ++i) {  // to_target holds the offset until normalised
-      const AircraftDef& a = s.aircraft[i];
-      w.target_x[i] = a.target[0], w.target_y[i] = a.target[1];
-      w.speed[i] = aircraft_speed(s, i);
-      w.bias[i] = a.bias, w.guided[i] = a.opinion ? 1 : 0;
-      w.to_target_x[i] = a.target[0] - st.x[i], w.to_target_y[i] = a.target[1] - st.y[i];
+      w.to_target_x[i] = w.target_x[i] - st.x[i], w.to_target_y[i] = w.target_y[i] - st.y[i];
     }
     batch_atan2(w.to_target_y.data() + b, w.to_target_x.data() + b,
                 out.commands.desired.data() + b, e - b);
@@ -555,6 +562,15 @@ void update_opinions(const Scenario& s, State& st, const StepScratch& w) {
 }
 
 }  // namespace
+
+void fix_aircraft(const Scenario& s, StepWork& work) {
+  StepScratch& w = *work.scratch;
+  const std::size_t n = s.aircraft.size();
+  for (auto* v : {&w.target_x, &w.target_y, &w.speed, &w.bias}) v->resize(n);
+  w.guided.resize(n);
+  copy_aircraft(s, w, 0, n);
+  w.aircraft_fixed = true;
+}
 
 // The stages in order (Box2D's b2World_Step, MuJoCo's mj_step); stages 2-4 decide
 // from the state before the step only, 5 and 6 write the new state (RVO2's doStep).

@@ -33,4 +33,11 @@ struct StepWork {
 // Advance the state by one step of s.sim.dt; work.output holds what it decided.
 void step(const Scenario& s, State& st, StepWork& work);
 
+// Copies the aircraft's constants of s (targets, speeds, biases, opinion flags) into
+// work once, so that its steps stop reading them from s.aircraft every step (a stream
+// of 100 bytes per aircraft-step from memory at a million aircraft). Then s.aircraft
+// must not change while work steps it: SteppedRun's scenario is fixed; the editor,
+// which edits aircraft between steps, does not call this.
+void fix_aircraft(const Scenario& s, StepWork& work);
+
 }  // namespace sidestep

@@ -41,6 +41,7 @@ struct StepScratch {
   std::vector<double> speed;                     // m/s, aircraft_speed
   std::vector<double> bias;                      // -, b_i of E8
   std::vector<std::uint8_t> guided;              // AircraftDef::opinion: flies with opinions
+  bool aircraft_fixed = false;                   // copied once by fix_aircraft, not per step
   // Per aircraft.
   std::vector<double> to_target_x, to_target_y;  // unit vector to the target
   std::vector<double> sin_heading, cos_heading;  // of the new heading

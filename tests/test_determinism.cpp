@@ -25,6 +25,27 @@ TEST(Determinism, RerunsGiveTheSameStateHash) {
   }
 }
 
+TEST(Determinism, FixedAircraftStepTheSameBitsAsCopiedEveryStep) {
+  // fix_aircraft (what SteppedRun does) copies the aircraft's constants once.
+  for (const char* name : {"eight.toml", "biased.toml"}) {
+    Scenario s = testing::shipped(name);
+    s.aircraft[1].speed = 1.4;  // per-aircraft speeds and flags are among the constants
+    s.aircraft[0].opinion = false;
+    State a = initial_state(s), b = a;
+    StepWork copied, fixed;
+    fix_aircraft(s, fixed);
+    for (int k = 0; k < 2000; ++k) step(s, a, copied), step(s, b, fixed);
+    EXPECT_EQ(state_hash(a), state_hash(b)) << name;
+    Scenario other = s;  // and the constants do reach the state
+    other.aircraft[1].speed = 1.2;
+    State c = initial_state(s);
+    StepWork fixed_other;
+    fix_aircraft(other, fixed_other);
+    for (int k = 0; k < 2000; ++k) step(s, c, fixed_other);
+    EXPECT_NE(state_hash(c), state_hash(a)) << name;
+  }
+}
+
 TEST(Determinism, SeedsGiveDifferentStates) {
   Scenario a = testing::shipped("symmetric.toml"), b = a;
   b.sim.seed = a.sim.seed + 1;

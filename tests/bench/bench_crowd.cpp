@@ -20,11 +20,13 @@ void BM_CrowdStep(benchmark::State& bench) {
   const sidestep::Scenario spatial = sidestep::benchmark_crowd(count);
   const sidestep::Scenario listed =
       bench.range(2) != 0 ? sidestep::in_random_order(spatial, 0x5eed0000ULL) : spatial;
-  // Stepped as SteppedRun steps it: in the spatial order of the starts.
+  // Stepped as SteppedRun steps it: in the spatial order of the starts, the aircraft's
+  // constants copied once.
   const sidestep::AircraftOrder order = sidestep::spatial_order(listed);
   const sidestep::Scenario s = sidestep::in_stepped_order(listed, order);
   sidestep::State st = sidestep::initial_state(s);
   sidestep::StepWork work(threads, order.file);
+  sidestep::fix_aircraft(s, work);
   for (int k = 0; k < 5; ++k) sidestep::step(s, st, work);  // build the tree, size the scratch
   for (auto _ : bench) {
     sidestep::step(s, st, work);
@@ -71,6 +73,7 @@ void BM_ConflictStep(benchmark::State& bench) {
   const sidestep::Scenario& s = load.scenario;
   sidestep::State st = sidestep::initial_state(s);
   sidestep::StepWork work(1);
+  sidestep::fix_aircraft(s, work);  // as SteppedRun steps it
   while (st.time < c.dense_at) sidestep::step(s, st, work);
   std::int64_t infeasible = 0;
   for (auto _ : bench) {
