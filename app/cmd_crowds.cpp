@@ -76,7 +76,7 @@ CrowdRow fly(const CrowdCase& c, const Scenario& s, int threads, bool quiet) {
   ProgressBar bar(std::string(c.name) + (s.opinion.enabled ? " opinions" : " filter"),
                   static_cast<long>(steps), progress_style(quiet));
   const auto t0 = std::chrono::steady_clock::now();
-  const RunResult r = run(s, with_progress(bar), threads);
+  const RunResult r = run(s, {}, threads, progress_of(bar));
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return crowd_row(c.name, s, r.summary, wall);
 }

@@ -104,9 +104,9 @@ int run_command(const Args& args) {
       Scenario with = load.scenario;
       with.opinion.enabled = true;
       ProgressBar bar_a("filter only", static_cast<long>(max_steps(base)), progress_style(quiet));
-      const Summary a = run(base, with_progress(bar_a), threads).summary;
+      const Summary a = run(base, {}, threads, progress_of(bar_a)).summary;
       ProgressBar bar_b("with opinions", static_cast<long>(max_steps(with)), progress_style(quiet));
-      const Summary b = run(with, with_progress(bar_b), threads).summary;
+      const Summary b = run(with, {}, threads, progress_of(bar_b)).summary;
       if (!quiet) {
         print_summary(stdout, a), std::fputc('\n', stdout);
         print_summary(stdout, b), std::fputc('\n', stdout);
@@ -124,7 +124,7 @@ int run_command(const Args& args) {
       }
       ProgressBar bar(load.scenario.name, static_cast<long>(max_steps(load.scenario)),
                       progress_style(quiet));
-      const Summary s = run(load.scenario, with_progress(bar, std::move(observer)), threads).summary;
+      const Summary s = run(load.scenario, observer, threads, progress_of(bar)).summary;
       if (!quiet) print_summary(stdout, s);
       out = outputs::summary_json(s);
       passed = check_passed(s);

@@ -58,13 +58,14 @@ const State& SteppedRun::state() const {
   return file_state_;
 }
 
-void SteppedRun::advance_to(double t, const StepObserver& observer) {
+void SteppedRun::advance_to(double t, const StepObserver& observer, const StepCounter& counter) {
   State& st = result_.final_state;
   while (!done() && st.time <= t + 1e-9) {
     if (observer) before_ = st;
     step(*run_, st, *work_);
     ++steps_;
     accumulate(*run_, work_->output, result_.summary);
+    if (counter) counter(st.step);
     if (!observer) continue;
     if (order_.identity()) {
       observer(before_, work_->output);
@@ -92,9 +93,10 @@ RunResult SteppedRun::take() {
   return std::move(result_);
 }
 
-RunResult run(const Scenario& s, const StepObserver& observer, int threads) {
+RunResult run(const Scenario& s, const StepObserver& observer, int threads,
+              const StepCounter& counter) {
   SteppedRun r(s, threads);
-  r.advance_to(kInf, observer);
+  r.advance_to(kInf, observer, counter);
   return r.take();
 }
 

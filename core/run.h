@@ -15,13 +15,18 @@ namespace sidestep {
 // Called after each step with the state before it and what the step decided.
 using StepObserver = std::function<void(const State& before, const StepOutput& out)>;
 
+// Called after each step with the steps taken so far: for progress displays, which need
+// no copy of the state (an observer costs one per step).
+using StepCounter = std::function<void(std::int64_t steps)>;
+
 struct RunResult {
   Summary summary;
   State final_state;
 };
 
 // threads: how many threads step on (the result is the same for every count).
-RunResult run(const Scenario& s, const StepObserver& observer = {}, int threads = 1);
+RunResult run(const Scenario& s, const StepObserver& observer = {}, int threads = 1,
+              const StepCounter& counter = {});
 
 struct StepWork;  // core/simulation.h
 
@@ -42,7 +47,7 @@ class SteppedRun {
   bool done() const;
   // Steps while not done and the state's time is at most t (s, 1e-9 s slack, as
   // Recording::frame_at), so every state up to t has been stepped from and observed.
-  void advance_to(double t, const StepObserver& observer = {});
+  void advance_to(double t, const StepObserver& observer = {}, const StepCounter& counter = {});
   const State& state() const;
   // Completes the summary with arrivals and warnings (once; call it when done).
   const Summary& finish();
