@@ -122,12 +122,10 @@ void size_arrays(const Scenario& s, const State& st, StepScratch& w, StepOutput&
                   &w.to_target_y, &w.sin_heading, &w.cos_heading, &w.opinion_next,
                   &w.target_x, &w.target_y, &w.speed, &w.bias, &w.noise})
     v->resize(n);
-  c.mode.resize(n), c.infeasible.resize(n), w.guided.resize(n), w.flipped.resize(pairs);
+  c.mode.resize(n), c.infeasible.resize(n), w.guided.resize(n);
   p.aircraft.resize(pairs), p.arc_i.resize(pairs), p.arc_j.resize(pairs);
-  for (auto* v : {&p.attention_i, &p.attention_j, &p.bearing_rate, &p.distance, &w.dx, &w.dy,
-                  &w.bearing, &w.z_next_i, &w.z_next_j, &w.zhat_next_i, &w.zhat_next_j,
-                  &w.margin_i, &w.margin_j, &w.barrier_h, &w.half_width_i, &w.half_width_j,
-                  &w.heading_gap_cos, &w.rate_ratio_tanh})
+  for (auto* v : {&p.attention_i, &p.attention_j, &p.bearing_rate, &p.distance, &w.z_next_i,
+                  &w.z_next_j, &w.zhat_next_i, &w.zhat_next_j, &w.margin_i, &w.margin_j})
     v->resize(pairs);
 }
 
@@ -167,28 +165,29 @@ void desired_headings(const Scenario& s, const State& st, StepScratch& w, StepOu
 // Stage 3, per pair, from the state before the step: geometry and unsafe arcs, then
 // attention and the estimates after the step (the opinions follow in stage 4).
 
-// Distance, bearing rate (E7) and h (E4) of pair k, whose offset and bearing are in
-// w.dx, w.dy and w.bearing, and the arguments of the functions the chunk then
-// evaluates in batches: the half-widths' cos (E6) and, for the estimates, the heading
-// gap (blend) and beta_dot / eps (rotation). Returns whether the two speeds differ (the
-// same speed gives the same half-width: one acos for both sides). Reordered: the
-// aircraft are stepped in another order than the file's (StepWork's file_index).
+// Distance, bearing rate (E7) and h (E4) of pair k, q-th of its block, whose offset and
+// bearing are in blk.dx, blk.dy and blk.bearing, and the arguments of the functions the
+// block then evaluates in batches: the half-widths' cos (E6) and, for the estimates, the
+// heading gap (blend) and beta_dot / eps (rotation). Returns whether the two speeds
+// differ (the same speed gives the same half-width: one acos for both sides).
+// Reordered: the aircraft are stepped in another order than the file's (StepWork's
+// file_index).
 template <bool Reordered>
-bool pair_geometry(const Scenario& s, const State& st, std::size_t k, StepScratch& w,
-                   PairCommands& pc) {
+bool pair_geometry(const Scenario& s, const State& st, std::size_t k, std::size_t q,
+                   PairBlock& blk, const StepScratch& w, PairCommands& pc) {
   const PairState& ps = st.pairs[k];
   const int i = ps.i, j = ps.j;
   const double vi = w.speed[i], vj = w.speed[j];
   const ModelParams& m = s.model;
-  // w.dx, w.dy and w.bearing run from the pair's first aircraft in the file to its
+  // dx, dy and bearing run from the pair's first aircraft in the file to its
   // second (from j to i when flipped): the geometry is computed that way round, as a
   // step in file order computes it, and each side takes its own. (Turning it round
   // after is not exact: x_i - x_j and -(x_j - x_i) differ in the sign of zero.)
-  const int flipped = Reordered ? w.flipped[k] : 0;
+  const int flipped = Reordered ? blk.flipped[q] : 0;
   const int ends[2] = {i, j};  // selected by index: flipped is a coin toss in a random file
   const int first = ends[flipped], second = ends[1 - flipped];
-  const double rx = w.dx[k], ry = w.dy[k];
-  const double bearings[2] = {w.bearing[k], wrap(w.bearing[k] + kPi)};  // first's, second's
+  const double rx = blk.dx[q], ry = blk.dy[q];
+  const double bearings[2] = {blk.bearing[q], wrap(blk.bearing[q] + kPi)};  // first's, second's
   const double rvx = st.vx[second] - st.vx[first], rvy = st.vy[second] - st.vy[first];
   const double d2 = rx * rx + ry * ry;
   const double dist = std::sqrt(d2), h = d2 - m.radius * m.radius;  // E4
@@ -198,21 +197,21 @@ bool pair_geometry(const Scenario& s, const State& st, std::size_t k, StepScratc
   pc.bearing_rate[k] = rate;
   pc.arc_i[k].bearing = bearings[flipped];
   pc.arc_j[k].bearing = bearings[1 - flipped];
-  w.barrier_h[k] = h;
-  w.half_width_i[k] = half_width_cos(dist, h, vi, m.cbf_alpha);
-  w.half_width_j[k] = vj == vi ? w.half_width_i[k] : half_width_cos(dist, h, vj, m.cbf_alpha);
-  w.heading_gap_cos[k] = st.heading[first] - st.heading[second];
-  w.rate_ratio_tanh[k] = rate / m.blocking_rate_eps;
+  blk.barrier_h[q] = h;
+  blk.half_width_i[q] = half_width_cos(dist, h, vi, m.cbf_alpha);
+  blk.half_width_j[q] = vj == vi ? blk.half_width_i[q] : half_width_cos(dist, h, vj, m.cbf_alpha);
+  blk.heading_gap_cos[q] = st.heading[first] - st.heading[second];
+  blk.rate_ratio_tanh[q] = rate / m.blocking_rate_eps;
   return vj != vi;
 }
 
 // Attention (E9, on E5 at the desired headings) and the next estimates (E11) of pair
-// k, from pair_geometry's results after their batches; zero without opinions. Its next
-// opinions (E8) are zero here without opinions or with network coupling; otherwise
-// stage 4 steps them (step_pair_opinions).
+// k, q-th of its block, from pair_geometry's results after their batches; zero without
+// opinions. Its next opinions (E8) are zero here without opinions or with network
+// coupling; otherwise stage 4 steps them (step_pair_opinions).
 template <bool Reordered>
-void pair_opinions(const Scenario& s, const State& st, std::size_t k, StepScratch& w,
-                   PairCommands& pc) {
+void pair_opinions(const Scenario& s, const State& st, std::size_t k, std::size_t q,
+                   const PairBlock& blk, StepScratch& w, PairCommands& pc) {
   const OpinionParams& op = s.opinion;
   if (!op.enabled) {
     pc.attention_i[k] = pc.attention_j[k] = 0.0;
@@ -223,12 +222,12 @@ void pair_opinions(const Scenario& s, const State& st, std::size_t k, StepScratc
   const PairState& ps = st.pairs[k];
   const int i = ps.i, j = ps.j;
   const ModelParams& m = s.model;
-  // From i to j: w.dx, w.dy turned round when flipped, by negation, which the
-  // file-order step applies to the same value (exact, the sign of zero included).
-  const double sign = Reordered ? 1.0 - 2.0 * w.flipped[k] : 1.0;
-  const double rx = Reordered ? sign * w.dx[k] : w.dx[k];
-  const double ry = Reordered ? sign * w.dy[k] : w.dy[k];
-  const double h = w.barrier_h[k];
+  // From i to j: dx, dy turned round when flipped, by negation, which the file-order
+  // step applies to the same value (exact, the sign of zero included).
+  const double sign = Reordered ? 1.0 - 2.0 * blk.flipped[q] : 1.0;
+  const double rx = Reordered ? sign * blk.dx[q] : blk.dx[q];
+  const double ry = Reordered ? sign * blk.dy[q] : blk.dy[q];
+  const double h = blk.barrier_h[q];
   // E5 on the desired headings (p_i - p_j is -r for i and r for j).
   const double g_i = cbf_condition_toward(h, -rx, -ry, w.to_target_x[i], w.to_target_y[i],
                                           w.speed[i], m.cbf_alpha);
@@ -245,10 +244,10 @@ void pair_opinions(const Scenario& s, const State& st, std::size_t k, StepScratc
     raw_i = estimated_opinion(st.heading[j], pc.arc_j[k].bearing);
     raw_j = estimated_opinion(st.heading[i], pc.arc_i[k].bearing);
   } else {
-    raw_i = raw_j = rotation_estimate_from_tanh(w.rate_ratio_tanh[k]);
+    raw_i = raw_j = rotation_estimate_from_tanh(blk.rate_ratio_tanh[q]);
   }
   if (op.estimate == Estimate::blend) {  // the heading estimate for aligned traffic
-    const double w_head = blend_weight_from_cos(w.heading_gap_cos[k]);
+    const double w_head = blend_weight_from_cos(blk.heading_gap_cos[q]);
     raw_i = w_head * estimated_opinion(st.heading[j], pc.arc_j[k].bearing) + (1.0 - w_head) * raw_i;
     raw_j = w_head * estimated_opinion(st.heading[i], pc.arc_i[k].bearing) + (1.0 - w_head) * raw_j;
   }
@@ -262,49 +261,58 @@ void pair_opinions(const Scenario& s, const State& st, std::size_t k, StepScratc
   if (!w.guided[j]) pc.attention_j[k] = 0.0;
 }
 
-// Chunk c of the pairs, [b, e): stage 3 (compiled twice, so that a step in file order
-// pays nothing for the other).
+// Pairs [b, e) of chunk c, in blocks of PairBlock::kPairs: stage 3 (compiled twice, so
+// that a step in file order pays nothing for the other order). Returns the least distance.
 template <bool Reordered>
-void pair_chunk(const Scenario& s, const State& st, StepScratch& w, StepOutput& out, int c,
-                std::size_t b, std::size_t e) {
+double pair_block(const Scenario& s, const State& st, StepScratch& w, StepOutput& out,
+                  PairBlock& blk, std::size_t b, std::size_t e) {
   const std::vector<int>& file = w.file_index;
-  for (std::size_t k = b; k < e; ++k) {  // from the first in the file to the second
-    const PairState& ps = st.pairs[k];
+  const std::size_t n = e - b;
+  for (std::size_t q = 0; q < n; ++q) {  // from the first in the file to the second
+    const PairState& ps = st.pairs[b + q];
     const std::size_t i = static_cast<std::size_t>(ps.i), j = static_cast<std::size_t>(ps.j);
     const int flipped = Reordered && file[i] > file[j] ? 1 : 0;
     const std::size_t ends[2] = {i, j};  // selected by index, as in pair_geometry
     const std::size_t first = ends[flipped], second = ends[1 - flipped];
-    if constexpr (Reordered) w.flipped[k] = static_cast<std::uint8_t>(flipped);
-    w.dx[k] = st.x[second] - st.x[first], w.dy[k] = st.y[second] - st.y[first];
+    if constexpr (Reordered) blk.flipped[q] = static_cast<std::uint8_t>(flipped);
+    blk.dx[q] = st.x[second] - st.x[first], blk.dy[q] = st.y[second] - st.y[first];
   }
-  batch_atan2(w.dy.data() + b, w.dx.data() + b, w.bearing.data() + b, e - b);
+  batch_atan2(blk.dy, blk.dx, blk.bearing, n);
   bool speeds_differ = false;
-  for (std::size_t k = b; k < e; ++k)
-    speeds_differ |= pair_geometry<Reordered>(s, st, k, w, out.pair);
-  batch_acos(w.half_width_i.data() + b, w.half_width_i.data() + b, e - b);
-  if (speeds_differ) batch_acos(w.half_width_j.data() + b, w.half_width_j.data() + b, e - b);
+  for (std::size_t q = 0; q < n; ++q)
+    speeds_differ |= pair_geometry<Reordered>(s, st, b + q, q, blk, w, out.pair);
+  batch_acos(blk.half_width_i, blk.half_width_i, n);
+  if (speeds_differ) batch_acos(blk.half_width_j, blk.half_width_j, n);
   const Estimate estimate = s.opinion.estimate;
   if (s.opinion.enabled && estimate != Estimate::heading)
-    batch_tanh(w.rate_ratio_tanh.data() + b, w.rate_ratio_tanh.data() + b, e - b);
+    batch_tanh(blk.rate_ratio_tanh, blk.rate_ratio_tanh, n);
   if (s.opinion.enabled && estimate == Estimate::blend)
-    batch_cos(w.heading_gap_cos.data() + b, w.heading_gap_cos.data() + b, e - b);
+    batch_cos(blk.heading_gap_cos, blk.heading_gap_cos, n);
   double closest = kInf;
-  for (std::size_t k = b; k < e; ++k) {
-    out.pair.arc_i[k].half_width = w.half_width_i[k];  // j's holds i's cos if not taken
-    out.pair.arc_j[k].half_width = speeds_differ ? w.half_width_j[k] : w.half_width_i[k];
-    pair_opinions<Reordered>(s, st, k, w, out.pair);
+  for (std::size_t q = 0; q < n; ++q) {
+    const std::size_t k = b + q;
+    out.pair.arc_i[k].half_width = blk.half_width_i[q];  // j's holds i's cos if not taken
+    out.pair.arc_j[k].half_width = speeds_differ ? blk.half_width_j[q] : blk.half_width_i[q];
+    pair_opinions<Reordered>(s, st, k, q, blk, w, out.pair);
     closest = std::min(closest, out.pair.distance[k]);
   }
-  w.chunk_min[static_cast<std::size_t>(c)] = closest;
+  return closest;
 }
 
 void pair_stage(const Scenario& s, const State& st, StepScratch& w, StepOutput& out) {
   const std::size_t np = st.pairs.size();
   w.chunk_min.resize(static_cast<std::size_t>(chunk_count(w.pool.get(), np, kPairGrain)));
+  if (w.pair_blocks.size() < w.chunk_min.size()) w.pair_blocks.resize(w.chunk_min.size());
   const bool reordered = !w.file_index.empty();
   for_chunks(w.pool.get(), np, kPairGrain, [&](int c, std::size_t b, std::size_t e) {
-    if (reordered) pair_chunk<true>(s, st, w, out, c, b, e);
-    else pair_chunk<false>(s, st, w, out, c, b, e);
+    PairBlock& blk = w.pair_blocks[static_cast<std::size_t>(c)];
+    double closest = kInf;
+    for (std::size_t sb = b; sb < e; sb += PairBlock::kPairs) {
+      const std::size_t se = std::min(e, sb + PairBlock::kPairs);
+      closest = std::min(closest, reordered ? pair_block<true>(s, st, w, out, blk, sb, se)
+                                            : pair_block<false>(s, st, w, out, blk, sb, se));
+    }
+    w.chunk_min[static_cast<std::size_t>(c)] = closest;
   });
   out.min_distance = *std::min_element(w.chunk_min.begin(), w.chunk_min.end());
 }

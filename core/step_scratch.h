@@ -21,6 +21,21 @@ struct alignas(64) ChunkArcs {
   std::vector<UnsafeArc> arcs;
 };
 
+// One chunk's working arrays of stage 3, for a block of at most kPairs of its pairs at a
+// time: what a pair needs between the chunk's batches of atan2, acos, tanh and cos stays
+// in the L1 cache (17 KB) instead of going through memory (a million aircraft: half a
+// million pairs x 72 bytes per step); on its own cache lines, one per chunk.
+struct alignas(64) PairBlock {
+  static constexpr std::size_t kPairs = 256;
+  double dx[kPairs], dy[kPairs], bearing[kPairs];  // m, m, rad: from the first in the file to
+  std::uint8_t flipped[kPairs];                    //   the second; flipped 1: from j to i
+  double barrier_h[kPairs];                        // m^2, h of E4
+  // Each filled with a function's argument, then replaced by its value in one batch:
+  double half_width_i[kPairs], half_width_j[kPairs];  // cos(Delta), then Delta (rad), of each side
+  double heading_gap_cos[kPairs];                  // theta_first - theta_second (rad), then its cos
+  double rate_ratio_tanh[kPairs];                  // beta_dot / eps (-), then its tanh
+};
+
 struct StepScratch {
   StepScratch(int threads, std::vector<int> file_index);
 
@@ -50,20 +65,14 @@ struct StepScratch {
   unsigned long long noise_seed = 0;             // the seed noise_key was made for
 
   // Per pair.
-  std::vector<double> dx, dy, bearing;           // m, m, rad: from the first in the file to
-  std::vector<std::uint8_t> flipped;             //   the second; flipped 1: from j to i
   std::vector<double> z_next_i, z_next_j, zhat_next_i, zhat_next_j;  // the opinions after the step
   std::vector<double> margin_i, margin_j;        // m^2/s, E5 on each side's desired heading
-  std::vector<double> barrier_h;                 // m^2, h of E4
-  // Each filled with a function's argument, then replaced by its value in one batch:
-  std::vector<double> half_width_i, half_width_j;  // cos(Delta), then Delta (rad), of each side
-  std::vector<double> heading_gap_cos;           // theta_i - theta_j (rad), then its cos
-  std::vector<double> rate_ratio_tanh;           // beta_dot / eps (-), then its tanh
 
   // Per aircraft, network coupling.
   std::vector<double> opinion_next;              // z_i after the step
 
   // Per chunk.
+  std::vector<PairBlock> pair_blocks;  // stage 3's working arrays
   std::vector<ChunkArcs> chunk_arcs;   // one aircraft's arcs
   std::vector<double> chunk_min;       // m, the closest pair
   std::vector<int> chunk_infeasible;   // infeasible aircraft
