@@ -84,12 +84,19 @@ FilePair file_pair(int i, int j, const AircraftOrder& o) {
   return fi < fj ? FilePair{{fi, fj}, false} : FilePair{{fj, fi}, true};
 }
 
-// The permutation that sorts the pairs by their file names.
-std::vector<std::size_t> sorted_by_file_pair(const std::vector<FilePair>& named) {
+// The permutation that sorts the pairs by their file names (i, j), of n aircraft: a
+// counting sort by i, then insertion sort, which only moves a pair among those with its
+// i (a handful). O(n + pairs): observers of a large run see this every step.
+std::vector<std::size_t> sorted_by_file_pair(const std::vector<FilePair>& named, std::size_t n) {
+  std::vector<std::size_t> start(n + 1, 0);
+  for (const FilePair& f : named) ++start[static_cast<std::size_t>(f.pair.first) + 1];
+  for (std::size_t a = 0; a < n; ++a) start[a + 1] += start[a];
   std::vector<std::size_t> by(named.size());
-  for (std::size_t k = 0; k < by.size(); ++k) by[k] = k;
-  std::sort(by.begin(), by.end(),
-            [&](std::size_t a, std::size_t b) { return named[a].pair < named[b].pair; });
+  for (std::size_t k = 0; k < named.size(); ++k)
+    by[start[static_cast<std::size_t>(named[k].pair.first)]++] = k;
+  for (std::size_t r = 1; r < by.size(); ++r)
+    for (std::size_t q = r; q > 0 && named[by[q]].pair < named[by[q - 1]].pair; --q)
+      std::swap(by[q], by[q - 1]);
   return by;
 }
 
@@ -107,7 +114,7 @@ State in_file_order(const State& st, const AircraftOrder& o) {
   for (std::size_t k = 0; k < named.size(); ++k)
     named[k] = file_pair(st.pairs[k].i, st.pairs[k].j, o);
   out.pairs.resize(st.pairs.size());
-  const std::vector<std::size_t> by = sorted_by_file_pair(named);
+  const std::vector<std::size_t> by = sorted_by_file_pair(named, o.file.size());
   for (std::size_t q = 0; q < by.size(); ++q) {
     const PairState& p = st.pairs[by[q]];
     const FilePair& f = named[by[q]];
@@ -135,7 +142,7 @@ void in_file_order(const StepOutput& in, const AircraftOrder& o, StepOutput& out
   std::vector<FilePair> named(pairs);
   for (std::size_t k = 0; k < pairs; ++k)
     named[k] = file_pair(p.aircraft[k].first, p.aircraft[k].second, o);
-  const std::vector<std::size_t> by = sorted_by_file_pair(named);
+  const std::vector<std::size_t> by = sorted_by_file_pair(named, o.file.size());
   q.aircraft.resize(pairs), q.arc_i.resize(pairs), q.arc_j.resize(pairs);
   q.attention_i.resize(pairs), q.attention_j.resize(pairs);
   q.bearing_rate.resize(pairs), q.distance.resize(pairs);

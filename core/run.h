@@ -31,7 +31,10 @@ RunResult run(const Scenario& s, const StepObserver& observer = {}, int threads 
 struct StepWork;  // core/simulation.h
 
 // A run advanced piece by piece (render draws frame by frame while it simulates);
-// run() is one advance to the end. The scenario must outlive it and not change.
+// run() is one advance to the end. The scenario must outlive it and not change. It
+// steps a large scenario in the spatial order of its starts (core/aircraft_order.h);
+// the states, outputs and summaries it gives are in the file's order, with the same
+// bits as stepping in that order.
 class SteppedRun {
  public:
   explicit SteppedRun(const Scenario& s, int threads = 1);
@@ -39,10 +42,6 @@ class SteppedRun {
   SteppedRun(SteppedRun&&) noexcept;
   SteppedRun& operator=(SteppedRun&&) = delete;
 
-  // Steps a large scenario in the spatial order of its starts (core/aircraft_order.h);
-  // the states, outputs and summaries it gives are in the file's order, with the same
-  // bits as stepping in that order.
-  //
   // Everyone has arrived or the step bound is reached.
   bool done() const;
   // Steps while not done and the state's time is at most t (s, 1e-9 s slack, as
