@@ -131,7 +131,8 @@ void size_arrays(const Scenario& s, const State& st, StepScratch& w, StepOutput&
 
 // ---------------------------------------------------------------------------------
 // Stage 2, per aircraft: the desired heading theta* and the unit vector to the target
-// (and the aircraft's constants, copied for the later stages).
+// (and the aircraft's constants, copied for the later stages unless fix_aircraft has
+// copied them once).
 
 // Aircraft [b, e)'s constants into the scratch's arrays.
 void copy_aircraft(const Scenario& s, StepScratch& w, std::size_t b, std::size_t e) {
