@@ -21,7 +21,9 @@ struct AircraftOrder {
   bool identity() const { return file.empty(); }
 };
 
-// Below this many aircraft one chunk holds them all: the order changes no memory traffic.
+// Scenarios with fewer aircraft (two of the step's 2,048-aircraft chunks) are stepped in
+// file order: their arrays fit in the cache whatever the order (the order's gain was
+// measured at 100k and 1M aircraft).
 inline constexpr std::size_t kSpatialOrderFrom = 4096;
 
 // A file keeps its order when the path through its starts in the listed order is at
