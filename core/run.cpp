@@ -43,7 +43,7 @@ SteppedRun::SteppedRun(SteppedRun&& other) noexcept
     : s_(other.s_), order_(std::move(other.order_)), stepped_(std::move(other.stepped_)),
       run_(order_.identity() ? s_ : &stepped_), result_(std::move(other.result_)),
       work_(std::move(other.work_)), before_(std::move(other.before_)),
-      file_before_(std::move(other.file_before_)), file_output_(std::move(other.file_output_)),
+      file_output_(std::move(other.file_output_)),
       file_state_(std::move(other.file_state_)), file_state_step_(other.file_state_step_),
       steps_(other.steps_), max_steps_(other.max_steps_), finished_(other.finished_) {}
 
@@ -60,20 +60,17 @@ const State& SteppedRun::state() const {
 
 void SteppedRun::advance_to(double t, const StepObserver& observer, const StepCounter& counter) {
   State& st = result_.final_state;
+  const bool reordered = !order_.identity();
   while (!done() && st.time <= t + 1e-9) {
-    if (observer) before_ = st;
+    // The state before the step, for the observer: in the file's order straight away.
+    if (observer) before_ = reordered ? in_file_order(st, order_) : st;
     step(*run_, st, *work_);
     ++steps_;
     accumulate(*run_, work_->output, result_.summary);
     if (counter) counter(st.step);
     if (!observer) continue;
-    if (order_.identity()) {
-      observer(before_, work_->output);
-    } else {
-      file_before_ = in_file_order(before_, order_);
-      in_file_order(work_->output, order_, file_output_);
-      observer(file_before_, file_output_);
-    }
+    if (reordered) in_file_order(work_->output, order_, file_output_);
+    observer(before_, reordered ? file_output_ : work_->output);
   }
 }
 

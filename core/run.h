@@ -60,8 +60,7 @@ class SteppedRun {
   const Scenario* run_;    // what is stepped: s_ or &stepped_
   RunResult result_;       // in the stepped order until finish() and take()
   std::unique_ptr<StepWork> work_;
-  State before_;
-  State file_before_;                    // before_ in the file's order, for observers
+  State before_;                         // the state before the step, in the file's order
   StepOutput file_output_;               // the step's output in the file's order
   mutable State file_state_;             // state() in the file's order
   mutable std::int64_t file_state_step_ = -1;  // the step file_state_ was made at
