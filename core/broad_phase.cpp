@@ -3,12 +3,13 @@
 #include <algorithm>
 #include <box2d/b2_dynamic_tree.h>
 #include <cmath>
+#include <iterator>
 
 #include "grid.h"
 
 namespace sidestep {
 
-// One tree per slot; slot s holds tile tile_keys_[s]. Trees are kept between
+// One tree per slot; tile t's tree is slot tile_slot_[t]. Trees are kept between
 // rebuilds (emptied and refilled) so that their node storage is reused.
 struct BroadPhase::Trees {
   std::vector<std::unique_ptr<b2DynamicTree>> slot;
@@ -52,45 +53,106 @@ void BroadPhase::reset(double radius) {
   radius_ = radius;
   skin_ = 0.25 * radius;  // rebuild after an aircraft moved radius / 8 (measured, docs/scaling.md)
   tile_ = 4.0 * (radius_ + skin_);
-  tile_keys_.clear(), tile_start_.assign(1, 0), members_.clear(), member_proxy_.clear();
+  tile_keys_.clear(), tile_start_.assign(1, 0), tile_slot_.clear(), free_slots_.clear();
+  members_.clear(), member_proxy_.clear();
   anchor_x_.clear(), anchor_y_.clear();  // forces a rebuild
 }
 
-// The flying aircraft by tile: sorted_ (key, aircraft), tile_keys_, tile_start_, members_.
-void BroadPhase::sort_into_tiles(const State& st) {
+// The flying aircraft by tile, (key, aircraft) sorted into chunk_sorted_[0]; tile_keys_,
+// tile_start_, members_. Each chunk of aircraft sorts its own on the pool; adjacent lists are then merged,
+// pairs of them at once, until one is left (the same list as one sort: no two entries
+// are equal).
+void BroadPhase::sort_into_tiles(const State& st, ThreadPool* pool) {
   const std::size_t n = st.x.size();
-  sorted_.clear();
-  for (std::size_t i = 0; i < n; ++i)
-    if (!st.arrived[i])
-      sorted_.emplace_back(grid_key(grid_cell(st.x[i], tile_), grid_cell(st.y[i], tile_)),
-                           static_cast<int>(i));
-  std::sort(sorted_.begin(), sorted_.end());
+  const int chunks = chunk_count(pool, n, kGrain);
+  chunk_sorted_.resize(static_cast<std::size_t>(chunks));
+  for_chunks(pool, n, kGrain, [&](int c, std::size_t b, std::size_t e) {
+    std::vector<Keyed>& own = chunk_sorted_[static_cast<std::size_t>(c)].list;
+    own.clear();
+    for (std::size_t i = b; i < e; ++i)
+      if (!st.arrived[i])
+        own.emplace_back(grid_key(grid_cell(st.x[i], tile_), grid_cell(st.y[i], tile_)),
+                         static_cast<int>(i));
+    std::sort(own.begin(), own.end());
+  });
+  for (std::size_t lists = chunk_sorted_.size(); lists > 1; lists = (lists + 1) / 2) {
+    for_chunks(pool, lists / 2, 1, [&](int, std::size_t b, std::size_t e) {
+      for (std::size_t q = b; q < e; ++q) {  // list 2q takes list 2q + 1
+        KeyedList& into = chunk_sorted_[2 * q];
+        const std::vector<Keyed>& other = chunk_sorted_[2 * q + 1].list;
+        into.spare.clear();
+        into.spare.reserve(into.list.size() + other.size());
+        std::merge(into.list.begin(), into.list.end(), other.begin(), other.end(),
+                   std::back_inserter(into.spare));
+        into.list.swap(into.spare);
+      }
+    });
+    // The merged lists (and an odd last one) move to the front.
+    for (std::size_t q = 1; 2 * q < lists; ++q) chunk_sorted_[q].list.swap(chunk_sorted_[2 * q].list);
+  }
+  const std::vector<Keyed>& sorted = chunk_sorted_[0].list;
   old_tile_start_.swap(tile_start_), old_member_proxy_.swap(member_proxy_);
-  tile_keys_.clear(), tile_start_.clear(), members_.resize(sorted_.size());
-  member_proxy_.resize(sorted_.size());
-  for (std::size_t m = 0; m < sorted_.size(); ++m) {
-    if (m == 0 || sorted_[m].first != sorted_[m - 1].first) {
-      tile_keys_.push_back(sorted_[m].first);
+  old_tile_keys_.swap(tile_keys_), old_tile_slot_.swap(tile_slot_);
+  tile_keys_.clear(), tile_start_.clear(), members_.resize(sorted.size());
+  member_proxy_.resize(sorted.size());
+  for (std::size_t m = 0; m < sorted.size(); ++m) {
+    if (m == 0 || sorted[m].first != sorted[m - 1].first) {
+      tile_keys_.push_back(sorted[m].first);
       tile_start_.push_back(static_cast<int>(m));
     }
-    members_[m] = sorted_[m].second;
+    members_[m] = sorted[m].second;
   }
-  tile_start_.push_back(static_cast<int>(sorted_.size()));
+  tile_start_.push_back(static_cast<int>(sorted.size()));
 }
 
-// Empties the trees of the last fill and fills slot s with tile s's aircraft.
-void BroadPhase::fill_trees(const State& st, ThreadPool* pool) {
-  const std::size_t tiles = tile_keys_.size(), old_tiles = old_tile_start_.size() - 1;
+// tile_slot_: a tile occupied at the last fill keeps its slot; the slots of tiles no
+// longer occupied go to tiles that were not, then new slots (both key lists are sorted).
+// slot_old_tile_: which tile of the last fill each slot held (-1: none).
+void BroadPhase::assign_slots() {
+  const std::size_t tiles = tile_keys_.size(), old_tiles = old_tile_keys_.size();
   std::vector<std::unique_ptr<b2DynamicTree>>& slot = trees_->slot;
-  while (slot.size() < tiles) slot.push_back(std::make_unique<b2DynamicTree>());
-  for_chunks(pool, std::max(tiles, old_tiles), 64, [&](int, std::size_t b, std::size_t e) {
-    for (std::size_t s = b; s < e; ++s) {
+  slot_old_tile_.assign(slot.size(), -1);
+  for (std::size_t o = 0; o < old_tiles; ++o)
+    slot_old_tile_[static_cast<std::size_t>(old_tile_slot_[o])] = static_cast<int>(o);
+  tile_slot_.assign(tiles, -1);
+  std::size_t t = 0, o = 0;
+  while (o < old_tiles) {
+    if (t < tiles && tile_keys_[t] < old_tile_keys_[o]) ++t;
+    else if (t < tiles && tile_keys_[t] == old_tile_keys_[o]) tile_slot_[t++] = old_tile_slot_[o++];
+    else free_slots_.push_back(old_tile_slot_[o++]);
+  }
+  for (int& s : tile_slot_) {
+    if (s >= 0) continue;
+    if (!free_slots_.empty()) {
+      s = free_slots_.back();
+      free_slots_.pop_back();
+    } else {
+      s = static_cast<int>(slot.size());
+      slot.push_back(std::make_unique<b2DynamicTree>());
+    }
+  }
+  slot_old_tile_.resize(slot.size(), -1);
+}
+
+// Empties the trees of the last fill and fills each tile's tree with its aircraft, one
+// slot after the other (what a slot held is emptied just before it is filled).
+void BroadPhase::fill_trees(const State& st, ThreadPool* pool) {
+  assign_slots();
+  std::vector<std::unique_ptr<b2DynamicTree>>& slot = trees_->slot;
+  auto empty_slot = [&](std::size_t s) {
+    const int old = slot_old_tile_[s];
+    if (old < 0) return;
+    const std::size_t o = static_cast<std::size_t>(old);
+    for (int m = old_tile_start_[o]; m < old_tile_start_[o + 1]; ++m)
+      slot[s]->DestroyProxy(old_member_proxy_[static_cast<std::size_t>(m)]);
+  };
+  for (int s : free_slots_) empty_slot(static_cast<std::size_t>(s));  // no tile takes these
+  for_chunks(pool, tile_keys_.size(), 64, [&](int, std::size_t b, std::size_t e) {
+    for (std::size_t t = b; t < e; ++t) {
+      const std::size_t s = static_cast<std::size_t>(tile_slot_[t]);
+      empty_slot(s);
       b2DynamicTree& tree = *slot[s];
-      if (s < old_tiles)
-        for (int m = old_tile_start_[s]; m < old_tile_start_[s + 1]; ++m)
-          tree.DestroyProxy(old_member_proxy_[static_cast<std::size_t>(m)]);
-      if (s >= tiles) continue;
-      for (int m = tile_start_[s]; m < tile_start_[s + 1]; ++m) {
+      for (int m = tile_start_[t]; m < tile_start_[t + 1]; ++m) {
         const std::size_t q = static_cast<std::size_t>(m);
         const std::size_t i = static_cast<std::size_t>(members_[q]);
         void* id = reinterpret_cast<void*>(static_cast<std::intptr_t>(i));
@@ -121,7 +183,8 @@ void BroadPhase::query(const State& st, ThreadPool* pool, int chunks) {
           const std::uint64_t key = grid_key(cx, cy);
           const auto it = std::lower_bound(tile_keys_.begin(), tile_keys_.end(), key);
           if (it == tile_keys_.end() || *it != key) continue;
-          const b2DynamicTree& tree = *trees_->slot[static_cast<std::size_t>(it - tile_keys_.begin())];
+          const int slot = tile_slot_[static_cast<std::size_t>(it - tile_keys_.begin())];
+          const b2DynamicTree& tree = *trees_->slot[static_cast<std::size_t>(slot)];
           collect.tree = &tree;
           tree.Query(&collect, box);
         }
@@ -133,7 +196,7 @@ void BroadPhase::query(const State& st, ThreadPool* pool, int chunks) {
 
 void BroadPhase::rebuild(const State& st, ThreadPool* pool, int chunks) {
   ++rebuilds_;
-  sort_into_tiles(st);
+  sort_into_tiles(st, pool);
   fill_trees(st, pool);
   anchor_x_ = st.x, anchor_y_ = st.y;
   query(st, pool, chunks);

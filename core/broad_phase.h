@@ -7,6 +7,8 @@
 // plus a skin, and the candidates found are kept until some aircraft has moved half
 // the skin (a Verlet list), so most steps only check the candidates' exact distances.
 // A rebuild sorts the aircraft by tile and refills the trees tile by tile, on the pool.
+// A tile keeps its tree from one rebuild to the next, so the trees' node arrays have
+// grown to their tiles' sizes and refilling them allocates nothing.
 #include <cstdint>
 #include <memory>
 #include <vector>
@@ -42,7 +44,7 @@ class BroadPhase {
   struct Trees;  // the tiles' b2DynamicTrees (Box2D types stay in the .cpp)
   void reset(double radius);
   void rebuild(const State& st, ThreadPool* pool, int chunks);
-  void sort_into_tiles(const State& st);
+  void sort_into_tiles(const State& st, ThreadPool* pool);
   void fill_trees(const State& st, ThreadPool* pool);
   void query(const State& st, ThreadPool* pool, int chunks);
   bool exact_pairs(const State& st, ThreadPool* pool, int chunks);
@@ -50,12 +52,21 @@ class BroadPhase {
   std::unique_ptr<Trees> trees_;
   double radius_ = 0.0, skin_ = 0.0, tile_ = 1.0;  // m
   std::vector<double> anchor_x_, anchor_y_;  // m, positions at the last rebuild
-  // The flying aircraft sorted by tile (key, aircraft); per occupied tile its key and
-  // where its aircraft start in `members_`; per member its proxy in its tile's tree.
-  std::vector<std::pair<std::uint64_t, int>> sorted_;
-  std::vector<std::uint64_t> tile_keys_;
-  std::vector<int> tile_start_, members_, member_proxy_;
-  std::vector<int> old_tile_start_, old_member_proxy_;  // the last fill, to empty the trees
+  void assign_slots();
+
+  // The flying aircraft (key, aircraft) sorted by tile, chunk by chunk on the pool and
+  // then merged into chunk_sorted_[0]; per occupied tile its key, where its aircraft
+  // start in `members_` and the slot of its tree; per member its proxy in that tree.
+  using Keyed = std::pair<std::uint64_t, int>;
+  struct alignas(64) KeyedList {
+    std::vector<Keyed> list, spare;  // spare: the merge's output, reused
+  };
+  std::vector<KeyedList> chunk_sorted_;
+  std::vector<std::uint64_t> tile_keys_, old_tile_keys_;
+  std::vector<int> tile_start_, tile_slot_, members_, member_proxy_;
+  // The last fill, to empty the trees; per slot the tile of the last fill it held.
+  std::vector<int> old_tile_start_, old_tile_slot_, old_member_proxy_, slot_old_tile_;
+  std::vector<int> free_slots_;  // slots that no tile holds, for tiles that appear
   // Per chunk of aircraft [b, e): the candidate pairs (i, j > i) with i in the chunk,
   // sorted; and the pairs of the last call (the first chunk_found_[c] entries). Each
   // list on its own cache line: the threads grow them at once (no false sharing).

@@ -42,7 +42,24 @@ TEST(BroadPhase, MatchesAllPairsOnRandomCrowds) {
 
 TEST(BroadPhase, MatchesAllPairsOnThreads) {
   ThreadPool pool(3);
-  expect_same_pairs_as_all_pairs(2500, 6.35, &pool, 4);
+  expect_same_pairs_as_all_pairs(2500, 6.35, &pool, 4);  // two chunks
+  expect_same_pairs_as_all_pairs(3500, 6.35, &pool, 5);  // three: the tiles' sort merges an odd count
+}
+
+// The editor may change the sensing radius between steps: the tiles start again.
+TEST(BroadPhase, MatchesAllPairsWhenTheRadiusChanges) {
+  Scenario s = benchmark_crowd(2000, 6);
+  State st = initial_state(s);
+  BroadPhase bp;
+  ThreadPool pool(2);
+  std::vector<AircraftPair> fast, slow;
+  for (int k = 0; k < 12; ++k) {
+    s.model.sensing_radius = (k / 3) % 2 == 0 ? 6.35 : 2.5;  // m
+    bp.find_pairs(st, s.model.sensing_radius, &pool, fast);
+    find_pairs(s, st, slow);
+    ASSERT_EQ(fast, slow) << "step " << k;
+    for (std::size_t i = 0; i < st.x.size(); ++i) st.x[i] += (i % 2 == 0 ? 1.5 : -1.5);  // m
+  }
 }
 
 TEST(BroadPhase, PairsAtExactlyTheRadiusCount) {
