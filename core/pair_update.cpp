@@ -65,44 +65,50 @@ void merge(const FoundPairs& found, std::size_t total, State& st, PairUpdateWork
   st.pairs.swap(w.next);
 }
 
-// The index, built chunk by chunk in three passes (chunk c owns the rows of its
-// aircraft; each pass scans only its own pairs, so the threads share the work evenly):
-// 1. count: own[a] for its aircraft, and later[c][a] for the later chunks' aircraft
-//    that its pairs name as j; 2. offsets: row a starts with the pairs (i, a) of
-//    chunks 0, 1, ... in turn (later[p][a] becomes where chunk p writes them), then
-//    its own chunk's pairs; 3. fill, each chunk in pair order. Every row lists its
-//    pairs in increasing k, as one pass over all pairs would.
+// The index, built chunk by chunk (chunk c owns the rows of its aircraft and writes
+// only those, so the threads share the work evenly):
+// 1. count each own pair in the rows of its aircraft in the chunk; a pair whose j lies
+//    in a later chunk goes on the chunk's cross list instead (in a spatially ordered
+//    crowd only pairs across a chunk's edge);
+// 2. add the earlier chunks' cross pairs to the rows they name, then offsets and the
+//    write position of every row;
+// 3. fill: first the earlier chunks' cross pairs, then the own pairs, each in pair
+//    order. Every row lists its pairs in increasing k, as one pass over all pairs would.
 void rebuild_index(const FoundPairs& found, std::size_t n, std::vector<int>& offsets,
                    std::vector<int>& index, PairUpdateWork& w, ThreadPool* pool) {
   const std::size_t chunks = found.chunk.size();
   offsets.resize(n + 1);
   offsets[0] = 0;
-  w.fill.resize(n);  // first own counts, then where the own chunk writes next
-  w.later.resize(chunks);
+  w.fill.resize(n);  // first the row lengths, then where the row is written next
+  w.cross.resize(chunks);
   w.row_total.assign(chunks, 0), w.row_base.assign(chunks, 0);
+  // fn(k, j) for each earlier chunk's cross pair whose j lies in [b, e), in pair order.
+  auto for_cross_into = [&](std::size_t c, std::size_t b, std::size_t e, const auto& fn) {
+    for (std::size_t p = 0; p < c; ++p)
+      for (const PairUpdateWork::Cross& x : w.cross[p].list)
+        if (static_cast<std::size_t>(x.j) >= b && static_cast<std::size_t>(x.j) < e) fn(x.k, x.j);
+  };
   for_each_chunk(pool, chunks, [&](std::size_t c) {  // 1. count
     const std::size_t b = found.begin[c], e = found.begin[c + 1];
-    std::vector<int>& later = w.later[c].list;
+    std::vector<PairUpdateWork::Cross>& cross = w.cross[c].list;
     std::fill(w.fill.begin() + static_cast<long>(b), w.fill.begin() + static_cast<long>(e), 0);
-    later.assign(n - e, 0);
+    cross.clear();
+    int k = static_cast<int>(w.base[c]);
     for (const AircraftPair& q : found.chunk[c]) {
       const std::size_t j = static_cast<std::size_t>(q.second);
       ++w.fill[static_cast<std::size_t>(q.first)];
       if (j < e) ++w.fill[j];
-      else ++later[j - e];
+      else cross.push_back({k, q.second});
+      ++k;
     }
     std::copy(found.chunk[c].begin(), found.chunk[c].end(),
               w.indexed.begin() + static_cast<long>(w.base[c]));
   });
   for_each_chunk(pool, chunks, [&](std::size_t c) {  // 2a. row lengths
     const std::size_t b = found.begin[c], e = found.begin[c + 1];
+    for_cross_into(c, b, e, [&](int, int j) { ++w.fill[static_cast<std::size_t>(j)]; });
     std::size_t total = 0;
-    for (std::size_t a = b; a < e; ++a) {
-      int length = w.fill[a];
-      for (std::size_t p = 0; p < c; ++p) length += w.later[p].list[a - found.begin[p + 1]];
-      offsets[a + 1] = length;
-      total += static_cast<std::size_t>(length);
-    }
+    for (std::size_t a = b; a < e; ++a) total += static_cast<std::size_t>(w.fill[a]);
     w.row_total[c] = total;
   });
   for (std::size_t c = 1; c < chunks; ++c) w.row_base[c] = w.row_base[c - 1] + w.row_total[c - 1];
@@ -111,26 +117,22 @@ void rebuild_index(const FoundPairs& found, std::size_t n, std::vector<int>& off
     const std::size_t b = found.begin[c], e = found.begin[c + 1];
     int running = static_cast<int>(w.row_base[c]);
     for (std::size_t a = b; a < e; ++a) {
-      int at = running;
-      for (std::size_t p = 0; p < c; ++p) {
-        int& later = w.later[p].list[a - found.begin[p + 1]];
-        const int count = later;
-        later = at, at += count;
-      }
-      w.fill[a] = at;
-      running += offsets[a + 1];
+      const int length = w.fill[a];
+      w.fill[a] = running;
+      running += length;
       offsets[a + 1] = running;
     }
   });
   for_each_chunk(pool, chunks, [&](std::size_t c) {  // 3. fill
-    const std::size_t e = found.begin[c + 1];
-    std::vector<int>& later = w.later[c].list;
+    const std::size_t b = found.begin[c], e = found.begin[c + 1];
+    for_cross_into(c, b, e, [&](int k, int j) {
+      index[static_cast<std::size_t>(w.fill[static_cast<std::size_t>(j)]++)] = k;
+    });
     int k = static_cast<int>(w.base[c]);
     for (const AircraftPair& q : found.chunk[c]) {
       const std::size_t j = static_cast<std::size_t>(q.second);
       index[static_cast<std::size_t>(w.fill[static_cast<std::size_t>(q.first)]++)] = k;
       if (j < e) index[static_cast<std::size_t>(w.fill[j]++)] = k;
-      else index[static_cast<std::size_t>(later[j - e]++)] = k;
       ++k;
     }
   });

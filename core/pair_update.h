@@ -17,11 +17,14 @@ struct PairUpdateWork {
   std::vector<PairState> next;          // the merged list before it is swapped in
   std::vector<std::size_t> base;        // per chunk: where its pairs start in the new list
   std::vector<std::size_t> row_total, row_base;  // per chunk: its aircraft's index entries
-  std::vector<int> fill;                // per aircraft: the next free entry of its row
-  struct alignas(64) Later {            // per chunk: for the later chunks' aircraft
-    std::vector<int> list;              // a - (end of the chunk): its pairs' count, then
-  };                                    // where the chunk writes the next of them
-  std::vector<Later> later;
+  std::vector<int> fill;                // per aircraft: its row's length, then next free entry
+  struct Cross {                        // pair k of a chunk whose j lies in a later chunk
+    int k, j;
+  };
+  struct alignas(64) CrossList {        // per chunk, in pair order
+    std::vector<Cross> list;
+  };
+  std::vector<CrossList> cross;
 };
 
 // Keep the opinion state of pairs that persist, start new pairs neutral and drop the
