@@ -119,8 +119,8 @@ void size_arrays(const Scenario& s, const State& st, StepScratch& w, StepOutput&
   PairCommands& p = out.pair;
   if (c.desired.size() == n && p.distance.size() == pairs) return;
   for (auto* v : {&c.desired, &c.nominal, &c.safe, &c.opinion, &c.attention, &w.to_target_x,
-                  &w.to_target_y, &w.sin_heading, &w.cos_heading, &w.opinion_next,
-                  &w.target_x, &w.target_y, &w.speed, &w.bias, &w.noise})
+                  &w.to_target_y, &w.opinion_next, &w.target_x, &w.target_y, &w.speed,
+                  &w.bias})
     v->resize(n);
   c.mode.resize(n), c.infeasible.resize(n), w.guided.resize(n);
   p.aircraft.resize(pairs), p.arc_i.resize(pairs), p.arc_j.resize(pairs);
@@ -514,9 +514,9 @@ Flight flight(const Scenario& s) {
   return f;
 }
 
-// The new heading: track the safe heading (E2/E3) and add noise.
-void turn_aircraft(const Scenario& s, const Flight& f, State& st, std::size_t i,
-                   const StepScratch& w, const Commands& c) {
+// The new heading: track the safe heading (E2/E3) and add noise (a standard normal draw).
+void turn_aircraft(const Scenario& s, const Flight& f, State& st, std::size_t i, double noise,
+                   const Commands& c) {
   if (st.arrived[i]) return;
   const ModelParams& m = s.model;
   const double safe = c.safe[i], previous = st.heading[i];
@@ -525,15 +525,16 @@ void turn_aircraft(const Scenario& s, const Flight& f, State& st, std::size_t i,
     h = safe + wrap(previous - safe) * f.decay;
   if (std::isfinite(m.max_turn_rate))
     h = previous + std::clamp(wrap(h - previous), -f.turn_limit, f.turn_limit);
-  if (f.noise_std > 0.0) h += f.noise_std * w.noise[i];  // standard_normal(key, step)
+  if (f.noise_std > 0.0) h += f.noise_std * noise;  // standard_normal(key, step)
   st.heading[i] = wrap(h);
 }
 
-// Fly one step on the new heading, whose sine and cosine are in w (E1).
-void fly_aircraft(const Flight& f, State& st, std::size_t i, const StepScratch& w) {
+// Fly one step on the new heading, of sine sin_h and cosine cos_h (E1).
+void fly_aircraft(const Flight& f, State& st, std::size_t i, double sin_h, double cos_h,
+                  const StepScratch& w) {
   if (st.arrived[i]) return;
   const double dt = f.dt, v = w.speed[i];
-  st.vx[i] = v * w.cos_heading[i], st.vy[i] = v * w.sin_heading[i];
+  st.vx[i] = v * cos_h, st.vy[i] = v * sin_h;
   st.x[i] += dt * st.vx[i];
   st.y[i] += dt * st.vy[i];
   const double gx = w.target_x[i] - st.x[i], gy = w.target_y[i] - st.y[i];
@@ -543,15 +544,27 @@ void fly_aircraft(const Flight& f, State& st, std::size_t i, const StepScratch& 
   }
 }
 
+// Aircraft [b, e) of one chunk, at most FlightBlock::kAircraft.
+void integrate_block(const Scenario& s, const Flight& f, State& st, const StepScratch& w,
+                     const Commands& c, FlightBlock& blk, std::size_t b, std::size_t e) {
+  const std::size_t n = e - b;
+  if (f.noise_std > 0.0)  // arrived aircraft draw too, unused: the lanes do not branch
+    batch_standard_normal(w.noise_key.data() + b, static_cast<std::uint64_t>(st.step), blk.noise, n);
+  for (std::size_t q = 0; q < n; ++q) turn_aircraft(s, f, st, b + q, blk.noise[q], c);
+  batch_sincos(st.heading.data() + b, blk.sin_heading, blk.cos_heading, n);
+  for (std::size_t q = 0; q < n; ++q)
+    fly_aircraft(f, st, b + q, blk.sin_heading[q], blk.cos_heading[q], w);
+}
+
 void integrate(const Scenario& s, State& st, StepScratch& w, const StepOutput& out) {
   const Flight f = flight(s);
-  for_chunks(w.pool.get(), st.x.size(), kAircraftGrain, [&](int, std::size_t b, std::size_t e) {
-    if (f.noise_std > 0.0)  // arrived aircraft draw too, unused: the lanes do not branch
-      batch_standard_normal(w.noise_key.data() + b, static_cast<std::uint64_t>(st.step),
-                            w.noise.data() + b, e - b);
-    for (std::size_t i = b; i < e; ++i) turn_aircraft(s, f, st, i, w, out.commands);
-    batch_sincos(st.heading.data() + b, w.sin_heading.data() + b, w.cos_heading.data() + b, e - b);
-    for (std::size_t i = b; i < e; ++i) fly_aircraft(f, st, i, w);
+  const std::size_t n = st.x.size();
+  const std::size_t chunks = static_cast<std::size_t>(chunk_count(w.pool.get(), n, kAircraftGrain));
+  if (w.flight_blocks.size() < chunks) w.flight_blocks.resize(chunks);
+  for_chunks(w.pool.get(), n, kAircraftGrain, [&](int c, std::size_t b, std::size_t e) {
+    FlightBlock& blk = w.flight_blocks[static_cast<std::size_t>(c)];
+    for (std::size_t sb = b; sb < e; sb += FlightBlock::kAircraft)
+      integrate_block(s, f, st, w, out.commands, blk, sb, std::min(e, sb + FlightBlock::kAircraft));
   });
 }
 

@@ -36,6 +36,15 @@ struct alignas(64) PairBlock {
   double rate_ratio_tanh[kPairs];                  // beta_dot / eps (-), then its tanh
 };
 
+// One chunk's working arrays of stage 5, for a block of at most kAircraft of its aircraft
+// at a time: the noise drawn and the new heading's sine and cosine stay in the L1 cache
+// (6 KB) between the batch that makes them and the loop that uses them; one per chunk.
+struct alignas(64) FlightBlock {
+  static constexpr std::size_t kAircraft = 256;
+  double noise[kAircraft];                         // standard normal draws
+  double sin_heading[kAircraft], cos_heading[kAircraft];  // of the new heading
+};
+
 struct StepScratch {
   StepScratch(int threads, std::vector<int> file_index);
 
@@ -59,8 +68,6 @@ struct StepScratch {
   bool aircraft_fixed = false;                   // copied once by fix_aircraft, not per step
   // Per aircraft.
   std::vector<double> to_target_x, to_target_y;  // unit vector to the target
-  std::vector<double> sin_heading, cos_heading;  // of the new heading
-  std::vector<double> noise;                     // this step's standard normal draws
   std::vector<std::uint64_t> noise_key;          // its noise stream's key
   unsigned long long noise_seed = 0;             // the seed noise_key was made for
 
@@ -73,6 +80,7 @@ struct StepScratch {
 
   // Per chunk.
   std::vector<PairBlock> pair_blocks;  // stage 3's working arrays
+  std::vector<FlightBlock> flight_blocks;  // stage 5's
   std::vector<ChunkArcs> chunk_arcs;   // one aircraft's arcs
   std::vector<double> chunk_min;       // m, the closest pair
   std::vector<int> chunk_infeasible;   // infeasible aircraft
