@@ -91,7 +91,9 @@ StreamedRun::StreamedRun(const Scenario& s, double interval, const HistoryLimits
     : run_(s), recorder_(s, interval, limits) {}
 
 void StreamedRun::advance_to(double t) {
-  run_.advance_to(t, [&](const State& before, const StepOutput& o) { recorder_.observe(before, o); });
+  run_.advance_to(
+      t, [&](const State& before, const StepOutput& o) { recorder_.observe(before, o); }, {},
+      [&](std::int64_t, double time) { return recorder_.due_at(time); });
   if (run_.done() && run_.state().time <= t + 1e-9) recorder_.finish(run_.state());
 }
 

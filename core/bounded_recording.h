@@ -37,6 +37,8 @@ class BoundedRecorder {
  public:
   BoundedRecorder(const Scenario& s, double interval, const HistoryLimits& limits);
   void observe(const State& before, const StepOutput& step);
+  // Whether observe() would look at the state at time t (s): a frame is due.
+  bool due_at(double time) const { return recorder_.due_at(time); }
   void finish(const State& final_state);
   const Recording& recording() const { return recorder_.recording(); }
   const RunExtent& extent() const { return extent_; }

@@ -135,7 +135,9 @@ void thin_frames(Recording& r) {
 
 RecordedRun record_run(const Scenario& s, double interval) {
   Recorder rec(s, interval);
-  RunResult result = run(s, [&](const State& before, const StepOutput& o) { rec.observe(before, o); });
+  RunResult result = run(
+      s, [&](const State& before, const StepOutput& o) { rec.observe(before, o); }, 1, {},
+      [&](std::int64_t, double time) { return rec.due_at(time); });
   rec.finish(result.final_state);
   return {std::move(rec.recording()), std::move(result.summary)};
 }

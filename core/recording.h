@@ -61,7 +61,8 @@ class Recorder {
   Recorder(const Scenario& s, double interval);
   void observe(const State& before, const StepOutput& step);
   // Whether observe() takes a frame of this state (the next on the interval grid).
-  bool due(const State& before) const { return !finished_ && before.time + 1e-9 >= next_time_; }
+  bool due(const State& before) const { return due_at(before.time); }
+  bool due_at(double time) const { return !finished_ && time + 1e-9 >= next_time_; }  // s
   void finish(const State& final_state);
   Recording& recording() { return rec_; }
   const Recording& recording() const { return rec_; }

@@ -58,17 +58,19 @@ const State& SteppedRun::state() const {
   return file_state_;
 }
 
-void SteppedRun::advance_to(double t, const StepObserver& observer, const StepCounter& counter) {
+void SteppedRun::advance_to(double t, const StepObserver& observer, const StepCounter& counter,
+                            const StepWanted& wanted) {
   State& st = result_.final_state;
   const bool reordered = !order_.identity();
   while (!done() && st.time <= t + 1e-9) {
+    const bool observed = observer && (!wanted || wanted(st.step, st.time));
     // The state before the step, for the observer: in the file's order straight away.
-    if (observer) before_ = reordered ? in_file_order(st, order_) : st;
+    if (observed) before_ = reordered ? in_file_order(st, order_) : st;
     step(*run_, st, *work_);
     ++steps_;
     accumulate(*run_, work_->output, result_.summary);
     if (counter) counter(st.step);
-    if (!observer) continue;
+    if (!observed) continue;
     if (reordered) in_file_order(work_->output, order_, file_output_);
     observer(before_, reordered ? file_output_ : work_->output);
   }
@@ -91,9 +93,9 @@ RunResult SteppedRun::take() {
 }
 
 RunResult run(const Scenario& s, const StepObserver& observer, int threads,
-              const StepCounter& counter) {
+              const StepCounter& counter, const StepWanted& wanted) {
   SteppedRun r(s, threads);
-  r.advance_to(kInf, observer, counter);
+  r.advance_to(kInf, observer, counter, wanted);
   return r.take();
 }
 

@@ -19,14 +19,21 @@ using StepObserver = std::function<void(const State& before, const StepOutput& o
 // no copy of the state (an observer costs one per step).
 using StepCounter = std::function<void(std::int64_t steps)>;
 
+// Whether the observer wants the step taken from the state at `step` (steps taken) and
+// `time` (s). A sampling observer (a recording, a trace of every k-th step) says no to
+// the steps it would ignore; the run then neither copies the state for them nor, when
+// it steps in another order than the file's, translates the state and output.
+using StepWanted = std::function<bool(std::int64_t step, double time)>;
+
 struct RunResult {
   Summary summary;
   State final_state;
 };
 
 // threads: how many threads step on (the result is the same for every count).
+// wanted: which steps the observer is called for (all when empty).
 RunResult run(const Scenario& s, const StepObserver& observer = {}, int threads = 1,
-              const StepCounter& counter = {});
+              const StepCounter& counter = {}, const StepWanted& wanted = {});
 
 struct StepWork;  // core/simulation.h
 
@@ -45,8 +52,10 @@ class SteppedRun {
   // Everyone has arrived or the step bound is reached.
   bool done() const;
   // Steps while not done and the state's time is at most t (s, 1e-9 s slack, as
-  // Recording::frame_at), so every state up to t has been stepped from and observed.
-  void advance_to(double t, const StepObserver& observer = {}, const StepCounter& counter = {});
+  // Recording::frame_at), so every state up to t has been stepped from and observed
+  // (the steps `wanted` accepts, all when it is empty).
+  void advance_to(double t, const StepObserver& observer = {}, const StepCounter& counter = {},
+                  const StepWanted& wanted = {});
   const State& state() const;
   // Completes the summary with arrivals and warnings (once; call it when done).
   const Summary& finish();

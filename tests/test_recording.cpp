@@ -3,6 +3,8 @@
 
 #include <cmath>
 
+#include "core/aircraft_order.h"
+#include "core/generators.h"
 #include "core/recording.h"
 #include "core/run.h"
 #include "core/scenario_io.h"
@@ -33,6 +35,52 @@ TEST(Recording, SamplesEveryIntervalAndEndsOnTheFinalState) {
     EXPECT_EQ(r.mode[r.at(r.frames() - 1, i)], Mode::arrived);
   }
   EXPECT_EQ(rec.summary.steps, plain.summary.steps);  // recording does not change the run
+}
+
+// record_run calls its observer only for the steps a frame is due at (StepWanted): the
+// same recording as a Recorder that looks at every step, here for a crowd stepped in
+// another order than its file's (4,096 aircraft or more), whose skipped steps are not
+// translated.
+TEST(Recording, ObservingOnlyTheDueStepsRecordsTheSameFrames) {
+  Scenario crowd = in_random_order(benchmark_crowd(4500, 2), 17);
+  crowd.sim.duration = 0.6;  // s
+  ASSERT_FALSE(spatial_order(crowd).identity()) << "the crowd must be stepped reordered";
+  for (const Scenario& s : {blocking(), crowd}) {
+    Recorder every(s, 0.1);
+    long observed = 0;
+    const RunResult r = run(s, [&](const State& before, const StepOutput& o) {
+      ++observed;
+      every.observe(before, o);
+    });
+    every.finish(r.final_state);
+    const RecordedRun due = record_run(s, 0.1);
+    const Recording &a = every.recording(), &b = due.recording;
+    ASSERT_EQ(a.frames(), b.frames());
+    EXPECT_EQ(a.time, b.time);
+    EXPECT_EQ(a.x, b.x);
+    EXPECT_EQ(a.y, b.y);
+    EXPECT_EQ(a.heading, b.heading);
+    EXPECT_EQ(a.safe, b.safe);
+    EXPECT_EQ(a.opinion, b.opinion);
+    EXPECT_EQ(a.mode, b.mode);
+    EXPECT_EQ(a.pair_begin, b.pair_begin);
+    ASSERT_EQ(a.pairs.size(), b.pairs.size());
+    for (std::size_t k = 0; k < a.pairs.size(); ++k) {
+      EXPECT_EQ(a.pairs[k].i, b.pairs[k].i);
+      EXPECT_EQ(a.pairs[k].j, b.pairs[k].j);
+      EXPECT_EQ(a.pairs[k].z_i, b.pairs[k].z_i);
+    }
+    EXPECT_EQ(observed, r.summary.steps);
+  }
+}
+
+TEST(Recording, RunCallsTheObserverOnlyForWantedSteps) {
+  const Scenario s = blocking();
+  std::vector<std::int64_t> seen;
+  run(s, [&](const State& before, const StepOutput&) { seen.push_back(before.step); }, 1, {},
+      [](std::int64_t step, double) { return step % 7 == 0; });
+  ASSERT_GT(seen.size(), 3u);
+  for (std::size_t k = 0; k < seen.size(); ++k) EXPECT_EQ(seen[k], 7 * static_cast<std::int64_t>(k));
 }
 
 TEST(Recording, FrameAtPicksTheLastFrameNotAfterT) {

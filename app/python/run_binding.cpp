@@ -58,7 +58,8 @@ PyRunResult run_scenario(const Scenario& scenario, bool opinion, std::optional<l
     StepObserver observer;
     if (record_every > 0)
       observer = [&](const State& before, const StepOutput& o) { recorder.observe(before, o); };
-    summary = run(s, observer, threads).summary;
+    const StepWanted wanted = [&](std::int64_t step, double) { return recorder.wants(step); };
+    summary = run(s, observer, threads, {}, wanted).summary;
   }
   return run_result(summary, std::move(recorder.trace()));
 }

@@ -10,7 +10,7 @@ void append(std::vector<T>& to, const std::vector<T>& from) {
 }  // namespace
 
 void TraceRecorder::observe(const State& before, const StepOutput& step) {
-  if (before.step % every_ != 0) return;
+  if (!wants(before.step)) return;
   const Commands& c = step.commands;
   trace_.t.push_back(before.time);
   append(trace_.x, before.x), append(trace_.y, before.y), append(trace_.heading, before.heading);

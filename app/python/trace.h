@@ -29,6 +29,7 @@ class TraceRecorder {
  public:
   TraceRecorder(std::size_t aircraft, int every) : every_(every) { trace_.aircraft = aircraft; }
   void observe(const State& before, const StepOutput& step);
+  bool wants(std::int64_t step) const { return step % every_ == 0; }  // a row of this step
   Trace& trace() { return trace_; }
 
  private:
