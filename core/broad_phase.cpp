@@ -59,9 +59,9 @@ void BroadPhase::reset(double radius) {
 }
 
 // The flying aircraft by tile, (key, aircraft) sorted into chunk_sorted_[0]; tile_keys_,
-// tile_start_, members_. Each chunk of aircraft sorts its own on the pool; adjacent lists are then merged,
-// pairs of them at once, until one is left (the same list as one sort: no two entries
-// are equal).
+// tile_start_, members_. Each chunk of aircraft sorts its own on the pool; adjacent
+// lists are then merged, pairs of them at once, until one is left (the same list as
+// one sort: no two entries are equal).
 void BroadPhase::sort_into_tiles(const State& st, ThreadPool* pool) {
   const std::size_t n = st.x.size();
   const int chunks = chunk_count(pool, n, kGrain);
