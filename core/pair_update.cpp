@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <atomic>
 
+#include "headroom.h"
+
 namespace sidestep {
 
 namespace {
@@ -56,7 +58,7 @@ void merge_chunk(std::span<const AircraftPair> chunk, const std::vector<PairStat
 // st.pairs becomes the found pairs, each chunk merged with its part of the old list.
 void merge(const FoundPairs& found, std::size_t total, State& st, PairUpdateWork& w,
            ThreadPool* pool) {
-  w.next.resize(total);
+  resize_with_headroom(w.next, total);
   for_each_chunk(pool, found.chunk.size(), [&](std::size_t c) {
     const std::size_t old_begin = first_of(st.pairs, found.begin[c], pair_i);
     const std::size_t old_end = first_of(st.pairs, found.begin[c + 1], pair_i);
@@ -112,7 +114,7 @@ void rebuild_index(const FoundPairs& found, std::size_t n, std::vector<int>& off
     w.row_total[c] = total;
   });
   for (std::size_t c = 1; c < chunks; ++c) w.row_base[c] = w.row_base[c - 1] + w.row_total[c - 1];
-  index.resize(chunks == 0 ? 0 : w.row_base[chunks - 1] + w.row_total[chunks - 1]);
+  resize_with_headroom(index, chunks == 0 ? 0 : w.row_base[chunks - 1] + w.row_total[chunks - 1]);
   for_each_chunk(pool, chunks, [&](std::size_t c) {  // 2b. offsets and write positions
     const std::size_t b = found.begin[c], e = found.begin[c + 1];
     int running = static_cast<int>(w.row_base[c]);
@@ -168,7 +170,7 @@ bool update_pairs(const FoundPairs& found, State& st, std::vector<int>& offsets,
   w.base[0] = 0;
   for (std::size_t c = 0; c < chunks; ++c) w.base[c + 1] = w.base[c] + found.chunk[c].size();
   if (changed) merge(found, total, st, w, pool);
-  w.indexed.resize(total);
+  resize_with_headroom(w.indexed, total);
   rebuild_index(found, n, offsets, index, w, pool);
   return changed;
 }

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "core/encounters.h"
+#include "core/headroom.h"
 #include "core/pair_update.h"
 #include "core/rng.h"
 #include "core/thread_pool.h"
@@ -93,6 +94,23 @@ TEST(PairUpdate, ReportsWhetherThePairsChanged) {
   EXPECT_EQ(st.pairs[1].z[1], 0.5);
   EXPECT_EQ(offsets, (std::vector<int>{0, 2, 3, 4, 6}));
   EXPECT_EQ(index, (std::vector<int>{0, 1, 0, 2, 1, 2}));
+}
+
+// The step's per-pair arrays grow with a quarter of headroom, so a pair count that
+// creeps up does not move (copy) them again at once.
+TEST(PairUpdate, ArraysGrowWithAQuarterOfHeadroom) {
+  std::vector<double> v;
+  resize_with_headroom(v, 1000);
+  EXPECT_EQ(v.size(), 1000u);
+  EXPECT_GE(v.capacity(), 1250u);
+  const double* const before = v.data();
+  resize_with_headroom(v, 1200);  // within the headroom: the same storage
+  EXPECT_EQ(v.data(), before);
+  resize_with_headroom(v, 900);
+  EXPECT_EQ(v.data(), before);
+  resize_with_headroom(v, 2000);
+  EXPECT_EQ(v.size(), 2000u);
+  EXPECT_GE(v.capacity(), 2500u);
 }
 
 }  // namespace
