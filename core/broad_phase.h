@@ -45,6 +45,7 @@ class BroadPhase {
   void reset(double radius);
   void rebuild(const State& st, ThreadPool* pool, int chunks);
   void sort_into_tiles(const State& st, ThreadPool* pool);
+  void assign_slots();
   void fill_trees(const State& st, ThreadPool* pool);
   void query(const State& st, ThreadPool* pool, int chunks);
   bool exact_pairs(const State& st, ThreadPool* pool, int chunks);
@@ -52,8 +53,6 @@ class BroadPhase {
   std::unique_ptr<Trees> trees_;
   double radius_ = 0.0, skin_ = 0.0, tile_ = 1.0;  // m
   std::vector<double> anchor_x_, anchor_y_;  // m, positions at the last rebuild
-  void assign_slots();
-
   // The flying aircraft (key, aircraft) sorted by tile, chunk by chunk on the pool and
   // then merged into chunk_sorted_[0]; per occupied tile its key, where its aircraft
   // start in `members_` and the slot of its tree; per member its proxy in that tree.
