@@ -60,6 +60,13 @@ namespace {
 // Grains: below these many items per thread a loop stays on one thread.
 constexpr std::size_t kAircraftGrain = 2048, kPairGrain = 1024;
 
+// fn(block_begin, block_end) over [b, e) in blocks of at most `size`: a chunk's work in
+// pieces whose working arrays stay in L1 (PairBlock, FlightBlock).
+template <class Fn>
+void for_blocks(std::size_t b, std::size_t e, std::size_t size, const Fn& fn) {
+  for (std::size_t sb = b; sb < e; sb += size) fn(sb, std::min(e, sb + size));
+}
+
 // ---------------------------------------------------------------------------------
 // Stage 1: who interacts. st.pairs becomes this step's pairs (opinions carried over
 // for pairs that persist) with its per-aircraft index.
@@ -310,11 +317,10 @@ void pair_stage(const Scenario& s, const State& st, StepScratch& w, StepOutput& 
   for_chunks(w.pool.get(), np, kPairGrain, [&](int c, std::size_t b, std::size_t e) {
     PairBlock& blk = w.pair_blocks[static_cast<std::size_t>(c)];
     double closest = kInf;
-    for (std::size_t sb = b; sb < e; sb += PairBlock::kPairs) {
-      const std::size_t se = std::min(e, sb + PairBlock::kPairs);
+    for_blocks(b, e, PairBlock::kPairs, [&](std::size_t sb, std::size_t se) {
       closest = std::min(closest, reordered ? pair_block<true>(s, st, w, out, blk, sb, se)
                                             : pair_block<false>(s, st, w, out, blk, sb, se));
-    }
+    });
     w.chunk_min[static_cast<std::size_t>(c)] = closest;
   });
   out.min_distance = *std::min_element(w.chunk_min.begin(), w.chunk_min.end());
@@ -565,8 +571,9 @@ void integrate(const Scenario& s, State& st, StepScratch& w, const StepOutput& o
   if (w.flight_blocks.size() < chunks) w.flight_blocks.resize(chunks);
   for_chunks(w.pool.get(), n, kAircraftGrain, [&](int c, std::size_t b, std::size_t e) {
     FlightBlock& blk = w.flight_blocks[static_cast<std::size_t>(c)];
-    for (std::size_t sb = b; sb < e; sb += FlightBlock::kAircraft)
-      integrate_block(s, f, st, w, out.commands, blk, sb, std::min(e, sb + FlightBlock::kAircraft));
+    for_blocks(b, e, FlightBlock::kAircraft, [&](std::size_t sb, std::size_t se) {
+      integrate_block(s, f, st, w, out.commands, blk, sb, se);
+    });
   });
 }
 
