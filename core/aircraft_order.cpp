@@ -6,6 +6,7 @@
 #include <utility>
 
 #include "grid.h"
+#include "headroom.h"
 
 namespace sidestep {
 
@@ -143,9 +144,10 @@ void in_file_order(const StepOutput& in, const AircraftOrder& o, StepOutput& out
   for (std::size_t k = 0; k < pairs; ++k)
     named[k] = file_pair(p.aircraft[k].first, p.aircraft[k].second, o);
   const std::vector<std::size_t> by = sorted_by_file_pair(named, o.file.size());
-  q.aircraft.resize(pairs), q.arc_i.resize(pairs), q.arc_j.resize(pairs);
-  q.attention_i.resize(pairs), q.attention_j.resize(pairs);
-  q.bearing_rate.resize(pairs), q.distance.resize(pairs);
+  resize_with_headroom(q.aircraft, pairs);  // as the step's own (core/headroom.h)
+  resize_with_headroom(q.arc_i, pairs), resize_with_headroom(q.arc_j, pairs);
+  resize_with_headroom(q.attention_i, pairs), resize_with_headroom(q.attention_j, pairs);
+  resize_with_headroom(q.bearing_rate, pairs), resize_with_headroom(q.distance, pairs);
   for (std::size_t r = 0; r < pairs; ++r) {
     const std::size_t k = by[r];
     const bool turned = named[k].turned;
