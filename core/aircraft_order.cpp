@@ -104,8 +104,16 @@ std::vector<std::size_t> sorted_by_file_pair(const std::vector<FilePair>& named,
 }  // namespace
 
 State in_file_order(const State& st, const AircraftOrder& o) {
-  if (o.identity()) return st;
   State out;
+  in_file_order(st, o, out);
+  return out;
+}
+
+void in_file_order(const State& st, const AircraftOrder& o, State& out) {
+  if (o.identity()) {
+    out = st;
+    return;
+  }
   out.time = st.time, out.step = st.step;
   to_file(st.x, o, out.x), to_file(st.y, o, out.y), to_file(st.heading, o, out.heading);
   to_file(st.vx, o, out.vx), to_file(st.vy, o, out.vy);
@@ -114,7 +122,7 @@ State in_file_order(const State& st, const AircraftOrder& o) {
   std::vector<FilePair> named(st.pairs.size());
   for (std::size_t k = 0; k < named.size(); ++k)
     named[k] = file_pair(st.pairs[k].i, st.pairs[k].j, o);
-  out.pairs.resize(st.pairs.size());
+  resize_with_headroom(out.pairs, st.pairs.size());
   const std::vector<std::size_t> by = sorted_by_file_pair(named, o.file.size());
   for (std::size_t q = 0; q < by.size(); ++q) {
     const PairState& p = st.pairs[by[q]];
@@ -124,7 +132,6 @@ State in_file_order(const State& st, const AircraftOrder& o) {
     t.i = f.pair.first, t.j = f.pair.second;
     if (f.turned) std::swap(t.z[0], t.z[1]), std::swap(t.zhat[0], t.zhat[1]);
   }
-  return out;
 }
 
 void in_file_order(const StepOutput& in, const AircraftOrder& o, StepOutput& out) {

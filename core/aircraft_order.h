@@ -42,8 +42,10 @@ Scenario in_stepped_order(const Scenario& s, const AircraftOrder& o);
 
 // A state or step output of the stepped order in the file's order: per-aircraft
 // arrays permuted, pairs named by file index (i < j, sides swapped where that turns
-// a pair round) and sorted by (i, j), as a step in file order leaves them.
+// a pair round) and sorted by (i, j), as a step in file order leaves them. The forms
+// with `out` reuse its storage (an observer of a reordered run gets one every step).
 State in_file_order(const State& st, const AircraftOrder& o);
+void in_file_order(const State& st, const AircraftOrder& o, State& out);
 void in_file_order(const StepOutput& in, const AircraftOrder& o, StepOutput& out);
 
 // A summary accumulated in the stepped order: aircraft entries and lost pairs back

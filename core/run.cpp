@@ -52,7 +52,7 @@ bool SteppedRun::done() const { return steps_ >= max_steps_ || all_arrived(resul
 const State& SteppedRun::state() const {
   if (order_.identity()) return result_.final_state;
   if (file_state_step_ != result_.final_state.step) {
-    file_state_ = in_file_order(result_.final_state, order_);
+    in_file_order(result_.final_state, order_, file_state_);
     file_state_step_ = result_.final_state.step;
   }
   return file_state_;
@@ -65,7 +65,7 @@ void SteppedRun::advance_to(double t, const StepObserver& observer, const StepCo
   while (!done() && st.time <= t + 1e-9) {
     const bool observed = observer && (!wanted || wanted(st.step, st.time));
     // The state before the step, for the observer: in the file's order straight away.
-    if (observed) before_ = reordered ? in_file_order(st, order_) : st;
+    if (observed) in_file_order(st, order_, before_);  // a copy in file order
     step(*run_, st, *work_);
     ++steps_;
     accumulate(*run_, work_->output, result_.summary);
