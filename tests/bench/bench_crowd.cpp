@@ -1,9 +1,11 @@
 // The step on dense random crowds (core/generators.h benchmark_crowd: one aircraft per
-// 100 m^2) from 100 to 100,000 aircraft, on one and two threads, and inside the
+// 100 m^2) from 100 to 1,000,000 aircraft, on one and two threads, and inside the
 // conflicts of the crowd set (ring-1000 at its centre, the dense airspace) on one.
 // Run: tests/bench/run_crowd_bench (writes tests/bench/results/).
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
+#include <cstdint>
 #include <string>
 
 #include "core/aircraft_order.h"
@@ -39,12 +41,27 @@ void BM_CrowdStep(benchmark::State& bench) {
   bench.counters["pairs_per_aircraft"] = static_cast<double>(st.pairs.size()) / count;
   bench.counters["threads"] = threads;
 }
-BENCHMARK(BM_CrowdStep)
-    ->ArgsProduct({{100, 1000, 10000, 100000}, {1, 2}, {0}})
-    ->ArgsProduct({{100000}, {1, 2}, {1}})
-    ->ArgNames({"aircraft", "threads", "random_order"})
-    ->UseRealTime()
-    ->Unit(benchmark::kMicrosecond);
+// A fixed number of steps per size, the same on one and two threads: the crowd's pairs grow
+// as it flies (100k: 0.51 per aircraft at step 200, 0.55 at step 600), so a count chosen by
+// time would time later, dearer steps on two threads and understate their speed-up.
+// 2 million aircraft-steps, at least 200 steps (as `sidestep bench`).
+std::int64_t crowd_steps(int aircraft) { return std::max<std::int64_t>(200, 2'000'000 / aircraft); }
+
+void register_crowd_steps(int aircraft, int random_order) {
+  benchmark::RegisterBenchmark("BM_CrowdStep", BM_CrowdStep)
+      ->Args({aircraft, 1, random_order})
+      ->Args({aircraft, 2, random_order})
+      ->ArgNames({"aircraft", "threads", "random_order"})
+      ->Iterations(crowd_steps(aircraft))
+      ->UseRealTime()
+      ->Unit(benchmark::kMicrosecond);
+}
+
+const bool crowd_steps_registered = [] {
+  for (int aircraft : {100, 1000, 10000, 100000, 1000000}) register_crowd_steps(aircraft, 0);
+  register_crowd_steps(100000, 1);
+  return true;
+}();
 
 }  // namespace
 
