@@ -103,6 +103,21 @@ float text_width(const FontAtlas& font, std::string_view s, int size) {
   return w;
 }
 
+std::string fit_text(const FontAtlas& font, std::string_view s, int size, float max_width) {
+  if (text_width(font, s, size) <= max_width) return std::string(s);
+  constexpr std::string_view kEllipsis = "\u2026";
+  const float room = max_width - text_width(font, kEllipsis, size);
+  if (room < 0.0f) return {};
+  float w = 0.0f;
+  std::size_t end = 0;  // bytes of the prefix that fits
+  for (std::size_t i = 0; i < s.size();) {
+    w += font.glyph(next_code_point(s, i), size).advance;
+    if (w > room) break;
+    end = i;
+  }
+  return std::string(s.substr(0, end)) + std::string(kEllipsis);
+}
+
 static int nearest_size_index(int size) {
   int best = 0;
   for (int k = 0; k < static_cast<int>(std::size(FontAtlas::kSizes)); ++k)

@@ -45,6 +45,10 @@ class FontAtlas {
 // The advance width of a string at a size, pixels.
 float text_width(const FontAtlas& font, std::string_view utf8, int size);
 
+// The text as it is when it fits in max_width pixels at a size, else its longest
+// prefix of whole code points that fits with "…" after it (empty if not even that).
+std::string fit_text(const FontAtlas& font, std::string_view utf8, int size, float max_width);
+
 // Decode one UTF-8 code point from s at i, advancing i (U+FFFD on bad input).
 char32_t next_code_point(std::string_view s, std::size_t& i);
 

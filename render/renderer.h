@@ -66,6 +66,16 @@ struct FigureInput {
   int arrows = 4;  // opinion-guided heading arrows drawn along each path
 };
 
+// The least share of a frame's height the map keeps, %: decorations that would leave it
+// less are not drawn.
+inline constexpr int kLeastSceneShare = 40;
+// The decorations drawn in vp: the options, less the legend, then the opinion plot,
+// then the header, while the scene would keep under kLeastSceneShare of vp's height
+// (small frames and side-by-side panels keep their map).
+DrawOptions fit_decorations(const Viewport& vp, const DrawOptions& options, const FontAtlas& font);
+// The part of vp where the world is drawn: below the header, above the legend strip
+// and the opinion plot, of the decorations that fit (Renderer::scene_viewport passes
+// the font).
 Viewport scene_viewport(const Viewport& vp, const DrawOptions& options, const FontAtlas& font);
 
 class Renderer {
@@ -119,9 +129,6 @@ class Renderer {
   float pixel_ratio_ = 1.0f;
 };
 
-// The part of vp where the world is drawn: below the header, above the legend strip
-// and the opinion plot (Renderer::scene_viewport passes the font).
-Viewport scene_viewport(const Viewport& vp, const DrawOptions& options, const FontAtlas& font);
 // The starts, targets and every recorded position of the run (if any).
 Bounds run_bounds(const Scenario& s, const Recording* run);
 // The same for a streamed run: every position it sampled, kept or thinned away.

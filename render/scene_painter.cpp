@@ -132,13 +132,16 @@ void paint_glyphs(DrawList& out, const Recording& rec, std::size_t frame, const 
   out.set_antialias(aa);
 }
 
+// The label and the note are cut to fit beside the clock and within the panel.
 void paint_header(DrawList& out, const FrameInput& in, const Viewport& vp, double time) {
   const float x0 = static_cast<float>(vp.x + 12), x1 = static_cast<float>(vp.x + vp.width - 12);
   const float y = static_cast<float>(vp.y);
-  if (!in.label.empty()) out.text({x0, y + 22}, in.label, 18, palette::ink);
-  if (!in.note.empty()) out.text({x0, y + 41}, in.note, 14, palette::muted);
   char clock[32];
   std::snprintf(clock, sizeof clock, "t = %.1f s", time);
+  const float clock_w = text_width(out.font(), clock, 18), gap = 12.0f;  // px
+  if (!in.label.empty())
+    out.text({x0, y + 22}, fit_text(out.font(), in.label, 18, x1 - x0 - clock_w - gap), 18, palette::ink);
+  if (!in.note.empty()) out.text({x0, y + 41}, fit_text(out.font(), in.note, 14, x1 - x0), 14, palette::muted);
   out.text({x1, y + 22}, clock, 18, palette::ink, Align::right);
 }
 
@@ -160,11 +163,26 @@ int legend_strip_height(const Viewport& vp, const DrawOptions& o, const FontAtla
   return static_cast<int>(std::ceil(legend_height(font, static_cast<float>(vp.width), items)));
 }
 
-Viewport scene_viewport(const Viewport& vp, const DrawOptions& o, const FontAtlas& font) {
+// The scene's part of vp with exactly these decorations (its height may be 0 or less).
+static Viewport scene_within(const Viewport& vp, const DrawOptions& o, const FontAtlas& font) {
   Viewport v = vp;
   if (o.header) v.y += kHeaderHeight, v.height -= kHeaderHeight;
   if (o.opinion_plot) v.height -= plot_height(vp);
   if (o.legend) v.height -= legend_strip_height(vp, o, font);
+  return v;
+}
+
+DrawOptions fit_decorations(const Viewport& vp, const DrawOptions& options, const FontAtlas& font) {
+  DrawOptions o = options;
+  const auto cramped = [&] { return scene_within(vp, o, font).height * 100 < vp.height * kLeastSceneShare; };
+  if (cramped()) o.legend = false;
+  if (cramped()) o.opinion_plot = false;
+  if (cramped()) o.header = false;
+  return o;
+}
+
+Viewport scene_viewport(const Viewport& vp, const DrawOptions& o, const FontAtlas& font) {
+  Viewport v = scene_within(vp, fit_decorations(vp, o, font), font);
   v.width = std::max(v.width, 1), v.height = std::max(v.height, 1);
   return v;
 }
@@ -196,7 +214,7 @@ void paint_frame(DrawList& out, const FrameInput& in, const Viewport& vp, const 
   if (!in.scenario || !in.run || in.run->frames() == 0) return;
   const Scenario& s = *in.scenario;
   const Recording& rec = *in.run;
-  const DrawOptions& o = in.options;
+  const DrawOptions o = fit_decorations(vp, in.options, out.font());
   const std::size_t frame = rec.frame_at(in.time);
   const std::size_t n = rec.aircraft;
   const bool few = n <= kFewAircraft;

@@ -21,6 +21,7 @@ add_executable(sidestep_tests
   test_grid.cpp
   test_hostile_inputs.cpp
   test_keep_right.cpp
+  test_frame_layout.cpp
   test_label_layout.cpp
   test_crowd_self_weight.cpp
   test_lemma1.cpp

@@ -34,8 +34,7 @@ std::size_t first_frame_in(const Recording& rec, std::size_t i, Mode m) {
 // Draw frame f and check every aircraft's glyph: the pixel just ahead of its position
 // (inside the dart) has the colour of its mode.
 void expect_glyph_colours(testing::OffscreenRenderer& o, const Scenario& s, const Recording& rec,
-                          std::size_t f) {
-  constexpr int kW = 640, kH = 480;
+                          std::size_t f, int kW = 640, int kH = 480) {
   render::FrameInput in;
   in.scenario = &s;
   in.run = &rec;
@@ -88,6 +87,22 @@ TEST(RenderFrame, AvoidingAircraftAreOrange) {
   const std::size_t f = first_frame_in(run.recording, 0, Mode::avoiding);
   ASSERT_LT(f, run.recording.frames());
   expect_glyph_colours(o, s, run.recording, f + 1);
+}
+
+// A thumbnail drops the legend and the opinion plot (render/renderer.h fit_decorations),
+// and draws the map where scene_viewport says it is.
+TEST(RenderFrame, AThumbnailDrawsItsMapWhereTheLayoutPutsIt) {
+  testing::OffscreenRenderer o;
+  ASSERT_EQ(o.open(320, 180), "");
+  const Scenario s = blocking(false);
+  const RecordedRun run = record_run(s, 0.1);
+  const Recording& rec = run.recording;
+  const render::Viewport scene = o.renderer->scene_viewport({0, 0, 320, 180}, render::DrawOptions{});
+  EXPECT_GE(scene.height, 180 * render::kLeastSceneShare / 100);
+  expect_glyph_colours(o, s, rec, 0, 320, 180);
+  const std::size_t blocked = first_frame_in(rec, 0, Mode::blocking);
+  ASSERT_LT(blocked, rec.frames());
+  expect_glyph_colours(o, s, rec, blocked + 5, 320, 180);
 }
 
 constexpr int kGoldenW = 400, kGoldenH = 300;

@@ -148,10 +148,14 @@ void draw_frame(render::Renderer& r, const Job& job, const std::vector<StreamedR
     render::DrawOptions options;
     options.selected = job.selected;
     options.plot_time_span = job.time_span, options.plot_z_limit = job.z_limit;
-    // Side by side, one legend strip under all panels; alone, the panel has its own.
-    const int legend_h = count > 1 ? r.legend_height(job.width, options) : 0;
-    const int panel_h = job.height - legend_h;
+    // Side by side, one legend strip under all panels, unless their maps would keep less
+    // than kLeastSceneShare of the frame with it; alone, the panel has its own (if it fits).
     options.legend = count == 1;
+    int legend_h = count > 1 ? r.legend_height(job.width, options) : 0;
+    if (legend_h > 0 && r.scene_viewport({0, 0, w, job.height - legend_h}, options).height * 100 <
+                            job.height * render::kLeastSceneShare)
+      legend_h = 0;
+    const int panel_h = job.height - legend_h;
     const render::Viewport first{0, 0, w, panel_h};
     const render::Viewport scene = r.scene_viewport(first, options);
     const render::Camera cam = render::fit_camera(job.bounds, scene, render::fit_margin(scene));
