@@ -65,19 +65,21 @@ void expect_glyph_colours(testing::OffscreenRenderer& o, const Scenario& s, cons
               colour_distance(corner, render::palette::grid) <= 6);
 }
 
-TEST(RenderFrame, AircraftHaveTheirModeColourWhereTheyProject) {
+// Cruising at the start, blocking later (the filter alone blocks here), grey once arrived.
+void expect_filter_run_colours(int width, int height) {
   testing::OffscreenRenderer o;
-  ASSERT_EQ(o.open(640, 480), "");
+  ASSERT_EQ(o.open(width, height), "");
   const Scenario s = blocking(false);
   const RecordedRun run = record_run(s, 0.1);
   const Recording& rec = run.recording;
-  // Cruising at the start; blocking later (the filter alone blocks here).
-  expect_glyph_colours(o, s, rec, 0);
+  expect_glyph_colours(o, s, rec, 0, width, height);
   const std::size_t blocked = first_frame_in(rec, 0, Mode::blocking);
   ASSERT_LT(blocked, rec.frames()) << "the filter-only run never blocks";
-  expect_glyph_colours(o, s, rec, blocked + 5);
-  expect_glyph_colours(o, s, rec, rec.frames() - 1);  // arrived: grey
+  expect_glyph_colours(o, s, rec, blocked + 5, width, height);
+  expect_glyph_colours(o, s, rec, rec.frames() - 1, width, height);
 }
+
+TEST(RenderFrame, AircraftHaveTheirModeColourWhereTheyProject) { expect_filter_run_colours(640, 480); }
 
 TEST(RenderFrame, AvoidingAircraftAreOrange) {
   testing::OffscreenRenderer o;
@@ -94,15 +96,9 @@ TEST(RenderFrame, AvoidingAircraftAreOrange) {
 TEST(RenderFrame, AThumbnailDrawsItsMapWhereTheLayoutPutsIt) {
   testing::OffscreenRenderer o;
   ASSERT_EQ(o.open(320, 180), "");
-  const Scenario s = blocking(false);
-  const RecordedRun run = record_run(s, 0.1);
-  const Recording& rec = run.recording;
   const render::Viewport scene = o.renderer->scene_viewport({0, 0, 320, 180}, render::DrawOptions{});
   EXPECT_GE(scene.height, 180 * render::kLeastSceneShare / 100);
-  expect_glyph_colours(o, s, rec, 0, 320, 180);
-  const std::size_t blocked = first_frame_in(rec, 0, Mode::blocking);
-  ASSERT_LT(blocked, rec.frames());
-  expect_glyph_colours(o, s, rec, blocked + 5, 320, 180);
+  expect_filter_run_colours(320, 180);
 }
 
 constexpr int kGoldenW = 400, kGoldenH = 300;
