@@ -151,10 +151,7 @@ void in_file_order(const StepOutput& in, const AircraftOrder& o, StepOutput& out
   for (std::size_t k = 0; k < pairs; ++k)
     named[k] = file_pair(p.aircraft[k].first, p.aircraft[k].second, o);
   const std::vector<std::size_t> by = sorted_by_file_pair(named, o.file.size());
-  resize_with_headroom(q.aircraft, pairs);  // as the step's own (core/headroom.h)
-  resize_with_headroom(q.arc_i, pairs), resize_with_headroom(q.arc_j, pairs);
-  resize_with_headroom(q.attention_i, pairs), resize_with_headroom(q.attention_j, pairs);
-  resize_with_headroom(q.bearing_rate, pairs), resize_with_headroom(q.distance, pairs);
+  resize_pairs(q, pairs);  // as the step sizes its own
   for (std::size_t r = 0; r < pairs; ++r) {
     const std::size_t k = by[r];
     const bool turned = named[k].turned;

@@ -131,10 +131,9 @@ void size_arrays(const Scenario& s, const State& st, StepScratch& w, StepOutput&
                   &w.bias})
     v->resize(n);
   c.mode.resize(n), c.infeasible.resize(n), w.guided.resize(n);
-  resize_with_headroom(p.aircraft, pairs);
-  resize_with_headroom(p.arc_i, pairs), resize_with_headroom(p.arc_j, pairs);
-  for (auto* v : {&p.attention_i, &p.attention_j, &p.bearing_rate, &p.distance, &w.z_next_i,
-                  &w.z_next_j, &w.zhat_next_i, &w.zhat_next_j, &w.margin_i, &w.margin_j})
+  resize_pairs(p, pairs);
+  for (auto* v : {&w.z_next_i, &w.z_next_j, &w.zhat_next_i, &w.zhat_next_j, &w.margin_i,
+                  &w.margin_j})
     resize_with_headroom(*v, pairs);
 }
 

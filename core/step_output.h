@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "encounters.h"
+#include "headroom.h"
 #include "params.h"
 #include "safety_filter.h"
 
@@ -35,6 +36,14 @@ struct PairCommands {
   std::vector<double> bearing_rate;      // rad/s, beta_dot (the same for both sides)
   std::vector<double> distance;          // m
 };
+
+// Every per-pair array of p sized to `pairs`, with the step's headroom (core/headroom.h).
+inline void resize_pairs(PairCommands& p, std::size_t pairs) {
+  resize_with_headroom(p.aircraft, pairs);
+  resize_with_headroom(p.arc_i, pairs), resize_with_headroom(p.arc_j, pairs);
+  resize_with_headroom(p.attention_i, pairs), resize_with_headroom(p.attention_j, pairs);
+  resize_with_headroom(p.bearing_rate, pairs), resize_with_headroom(p.distance, pairs);
+}
 
 struct StepOutput {
   Commands commands;
