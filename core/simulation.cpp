@@ -132,9 +132,8 @@ void size_arrays(const Scenario& s, const State& st, StepScratch& w, StepOutput&
     v->resize(n);
   c.mode.resize(n), c.infeasible.resize(n), w.guided.resize(n);
   resize_pairs(p, pairs);
-  for (auto* v : {&w.z_next_i, &w.z_next_j, &w.zhat_next_i, &w.zhat_next_j, &w.margin_i,
-                  &w.margin_j})
-    resize_with_headroom(*v, pairs);
+  resize_with_headroom(w.pairs_next, pairs);
+  resize_with_headroom(w.margin_i, pairs), resize_with_headroom(w.margin_j, pairs);
 }
 
 // ---------------------------------------------------------------------------------
@@ -222,14 +221,15 @@ template <bool Reordered>
 void pair_opinions(const Scenario& s, const State& st, std::size_t k, std::size_t q,
                    const PairBlock& blk, StepScratch& w, PairCommands& pc) {
   const OpinionParams& op = s.opinion;
-  if (!op.enabled) {
-    pc.attention_i[k] = pc.attention_j[k] = 0.0;
-    w.z_next_i[k] = w.z_next_j[k] = 0.0;
-    w.zhat_next_i[k] = w.zhat_next_j[k] = 0.0;
-    return;
-  }
   const PairState& ps = st.pairs[k];
   const int i = ps.i, j = ps.j;
+  PairState& next = w.pairs_next[k];
+  next.i = i, next.j = j, next.estimate_started = op.enabled;
+  if (!op.enabled) {
+    pc.attention_i[k] = pc.attention_j[k] = 0.0;
+    next.z[0] = next.z[1] = next.zhat[0] = next.zhat[1] = 0.0;
+    return;
+  }
   const ModelParams& m = s.model;
   // From i to j: dx, dy turned round when flipped, by negation, which the file-order
   // step applies to the same value (exact, the sign of zero included).
@@ -261,11 +261,11 @@ void pair_opinions(const Scenario& s, const State& st, std::size_t k, std::size_
     raw_j = w_head * estimated_opinion(st.heading[i], pc.arc_i[k].bearing) + (1.0 - w_head) * raw_j;
   }
   const double gain = w.estimate_gain;
-  w.zhat_next_i[k] = ps.estimate_started ? low_pass(ps.zhat[0], raw_i, gain) : raw_i;
-  w.zhat_next_j[k] = ps.estimate_started ? low_pass(ps.zhat[1], raw_j, gain) : raw_j;
+  next.zhat[0] = ps.estimate_started ? low_pass(ps.zhat[0], raw_i, gain) : raw_i;
+  next.zhat[1] = ps.estimate_started ? low_pass(ps.zhat[1], raw_j, gain) : raw_j;
   // The opinions themselves (E8) move in stage 4, where each aircraft knows how many
   // unsafe arcs it has (its a of E8 depends on it); network coupling keeps none per pair.
-  if (op.coupling == Coupling::network) w.z_next_i[k] = w.z_next_j[k] = 0.0;
+  if (op.coupling == Coupling::network) next.z[0] = next.z[1] = 0.0;
   if (!w.guided[i]) pc.attention_i[k] = 0.0;  // flies the filter alone
   if (!w.guided[j]) pc.attention_j[k] = 0.0;
 }
@@ -350,7 +350,7 @@ NetworkOpinion network_opinion(const Scenario& s, const State& st, std::size_t i
     const PairState& ps = st.pairs[k];
     const bool first = ps.i == static_cast<int>(i);
     const double zhat = s.opinion.communication ? st.opinion[static_cast<std::size_t>(first ? ps.j : ps.i)]
-                        : first ? w.zhat_next_i[k] : w.zhat_next_j[k];
+                        : w.pairs_next[k].zhat[first ? 0 : 1];
     const double margin = first ? w.margin_i[k] : w.margin_j[k];
     sum = q == begin ? zhat : sum + zhat;
     n.attention = std::max(n.attention, first ? pc.attention_i[k] : pc.attention_j[k]);
@@ -374,18 +374,16 @@ void step_pair_opinions(const Scenario& s, const State& st, std::size_t i, std::
   const double a = self_weight_for(op, threats), dt = s.sim.dt;
   const bool guided = w.guided[i] != 0;
   const double bias = w.bias[i];
-  double* const z_next[2] = {w.z_next_i.data(), w.z_next_j.data()};
-  const double* const zhat_next[2] = {w.zhat_next_i.data(), w.zhat_next_j.data()};
   const double* const side_attention[2] = {pc.attention_i.data(), pc.attention_j.data()};
   for (int q = w.pair_offsets[i]; q < w.pair_offsets[i + 1]; ++q) {
     const int k = w.pair_index[q];
     const PairState& ps = st.pairs[k];
     const int side = ps.i == static_cast<int>(i) ? 0 : 1;
     const double z = ps.z[side];
-    const double other = op.communication ? ps.z[1 - side] : zhat_next[side][k];
-    z_next[side][k] =
-        guided ? z + dt * opinion_rate(op, a, z, other, side_attention[side][k], bias)
-               : 0.0;
+    PairState& next = w.pairs_next[k];
+    const double other = op.communication ? ps.z[1 - side] : next.zhat[side];
+    next.z[side] =
+        guided ? z + dt * opinion_rate(op, a, z, other, side_attention[side][k], bias) : 0.0;
   }
 }
 
@@ -413,7 +411,7 @@ void decide_aircraft(const Scenario& s, const State& st, std::size_t i,
   Commands& c = out.commands;
   const PairCommands& pc = out.pair;
   const OpinionParams& op = s.opinion;
-  w.opinion_next[i] = 0.0;  // network coupling: no neighbours, no opinion (a new pair's 0)
+  if (!st.opinion.empty()) w.opinion_next[i] = 0.0;  // network coupling: no neighbours, no opinion
   if (st.arrived[i]) {  // arrived aircraft are in no pair: no opinion of theirs to step
     c.nominal[i] = c.safe[i] = c.desired[i];
     c.opinion[i] = c.attention[i] = 0.0;
@@ -579,16 +577,11 @@ void integrate(const Scenario& s, State& st, StepScratch& w, const StepOutput& o
 // ---------------------------------------------------------------------------------
 // Stage 6, per pair: the opinions and estimates of stages 3-4 become the state.
 
-void update_opinions(const Scenario& s, State& st, const StepScratch& w) {
-  if (!st.opinion.empty()) st.opinion = w.opinion_next;
-  for_chunks(w.pool.get(), st.pairs.size(), kPairGrain, [&](int, std::size_t b, std::size_t e) {
-    for (std::size_t k = b; k < e; ++k) {
-      PairState& ps = st.pairs[k];
-      ps.z[0] = w.z_next_i[k], ps.z[1] = w.z_next_j[k];
-      ps.zhat[0] = w.zhat_next_i[k], ps.zhat[1] = w.zhat_next_j[k];
-      ps.estimate_started = s.opinion.enabled;
-    }
-  });
+// Swapped, not copied: stages 3-4 wrote every field of every pair's next state (and,
+// with network coupling, every aircraft's next opinion).
+void update_opinions(State& st, StepScratch& w) {
+  if (!st.opinion.empty()) st.opinion.swap(w.opinion_next);
+  st.pairs.swap(w.pairs_next);
 }
 
 }  // namespace
@@ -614,7 +607,7 @@ void step(const Scenario& s, State& st, StepWork& work) {
   pair_stage(s, st, w, out);        // 3. per pair: geometry, arcs, attention, next opinions
   decide(s, st, w, out);            // 4. per aircraft: nominal and safe heading, mode
   integrate(s, st, w, out);         // 5. per aircraft: turn, fly, arrive
-  update_opinions(s, st, w);        // 6. per pair: the new opinions
+  update_opinions(st, w);        // 6. per pair: the new opinions
   ++st.step;
   st.time = static_cast<double>(st.step) * s.sim.dt;
 }

@@ -72,11 +72,13 @@ struct StepScratch {
   unsigned long long noise_seed = 0;             // the seed noise_key was made for
 
   // Per pair.
-  std::vector<double> z_next_i, z_next_j, zhat_next_i, zhat_next_j;  // the opinions after the step
+  // The pairs after the step: stage 3 writes each pair's (i, j) and estimates, stage 4
+  // its opinions, and stage 6 swaps the list into State::pairs instead of copying.
+  std::vector<PairState> pairs_next;
   std::vector<double> margin_i, margin_j;        // m^2/s, E5 on each side's desired heading
 
   // Per aircraft, network coupling.
-  std::vector<double> opinion_next;              // z_i after the step
+  std::vector<double> opinion_next;              // z_i after the step, swapped in by stage 6
 
   // Per chunk.
   std::vector<PairBlock> pair_blocks;  // stage 3's working arrays
