@@ -125,7 +125,7 @@ void size_arrays(const Scenario& s, const State& st, StepScratch& w, StepOutput&
   }
   Commands& c = out.commands;
   PairCommands& p = out.pair;
-  if (c.desired.size() == n && p.distance.size() == pairs) return;
+  if (c.desired.size() == n && p.distance.size() == pairs && w.pairs_next.size() == pairs) return;
   for (auto* v : {&c.desired, &c.nominal, &c.safe, &c.opinion, &c.attention, &w.to_target_x,
                   &w.to_target_y, &w.opinion_next, &w.target_x, &w.target_y, &w.speed,
                   &w.bias})

@@ -46,6 +46,28 @@ TEST(Determinism, FixedAircraftStepTheSameBitsAsCopiedEveryStep) {
   }
 }
 
+TEST(Determinism, AStepWorkThatSteppedOtherStatesStepsTheBitsOfAFreshOne) {
+  // The editor keeps its StepWork when the user resets or edits the state. The step's
+  // next-state buffers (the pairs' and, with network coupling, the aircraft's opinions)
+  // are swapped with the state's, so they hold another state's pairs when a step begins.
+  for (const Coupling coupling : {Coupling::pair, Coupling::network}) {
+    Scenario s = testing::shipped("crowds/ring-32.toml");
+    s.opinion.coupling = coupling;
+    State reference = initial_state(s), reused = reference;
+    StepWork fresh, used;
+    State other = initial_state(s);  // the same ring, 1500 steps ahead: other pairs
+    for (int k = 0; k < 1500; ++k) step(s, other, used);
+    std::size_t most_pairs = 0;
+    for (int k = 0; k < 6000; ++k) {
+      step(s, reference, fresh), step(s, reused, used);
+      if (k % 500 == 0) step(s, other, used);  // a step of another state in between
+      ASSERT_EQ(state_hash(reference), state_hash(reused)) << static_cast<int>(coupling) << " step " << k;
+      most_pairs = std::max(most_pairs, reference.pairs.size());
+    }
+    EXPECT_GT(most_pairs, 32u);  // the ring met: pairs came and went
+  }
+}
+
 TEST(Determinism, SeedsGiveDifferentStates) {
   Scenario a = testing::shipped("symmetric.toml"), b = a;
   b.sim.seed = a.sim.seed + 1;
