@@ -585,7 +585,7 @@ void integrate(const Scenario& s, State& st, StepScratch& w, const StepOutput& o
 }
 
 // ---------------------------------------------------------------------------------
-// Stage 6, per pair: the opinions and estimates of stages 3-4 become the state.
+// Stage 6: the next state that stages 3-4 wrote becomes the state.
 
 // Swapped, not copied: stages 3-4 wrote every field of every pair's next state (and,
 // with network coupling, every aircraft's next opinion).
@@ -617,7 +617,7 @@ void step(const Scenario& s, State& st, StepWork& work) {
   pair_stage(s, st, w, out);        // 3. per pair: geometry, arcs, attention, next opinions
   decide(s, st, w, out);            // 4. per aircraft: nominal and safe heading, mode
   integrate(s, st, w, out);         // 5. per aircraft: turn, fly, arrive
-  update_opinions(st, w);        // 6. per pair: the new opinions
+  update_opinions(st, w);           // 6. the pairs' next state (and opinions) swapped in
   ++st.step;
   st.time = static_cast<double>(st.step) * s.sim.dt;
 }

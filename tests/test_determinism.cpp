@@ -47,9 +47,10 @@ TEST(Determinism, FixedAircraftStepTheSameBitsAsCopiedEveryStep) {
 }
 
 TEST(Determinism, AStepWorkThatSteppedOtherStatesStepsTheBitsOfAFreshOne) {
-  // The editor keeps its StepWork when the user resets or edits the state. The step's
-  // next-state buffers (the pairs' and, with network coupling, the aircraft's opinions)
-  // are swapped with the state's, so they hold another state's pairs when a step begins.
+  // The editor keeps its StepWork when it rewinds to a keyframe and steps on from there
+  // (app/editor/live_run.cpp). The step's next-state buffers (the pairs' and, with
+  // network coupling, the aircraft's opinions) are swapped with the state's, so then
+  // they hold another state's pairs when a step begins.
   for (const Coupling coupling : {Coupling::pair, Coupling::network}) {
     Scenario s = testing::shipped("crowds/ring-32.toml");
     s.opinion.coupling = coupling;
