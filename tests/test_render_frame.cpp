@@ -65,10 +65,9 @@ void expect_glyph_colours(testing::OffscreenRenderer& o, const Scenario& s, cons
               colour_distance(corner, render::palette::grid) <= 6);
 }
 
-// Cruising at the start, blocking later (the filter alone blocks here), grey once arrived.
-void expect_filter_run_colours(int width, int height) {
-  testing::OffscreenRenderer o;
-  ASSERT_EQ(o.open(width, height), "");
+// Cruising at the start, blocking later (the filter alone blocks here), grey once arrived,
+// drawn by o, opened at width x height.
+void expect_filter_run_colours(testing::OffscreenRenderer& o, int width, int height) {
   const Scenario s = blocking(false);
   const RecordedRun run = record_run(s, 0.1);
   const Recording& rec = run.recording;
@@ -79,7 +78,11 @@ void expect_filter_run_colours(int width, int height) {
   expect_glyph_colours(o, s, rec, rec.frames() - 1, width, height);
 }
 
-TEST(RenderFrame, AircraftHaveTheirModeColourWhereTheyProject) { expect_filter_run_colours(640, 480); }
+TEST(RenderFrame, AircraftHaveTheirModeColourWhereTheyProject) {
+  testing::OffscreenRenderer o;
+  ASSERT_EQ(o.open(640, 480), "");
+  expect_filter_run_colours(o, 640, 480);
+}
 
 TEST(RenderFrame, AvoidingAircraftAreOrange) {
   testing::OffscreenRenderer o;
@@ -98,7 +101,7 @@ TEST(RenderFrame, AThumbnailDrawsItsMapWhereTheLayoutPutsIt) {
   ASSERT_EQ(o.open(320, 180), "");
   const render::Viewport scene = o.renderer->scene_viewport({0, 0, 320, 180}, render::DrawOptions{});
   EXPECT_GE(scene.height, 180 * render::kLeastSceneShare / 100);
-  expect_filter_run_colours(320, 180);
+  expect_filter_run_colours(o, 320, 180);
 }
 
 constexpr int kGoldenW = 400, kGoldenH = 300;
