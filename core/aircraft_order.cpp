@@ -156,11 +156,13 @@ void in_file_order(const StepOutput& in, const AircraftOrder& o, StepOutput& out
     const std::size_t k = by[r];
     const bool turned = named[k].turned;
     q.aircraft[r] = named[k].pair;
-    q.arc_i[r] = turned ? p.arc_j[k] : p.arc_i[k], q.arc_j[r] = turned ? p.arc_i[k] : p.arc_j[k];
-    q.attention_i[r] = turned ? p.attention_j[k] : p.attention_i[k];
-    q.attention_j[r] = turned ? p.attention_i[k] : p.attention_j[k];
-    q.bearing_rate[r] = p.bearing_rate[k];  // the same for both sides, either way round
-    q.distance[r] = p.distance[k];
+    const PairCommand& from = p.command[k];
+    PairCommand& to = q.command[r];
+    const int a = turned ? 1 : 0;  // the step's side that is the file's i
+    to.arc[0] = from.arc[a], to.arc[1] = from.arc[1 - a];
+    to.attention[0] = from.attention[a], to.attention[1] = from.attention[1 - a];
+    to.bearing_rate = from.bearing_rate;  // the same for both sides, either way round
+    to.distance = from.distance;
   }
   out.min_distance = in.min_distance, out.infeasible_count = in.infeasible_count;
 }

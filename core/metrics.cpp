@@ -26,8 +26,8 @@ Summary start_summary(const Scenario& s) {
 
 // Adds the pairs closer than too_close (m) to lost, kept sorted and unique.
 static void note_lost_pairs(const PairCommands& pc, double too_close, std::vector<AircraftPair>& lost) {
-  for (std::size_t k = 0; k < pc.distance.size(); ++k) {
-    if (!(pc.distance[k] < too_close)) continue;
+  for (std::size_t k = 0; k < pc.command.size(); ++k) {
+    if (!(pc.command[k].distance < too_close)) continue;
     const AircraftPair p = pc.aircraft[k];
     const auto at = std::lower_bound(lost.begin(), lost.end(), p);
     if (at == lost.end() || *at != p) lost.insert(at, p);

@@ -67,14 +67,15 @@ void append_frame(Recording& r, const State& st, const StepOutput* step, PairsKe
       const AircraftPair& pair = pc.aircraft[k];
       RecordedPair p;
       p.i = pair.first, p.j = pair.second;
-      p.opinion_active = pc.attention_i[k] > 0.0 || pc.attention_j[k] > 0.0;
+      const PairCommand& cmd = pc.command[k];
+      p.opinion_active = cmd.attention[0] > 0.0 || cmd.attention[1] > 0.0;
       if (kept == PairsKept::opinion_active && !p.opinion_active) continue;
       const auto it = std::lower_bound(
           st.pairs.begin(), st.pairs.end(), pair,
           [](const PairState& a, const AircraftPair& b) { return std::pair(a.i, a.j) < b; });
       if (it != st.pairs.end() && it->i == p.i && it->j == p.j)
         p.z_i = static_cast<float>(it->z[0]), p.z_j = static_cast<float>(it->z[1]);
-      p.arc_i = pc.arc_i[k], p.arc_j = pc.arc_j[k];
+      p.arc_i = cmd.arc[0], p.arc_j = cmd.arc[1];
       r.pairs.push_back(p);
     }
   } else if (kept == PairsKept::all) {

@@ -125,7 +125,7 @@ void size_arrays(const Scenario& s, const State& st, StepScratch& w, StepOutput&
   }
   Commands& c = out.commands;
   PairCommands& p = out.pair;
-  if (c.desired.size() == n && p.distance.size() == pairs && w.pairs_next.size() == pairs) return;
+  if (c.desired.size() == n && p.command.size() == pairs && w.pairs_next.size() == pairs) return;
   for (auto* v : {&c.desired, &c.nominal, &c.safe, &c.opinion, &c.attention, &w.to_target_x,
                   &w.to_target_y, &w.opinion_next, &w.target_x, &w.target_y, &w.speed,
                   &w.bias})
@@ -201,10 +201,11 @@ bool pair_geometry(const Scenario& s, const State& st, std::size_t k, std::size_
   const double dist = std::sqrt(d2), h = d2 - m.radius * m.radius;  // E4
   const double rate = d2 > 0.0 ? (rx * rvy - ry * rvx) / d2 : 0.0;  // E7
   pc.aircraft[k] = {i, j};
-  pc.distance[k] = dist;
-  pc.bearing_rate[k] = rate;
-  pc.arc_i[k].bearing = bearings[flipped];
-  pc.arc_j[k].bearing = bearings[1 - flipped];
+  PairCommand& cmd = pc.command[k];
+  cmd.distance = dist;
+  cmd.bearing_rate = rate;
+  cmd.arc[0].bearing = bearings[flipped];
+  cmd.arc[1].bearing = bearings[1 - flipped];
   blk.barrier_h[q] = h;
   blk.half_width_i[q] = half_width_cos(dist, h, vi, m.cbf_alpha);
   blk.half_width_j[q] = vj == vi ? blk.half_width_i[q] : half_width_cos(dist, h, vj, m.cbf_alpha);
@@ -224,9 +225,10 @@ void pair_opinions(const Scenario& s, const State& st, std::size_t k, std::size_
   const PairState& ps = st.pairs[k];
   const int i = ps.i, j = ps.j;
   PairState& next = w.pairs_next[k];
+  PairCommand& cmd = pc.command[k];
   next.i = i, next.j = j, next.estimate_started = op.enabled;
   if (!op.enabled) {
-    pc.attention_i[k] = pc.attention_j[k] = 0.0;
+    cmd.attention[0] = cmd.attention[1] = 0.0;
     next.z[0] = next.z[1] = next.zhat[0] = next.zhat[1] = 0.0;
     return;
   }
@@ -243,22 +245,22 @@ void pair_opinions(const Scenario& s, const State& st, std::size_t k, std::size_
   const double g_j = cbf_condition_toward(h, rx, ry, w.to_target_x[j], w.to_target_y[j],
                                           w.speed[j], m.cbf_alpha);
   w.margin_i[k] = g_i, w.margin_j[k] = g_j;
-  pc.attention_i[k] = attention(op, g_i < 0.0, pc.bearing_rate[k]);
-  pc.attention_j[k] = attention(op, g_j < 0.0, pc.bearing_rate[k]);
+  cmd.attention[0] = attention(op, g_i < 0.0, cmd.bearing_rate);
+  cmd.attention[1] = attention(op, g_j < 0.0, cmd.bearing_rate);
 
   // E11: each reads the other's opinion from its heading relative to its bearing, or
   // both from the turn of their line of sight (opinion.estimate).
   double raw_i = 0.0, raw_j = 0.0;
   if (op.estimate == Estimate::heading) {
-    raw_i = estimated_opinion(st.heading[j], pc.arc_j[k].bearing);
-    raw_j = estimated_opinion(st.heading[i], pc.arc_i[k].bearing);
+    raw_i = estimated_opinion(st.heading[j], cmd.arc[1].bearing);
+    raw_j = estimated_opinion(st.heading[i], cmd.arc[0].bearing);
   } else {
     raw_i = raw_j = rotation_estimate_from_tanh(blk.rate_ratio_tanh[q]);
   }
   if (op.estimate == Estimate::blend) {  // the heading estimate for aligned traffic
     const double w_head = blend_weight_from_cos(blk.heading_gap_cos[q]);
-    raw_i = w_head * estimated_opinion(st.heading[j], pc.arc_j[k].bearing) + (1.0 - w_head) * raw_i;
-    raw_j = w_head * estimated_opinion(st.heading[i], pc.arc_i[k].bearing) + (1.0 - w_head) * raw_j;
+    raw_i = w_head * estimated_opinion(st.heading[j], cmd.arc[1].bearing) + (1.0 - w_head) * raw_i;
+    raw_j = w_head * estimated_opinion(st.heading[i], cmd.arc[0].bearing) + (1.0 - w_head) * raw_j;
   }
   const double gain = w.estimate_gain;
   next.zhat[0] = ps.estimate_started ? low_pass(ps.zhat[0], raw_i, gain) : raw_i;
@@ -266,8 +268,8 @@ void pair_opinions(const Scenario& s, const State& st, std::size_t k, std::size_
   // The opinions themselves (E8) move in stage 4, where each aircraft knows how many
   // unsafe arcs it has (its a of E8 depends on it); network coupling keeps none per pair.
   if (op.coupling == Coupling::network) next.z[0] = next.z[1] = 0.0;
-  if (!w.guided[i]) pc.attention_i[k] = 0.0;  // flies the filter alone
-  if (!w.guided[j]) pc.attention_j[k] = 0.0;
+  if (!w.guided[i]) cmd.attention[0] = 0.0;  // flies the filter alone
+  if (!w.guided[j]) cmd.attention[1] = 0.0;
 }
 
 // Asks the cache for what pair_geometry and pair_opinions read of aircraft a.
@@ -310,10 +312,11 @@ double pair_block(const Scenario& s, const State& st, StepScratch& w, StepOutput
   double closest = kInf;
   for (std::size_t q = 0; q < n; ++q) {
     const std::size_t k = b + q;
-    out.pair.arc_i[k].half_width = blk.half_width_i[q];  // j's holds i's cos if not taken
-    out.pair.arc_j[k].half_width = speeds_differ ? blk.half_width_j[q] : blk.half_width_i[q];
+    PairCommand& cmd = out.pair.command[k];
+    cmd.arc[0].half_width = blk.half_width_i[q];  // j's holds i's cos if not taken
+    cmd.arc[1].half_width = speeds_differ ? blk.half_width_j[q] : blk.half_width_i[q];
     pair_opinions<Reordered>(s, st, k, q, blk, w, out.pair);
-    closest = std::min(closest, out.pair.distance[k]);
+    closest = std::min(closest, cmd.distance);
   }
   return closest;
 }
@@ -363,9 +366,10 @@ NetworkOpinion network_opinion(const Scenario& s, const State& st, std::size_t i
                         : w.pairs_next[k].zhat[first ? 0 : 1];
     const double margin = first ? w.margin_i[k] : w.margin_j[k];
     sum = q == begin ? zhat : sum + zhat;
-    n.attention = std::max(n.attention, first ? pc.attention_i[k] : pc.attention_j[k]);
+    const PairCommand& cmd = pc.command[k];
+    n.attention = std::max(n.attention, cmd.attention[first ? 0 : 1]);
     if (margin < least_margin || q == begin)
-      least_margin = margin, n.bearing = first ? pc.arc_i[k].bearing : pc.arc_j[k].bearing;
+      least_margin = margin, n.bearing = cmd.arc[first ? 0 : 1].bearing;
   }
   const double other = sum / static_cast<double>(end - begin);
   const double a = self_weight_for(s.opinion, threats);
@@ -384,7 +388,6 @@ void step_pair_opinions(const Scenario& s, const State& st, std::size_t i, std::
   const double a = self_weight_for(op, threats), dt = s.sim.dt;
   const bool guided = w.guided[i] != 0;
   const double bias = w.bias[i];
-  const double* const side_attention[2] = {pc.attention_i.data(), pc.attention_j.data()};
   for (int q = w.pair_offsets[i]; q < w.pair_offsets[i + 1]; ++q) {
     const int k = w.pair_index[q];
     const PairState& ps = st.pairs[k];
@@ -393,7 +396,7 @@ void step_pair_opinions(const Scenario& s, const State& st, std::size_t i, std::
     PairState& next = w.pairs_next[k];
     const double other = op.communication ? ps.z[1 - side] : next.zhat[side];
     next.z[side] =
-        guided ? z + dt * opinion_rate(op, a, z, other, side_attention[side][k], bias) : 0.0;
+        guided ? z + dt * opinion_rate(op, a, z, other, pc.command[k].attention[side], bias) : 0.0;
   }
 }
 
@@ -446,14 +449,13 @@ void decide_aircraft(const Scenario& s, const State& st, std::size_t i,
   const bool network = guided && op.coupling == Coupling::network;
   // Which side of pair k aircraft i is picks its arc and attention by index, and the
   // loop selects instead of branching: both sides and both outcomes are coin tosses.
-  const UnsafeArc* const side_arc[2] = {pc.arc_i.data(), pc.arc_j.data()};
-  const double* const side_attention[2] = {pc.attention_i.data(), pc.attention_j.data()};
   std::size_t unsafe = 0;  // arcs[0, unsafe): the non-empty arcs, in pair order
   for (int q = begin; q < end; ++q) {
     const int k = w.pair_index[q];
     const PairState& ps = st.pairs[k];
     const int side = ps.i == static_cast<int>(i) ? 0 : 1;
-    const UnsafeArc arc = side_arc[side][k];
+    const PairCommand& cmd = pc.command[k];
+    const UnsafeArc arc = cmd.arc[side];
     arcs[unsafe] = arc;  // kept only when not empty: an empty arc constrains nothing
     unsafe += arc.half_width > 0.0 ? 1 : 0;
     if (guided && !network) {
@@ -463,11 +465,11 @@ void decide_aircraft(const Scenario& s, const State& st, std::size_t i,
       strength = stronger ? std::abs(z) : strength;
       opinion = stronger ? z : opinion;
       steering_bearing = stronger ? arc.bearing : steering_bearing;
-      att = std::max(att, side_attention[side][k]);
+      att = std::max(att, cmd.attention[side]);
     }
     if (inside(arc, desired)) {
       desired_unsafe = true;
-      if (std::abs(pc.bearing_rate[k]) < s.model.blocking_rate_eps) blocking = true;
+      if (std::abs(cmd.bearing_rate) < s.model.blocking_rate_eps) blocking = true;
     }
   }
   // E8 needs the count of unsafe arcs (a crowd's a), so the opinions step after the loop.

@@ -27,22 +27,27 @@ struct Commands {
   std::vector<std::uint8_t> infeasible;  // 1: the unsafe arcs covered the whole circle
 };
 
+// One pair's quantities of the last step, packed into one cache line: stage 4 reads them
+// once for each of the pair's two aircraft, the second through the per-aircraft index,
+// so a jump to a pair costs one line, not one per quantity.
+struct alignas(64) PairCommand {
+  // Per side, [0] the pair's i and [1] its j, so that an aircraft selects its side by index.
+  UnsafeArc arc[2];                      // i's arc against j, j's against i
+  double attention[2] = {0.0, 0.0};      // 1/s, E9 of each side
+  double bearing_rate = 0.0;             // rad/s, beta_dot (the same for both sides)
+  double distance = 0.0;                 // m
+};
+
 // Per-pair quantities of the last step, pair k being the k-th pair the step found
 // (the order of State::pairs after it, sorted by (i, j)).
 struct PairCommands {
-  std::vector<AircraftPair> aircraft;    // (i, j), i < j
-  std::vector<UnsafeArc> arc_i, arc_j;   // i's arc against j and j's against i
-  std::vector<double> attention_i, attention_j;  // 1/s, E9 for each side
-  std::vector<double> bearing_rate;      // rad/s, beta_dot (the same for both sides)
-  std::vector<double> distance;          // m
+  std::vector<AircraftPair> aircraft;  // (i, j), i < j
+  std::vector<PairCommand> command;    // what the step computed for the pair
 };
 
 // Every per-pair array of p sized to `pairs`, with the step's headroom (core/headroom.h).
 inline void resize_pairs(PairCommands& p, std::size_t pairs) {
-  resize_with_headroom(p.aircraft, pairs);
-  resize_with_headroom(p.arc_i, pairs), resize_with_headroom(p.arc_j, pairs);
-  resize_with_headroom(p.attention_i, pairs), resize_with_headroom(p.attention_j, pairs);
-  resize_with_headroom(p.bearing_rate, pairs), resize_with_headroom(p.distance, pairs);
+  resize_with_headroom(p.aircraft, pairs), resize_with_headroom(p.command, pairs);
 }
 
 struct StepOutput {

@@ -81,8 +81,14 @@ Scenario listed_as(const Scenario& s, const std::vector<int>& shuffle) {
 void expect_same_output(const StepOutput& a, const StepOutput& b, int at) {
   const Commands &ca = a.commands, &cb = b.commands;
   const PairCommands &pa = a.pair, &pb = b.pair;
-  auto bearing = [](const UnsafeArc& arc) { return arc.bearing; };
-  auto half_width = [](const UnsafeArc& arc) { return arc.half_width; };
+  auto distance = [](const PairCommand& p) { return p.distance; };
+  auto rate = [](const PairCommand& p) { return p.bearing_rate; };
+  auto attention_i = [](const PairCommand& p) { return p.attention[0]; };
+  auto attention_j = [](const PairCommand& p) { return p.attention[1]; };
+  auto bearing_i = [](const PairCommand& p) { return p.arc[0].bearing; };
+  auto bearing_j = [](const PairCommand& p) { return p.arc[1].bearing; };
+  auto half_width_i = [](const PairCommand& p) { return p.arc[0].half_width; };
+  auto half_width_j = [](const PairCommand& p) { return p.arc[1].half_width; };
   const std::pair<const char*, long> checks[] = {
       {"safe", first_difference(ca.safe, cb.safe)},
       {"nominal", first_difference(ca.nominal, cb.nominal)},
@@ -92,16 +98,16 @@ void expect_same_output(const StepOutput& a, const StepOutput& b, int at) {
       {"mode", first_difference(ca.mode, cb.mode)},
       {"infeasible", first_difference(ca.infeasible, cb.infeasible)},
       {"pair aircraft", first_difference(pa.aircraft, pb.aircraft)},
-      {"distance", first_difference(pa.distance, pb.distance)},
-      {"bearing rate", first_difference(pa.bearing_rate, pb.bearing_rate)},
-      {"attention_i", first_difference(pa.attention_i, pb.attention_i)},
-      {"attention_j", first_difference(pa.attention_j, pb.attention_j)},
-      {"arc_i bearing", first_difference(field_of(pa.arc_i, bearing), field_of(pb.arc_i, bearing))},
-      {"arc_j bearing", first_difference(field_of(pa.arc_j, bearing), field_of(pb.arc_j, bearing))},
+      {"distance", first_difference(field_of(pa.command, distance), field_of(pb.command, distance))},
+      {"bearing rate", first_difference(field_of(pa.command, rate), field_of(pb.command, rate))},
+      {"attention_i", first_difference(field_of(pa.command, attention_i), field_of(pb.command, attention_i))},
+      {"attention_j", first_difference(field_of(pa.command, attention_j), field_of(pb.command, attention_j))},
+      {"arc_i bearing", first_difference(field_of(pa.command, bearing_i), field_of(pb.command, bearing_i))},
+      {"arc_j bearing", first_difference(field_of(pa.command, bearing_j), field_of(pb.command, bearing_j))},
       {"arc_i half-width",
-       first_difference(field_of(pa.arc_i, half_width), field_of(pb.arc_i, half_width))},
+       first_difference(field_of(pa.command, half_width_i), field_of(pb.command, half_width_i))},
       {"arc_j half-width",
-       first_difference(field_of(pa.arc_j, half_width), field_of(pb.arc_j, half_width))},
+       first_difference(field_of(pa.command, half_width_j), field_of(pb.command, half_width_j))},
   };
   for (const auto& [name, at_index] : checks) ASSERT_EQ(at_index, -1) << name << ", step " << at;
   ASSERT_EQ(std::memcmp(&a.min_distance, &b.min_distance, sizeof(double)), 0) << "step " << at;

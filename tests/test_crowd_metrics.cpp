@@ -30,7 +30,9 @@ StepOutput step_with(std::vector<Mode> modes, std::vector<AircraftPair> pairs,
   StepOutput out;
   out.commands.mode = modes;
   out.commands.opinion.assign(modes.size(), 0.0);
-  out.pair.aircraft = pairs, out.pair.distance = distance;
+  out.pair.aircraft = pairs;
+  out.pair.command.resize(distance.size());
+  for (std::size_t k = 0; k < distance.size(); ++k) out.pair.command[k].distance = distance[k];
   out.min_distance = distance.empty() ? kInf : *std::min_element(distance.begin(), distance.end());
   return out;
 }

@@ -25,8 +25,8 @@ TEST(Eight, EveryoneArrivesWithoutBlockingOrLossOfSeparation) {
       std::vector<int> now(n, 0);
       for (std::size_t k = 0; k < w.pair.aircraft.size(); ++k) {
         const auto [i, j] = w.pair.aircraft[k];
-        if (!inside(w.pair.arc_i[k], w.commands.desired[static_cast<std::size_t>(i)]) &&
-            !inside(w.pair.arc_j[k], w.commands.desired[static_cast<std::size_t>(j)]))
+        if (!inside(w.pair.command[k].arc[0], w.commands.desired[static_cast<std::size_t>(i)]) &&
+            !inside(w.pair.command[k].arc[1], w.commands.desired[static_cast<std::size_t>(j)]))
           continue;
         met[static_cast<std::size_t>(i)].insert(j), ++now[static_cast<std::size_t>(i)];
         met[static_cast<std::size_t>(j)].insert(i), ++now[static_cast<std::size_t>(j)];

@@ -11,6 +11,7 @@
 #include <cstdint>
 #include <cstdio>
 #include <string>
+#include <vector>
 
 #include "core/generators.h"
 #include "core/hash.h"
@@ -26,13 +27,28 @@ struct Hashes {
   std::uint64_t outputs = 0;  // FNV-1a over every step's outputs, in step order
 };
 
+// One field of every element of v, as its own array.
+template <class T, class Field>
+auto field_of(const std::vector<T>& v, const Field& field) {
+  std::vector<decltype(field(v.front()))> out;
+  out.reserve(v.size());
+  for (const T& x : v) out.push_back(field(x));
+  return out;
+}
+
 void add_outputs(const StepOutput& w, Fnv1a& f) {
   const Commands& c = w.commands;
   for (const auto* v : {&c.desired, &c.nominal, &c.safe, &c.opinion, &c.attention}) f.array(*v);
   f.array(c.mode), f.array(c.infeasible);
-  const PairCommands& p = w.pair;
-  f.array(p.arc_i), f.array(p.arc_j);
-  for (const auto* v : {&p.attention_i, &p.attention_j, &p.bearing_rate, &p.distance}) f.array(*v);
+  // The per-pair quantities field by field, each as one array (the bytes the hashes were
+  // made from when each quantity had its own array).
+  const std::vector<PairCommand>& p = w.pair.command;
+  f.array(field_of(p, [](const PairCommand& c) { return c.arc[0]; }));
+  f.array(field_of(p, [](const PairCommand& c) { return c.arc[1]; }));
+  f.array(field_of(p, [](const PairCommand& c) { return c.attention[0]; }));
+  f.array(field_of(p, [](const PairCommand& c) { return c.attention[1]; }));
+  f.array(field_of(p, [](const PairCommand& c) { return c.bearing_rate; }));
+  f.array(field_of(p, [](const PairCommand& c) { return c.distance; }));
   f.value(w.min_distance), f.value(w.infeasible_count);
 }
 
