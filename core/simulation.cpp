@@ -244,7 +244,7 @@ void pair_opinions(const Scenario& s, const State& st, std::size_t k, std::size_
                                           w.speed[i], m.cbf_alpha);
   const double g_j = cbf_condition_toward(h, rx, ry, w.to_target_x[j], w.to_target_y[j],
                                           w.speed[j], m.cbf_alpha);
-  w.margin_i[k] = g_i, w.margin_j[k] = g_j;
+  if (op.coupling == Coupling::network) w.margin_i[k] = g_i, w.margin_j[k] = g_j;  // its E10 reads them
   cmd.attention[0] = attention(op, g_i < 0.0, cmd.bearing_rate);
   cmd.attention[1] = attention(op, g_j < 0.0, cmd.bearing_rate);
 
