@@ -128,13 +128,13 @@ void rebuild_index(const FoundPairs& found, std::size_t n, std::vector<int>& off
   for_each_chunk(pool, chunks, [&](std::size_t c) {  // 3. fill
     const std::size_t b = found.begin[c], e = found.begin[c + 1];
     for_cross_into(c, b, e, [&](int k, int j) {
-      index[static_cast<std::size_t>(w.fill[static_cast<std::size_t>(j)]++)] = k;
+      index[static_cast<std::size_t>(w.fill[static_cast<std::size_t>(j)]++)] = 2 * k + 1;
     });
     int k = static_cast<int>(w.base[c]);
     for (const AircraftPair& q : found.chunk[c]) {
       const std::size_t j = static_cast<std::size_t>(q.second);
-      index[static_cast<std::size_t>(w.fill[static_cast<std::size_t>(q.first)]++)] = k;
-      if (j < e) index[static_cast<std::size_t>(w.fill[j]++)] = k;
+      index[static_cast<std::size_t>(w.fill[static_cast<std::size_t>(q.first)]++)] = 2 * k;
+      if (j < e) index[static_cast<std::size_t>(w.fill[j]++)] = 2 * k + 1;
       ++k;
     }
   });

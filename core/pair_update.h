@@ -28,11 +28,17 @@ struct PairUpdateWork {
 };
 
 // Keep the opinion state of pairs that persist, start new pairs neutral and drop the
-// rest, so st.pairs matches `found`. The index: per aircraft a, the k of the pairs
-// that involve a, in increasing k, at index[offsets[a]] to index[offsets[a + 1]];
+// rest, so st.pairs matches `found`. The index: per aircraft a, its pairs k in
+// increasing k at index[offsets[a]] to index[offsets[a + 1]], each entry 2 k + side
+// (side 0: a is the pair's i, 1: its j; index_pair and index_side take them apart);
 // rebuilt when it was not built for these pairs. Returns whether st.pairs changed.
 // pool may be null.
 bool update_pairs(const FoundPairs& found, State& st, std::vector<int>& offsets,
                   std::vector<int>& index, PairUpdateWork& w, ThreadPool* pool);
+
+// An index entry's pair k and the aircraft's side of it (0: the pair's i, 1: its j):
+// the side comes with the entry, so the step does not read the pair to find it.
+inline std::size_t index_pair(int entry) { return static_cast<std::size_t>(entry) >> 1; }
+inline int index_side(int entry) { return entry & 1; }
 
 }  // namespace sidestep

@@ -359,9 +359,9 @@ NetworkOpinion network_opinion(const Scenario& s, const State& st, std::size_t i
   n.z = st.opinion[i];
   double sum = 0.0, least_margin = kInf;
   for (int q = begin; q < end; ++q) {
-    const int k = w.pair_index[q];
+    const std::size_t k = index_pair(w.pair_index[q]);
     const PairState& ps = st.pairs[k];
-    const bool first = ps.i == static_cast<int>(i);
+    const bool first = index_side(w.pair_index[q]) == 0;
     const double zhat = s.opinion.communication ? st.opinion[static_cast<std::size_t>(first ? ps.j : ps.i)]
                         : w.pairs_next[k].zhat[first ? 0 : 1];
     const double margin = first ? w.margin_i[k] : w.margin_j[k];
@@ -389,9 +389,9 @@ void step_pair_opinions(const Scenario& s, const State& st, std::size_t i, std::
   const bool guided = w.guided[i] != 0;
   const double bias = w.bias[i];
   for (int q = w.pair_offsets[i]; q < w.pair_offsets[i + 1]; ++q) {
-    const int k = w.pair_index[q];
+    const std::size_t k = index_pair(w.pair_index[q]);
+    const int side = index_side(w.pair_index[q]);
     const PairState& ps = st.pairs[k];
-    const int side = ps.i == static_cast<int>(i) ? 0 : 1;
     const double z = ps.z[side];
     PairState& next = w.pairs_next[k];
     const double other = op.communication ? ps.z[1 - side] : next.zhat[side];
@@ -407,9 +407,9 @@ void step_pair_opinions(const Scenario& s, const State& st, std::size_t i, std::
 void sort_row_by_file_index(const State& st, std::size_t a, StepScratch& w) {
   int* const row = w.pair_index.data() + w.pair_offsets[a];
   const int length = w.pair_offsets[a + 1] - w.pair_offsets[a];
-  auto partner = [&](int k) {
-    const PairState& ps = st.pairs[static_cast<std::size_t>(k)];
-    return w.file_index[static_cast<std::size_t>(ps.i == static_cast<int>(a) ? ps.j : ps.i)];
+  auto partner = [&](int entry) {
+    const PairState& ps = st.pairs[index_pair(entry)];
+    return w.file_index[static_cast<std::size_t>(index_side(entry) == 0 ? ps.j : ps.i)];
   };
   for (int q = 1; q < length; ++q)
     for (int r = q; r > 0 && partner(row[r]) < partner(row[r - 1]); --r)
@@ -451,9 +451,9 @@ void decide_aircraft(const Scenario& s, const State& st, std::size_t i,
   // loop selects instead of branching: both sides and both outcomes are coin tosses.
   std::size_t unsafe = 0;  // arcs[0, unsafe): the non-empty arcs, in pair order
   for (int q = begin; q < end; ++q) {
-    const int k = w.pair_index[q];
+    const std::size_t k = index_pair(w.pair_index[q]);
+    const int side = index_side(w.pair_index[q]);  // from the entry: no wait for the pair's i
     const PairState& ps = st.pairs[k];
-    const int side = ps.i == static_cast<int>(i) ? 0 : 1;
     const PairCommand& cmd = pc.command[k];
     const UnsafeArc arc = cmd.arc[side];
     arcs[unsafe] = arc;  // kept only when not empty: an empty arc constrains nothing

@@ -55,7 +55,7 @@ struct StepScratch {
   FoundPairs found;                           // this step's pairs, = State::pairs (i, j)
   std::vector<AircraftPair> pairs;            // the all-pairs search's list (found points in)
   std::vector<std::uint8_t> pairs_arrived;    // State::arrived when pairs were found (all-pairs)
-  std::vector<int> pair_offsets, pair_index;  // per aircraft: its pairs (CSR)
+  std::vector<int> pair_offsets, pair_index;  // per aircraft: its pairs (CSR), entries 2 k + side
   PairUpdateWork pair_update;                 // scratch of update_pairs
   BroadPhase broad_phase;                     // used when model.sensing_radius is finite
 

@@ -67,8 +67,8 @@ TEST(PairUpdate, ChunksGiveTheSameStatesAndIndex) {
   // The index against a direct listing of each aircraft's pairs.
   std::vector<std::vector<int>> direct(static_cast<std::size_t>(n));
   for (std::size_t k = 0; k < one.pairs.size(); ++k) {
-    direct[static_cast<std::size_t>(one.pairs[k].i)].push_back(static_cast<int>(k));
-    direct[static_cast<std::size_t>(one.pairs[k].j)].push_back(static_cast<int>(k));
+    direct[static_cast<std::size_t>(one.pairs[k].i)].push_back(2 * static_cast<int>(k));
+    direct[static_cast<std::size_t>(one.pairs[k].j)].push_back(2 * static_cast<int>(k) + 1);
   }
   for (std::size_t a = 0; a < direct.size(); ++a) {
     const std::vector<int> row(one.index.begin() + one.offsets[a], one.index.begin() + one.offsets[a + 1]);
@@ -93,7 +93,9 @@ TEST(PairUpdate, ReportsWhetherThePairsChanged) {
   EXPECT_FALSE(update_pairs(found, st, offsets, index, w, nullptr));
   EXPECT_EQ(st.pairs[1].z[1], 0.5);
   EXPECT_EQ(offsets, (std::vector<int>{0, 2, 3, 4, 6}));
-  EXPECT_EQ(index, (std::vector<int>{0, 1, 0, 2, 1, 2}));
+  EXPECT_EQ(index, (std::vector<int>{0, 2, 1, 4, 3, 5}));  // 2 k + side
+  EXPECT_EQ(index_pair(index[5]), 2u);
+  EXPECT_EQ(index_side(index[5]), 1);
 }
 
 // The step's per-pair arrays grow with a quarter of headroom, so a pair count that
