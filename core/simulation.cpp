@@ -266,8 +266,11 @@ void pair_opinions(const Scenario& s, const State& st, std::size_t k, std::size_
   next.zhat[0] = ps.estimate_started ? low_pass(ps.zhat[0], raw_i, gain) : raw_i;
   next.zhat[1] = ps.estimate_started ? low_pass(ps.zhat[1], raw_j, gain) : raw_j;
   // The opinions themselves (E8) move in stage 4, where each aircraft knows how many
-  // unsafe arcs it has (its a of E8 depends on it); network coupling keeps none per pair.
-  if (op.coupling == Coupling::network) next.z[0] = next.z[1] = 0.0;
+  // unsafe arcs it has (its a of E8 depends on it); until then the next state holds
+  // those before the step, so that stage 4 reads and writes one record per pair side
+  // (each aircraft its own side). Network coupling keeps none per pair.
+  const bool per_pair = op.coupling == Coupling::pair;
+  next.z[0] = per_pair ? ps.z[0] : 0.0, next.z[1] = per_pair ? ps.z[1] : 0.0;
   if (!w.guided[i]) cmd.attention[0] = 0.0;  // flies the filter alone
   if (!w.guided[j]) cmd.attention[1] = 0.0;
 }
@@ -391,10 +394,11 @@ void step_pair_opinions(const Scenario& s, const State& st, std::size_t i, std::
   for (int q = w.pair_offsets[i]; q < w.pair_offsets[i + 1]; ++q) {
     const std::size_t k = index_pair(w.pair_index[q]);
     const int side = index_side(w.pair_index[q]);
-    const PairState& ps = st.pairs[k];
-    const double z = ps.z[side];
     PairState& next = w.pairs_next[k];
-    const double other = op.communication ? ps.z[1 - side] : next.zhat[side];
+    const double z = next.z[side];  // before the step: stage 3 copied it (pair_opinions)
+    // The other side's opinion (communication) from the state: its aircraft may have
+    // stepped it in pairs_next already.
+    const double other = op.communication ? st.pairs[k].z[1 - side] : next.zhat[side];
     next.z[side] =
         guided ? z + dt * opinion_rate(op, a, z, other, pc.command[k].attention[side], bias) : 0.0;
   }
@@ -404,11 +408,11 @@ void step_pair_opinions(const Scenario& s, const State& st, std::size_t i, std::
 // step in file order lists them in (its pairs are sorted by file index), when the
 // aircraft are stepped in another order. Rows stay sorted until the index is rebuilt,
 // so insertion sort mostly compares; decide_aircraft reads these pairs next anyway.
-void sort_row_by_file_index(const State& st, std::size_t a, StepScratch& w) {
+void sort_row_by_file_index(std::size_t a, StepScratch& w) {
   int* const row = w.pair_index.data() + w.pair_offsets[a];
   const int length = w.pair_offsets[a + 1] - w.pair_offsets[a];
   auto partner = [&](int entry) {
-    const PairState& ps = st.pairs[index_pair(entry)];
+    const PairState& ps = w.pairs_next[index_pair(entry)];  // (i, j) as in st.pairs
     return w.file_index[static_cast<std::size_t>(index_side(entry) == 0 ? ps.j : ps.i)];
   };
   for (int q = 1; q < length; ++q)
@@ -439,7 +443,7 @@ void decide_aircraft(const Scenario& s, const State& st, std::size_t i,
     c.mode[i] = Mode::cruising, c.infeasible[i] = 0;
     return;
   }
-  if (!w.file_index.empty() && end - begin > 1) sort_row_by_file_index(st, i, w);
+  if (!w.file_index.empty() && end - begin > 1) sort_row_by_file_index(i, w);
   double opinion = 0.0, strength = -1.0, att = 0.0;
   double steering_bearing = 0.0;  // rad, to the other aircraft of the strongest-opinion pair
   bool desired_unsafe = false, blocking = false;
@@ -453,14 +457,13 @@ void decide_aircraft(const Scenario& s, const State& st, std::size_t i,
   for (int q = begin; q < end; ++q) {
     const std::size_t k = index_pair(w.pair_index[q]);
     const int side = index_side(w.pair_index[q]);  // from the entry: no wait for the pair's i
-    const PairState& ps = st.pairs[k];
     const PairCommand& cmd = pc.command[k];
     const UnsafeArc arc = cmd.arc[side];
     arcs[unsafe] = arc;  // kept only when not empty: an empty arc constrains nothing
     unsafe += arc.half_width > 0.0 ? 1 : 0;
     if (guided && !network) {
       // |tanh(kz z)| grows with |z|: compare |z| and take tanh once, for the winner.
-      const double z = ps.z[side];
+      const double z = w.pairs_next[k].z[side];  // before the step (pair_opinions copied it)
       const bool stronger = std::abs(z) > strength;
       strength = stronger ? std::abs(z) : strength;
       opinion = stronger ? z : opinion;

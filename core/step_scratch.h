@@ -72,8 +72,9 @@ struct StepScratch {
   unsigned long long noise_seed = 0;             // the seed noise_key was made for
 
   // Per pair.
-  // The pairs after the step: stage 3 writes each pair's (i, j) and estimates, stage 4
-  // its opinions, and stage 6 swaps the list into State::pairs instead of copying.
+  // The pairs after the step: stage 3 writes each pair's (i, j), estimates and its
+  // opinions before the step, stage 4 replaces each side's opinion by the stepped one,
+  // and stage 6 swaps the list into State::pairs instead of copying.
   std::vector<PairState> pairs_next;
   std::vector<double> margin_i, margin_j;        // m^2/s, E5 on each side's desired heading
 
