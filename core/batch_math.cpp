@@ -2,6 +2,11 @@
 
 #include <sleef.h>
 
+#include <cmath>
+#if defined(__x86_64__)
+#include <emmintrin.h>
+#endif
+
 #include "batch_math_avx.h"
 
 namespace sidestep {
@@ -81,6 +86,26 @@ void batch_atan2(const double* y, const double* x, double* out, std::size_t n) {
 void batch_cos(const double* angle, double* out, std::size_t n) { SIDESTEP_SLEEF_UNARY(cos)(angle, out, n); }
 void batch_acos(const double* x, double* out, std::size_t n) { SIDESTEP_SLEEF_UNARY(acos)(x, out, n); }
 void batch_tanh(const double* x, double* out, std::size_t n) { SIDESTEP_SLEEF_UNARY(tanh)(x, out, n); }
+
+void batch_normalise(double* x, double* y, std::size_t n) {
+  std::size_t k = 0;
+#if defined(__x86_64__)
+  const __m128d zero = _mm_setzero_pd(), one = _mm_set1_pd(1.0);
+  for (; k + 2 <= n; k += 2) {
+    const __m128d gx = _mm_loadu_pd(x + k), gy = _mm_loadu_pd(y + k);
+    const __m128d len = _mm_sqrt_pd(_mm_add_pd(_mm_mul_pd(gx, gx), _mm_mul_pd(gy, gy)));
+    const __m128d some = _mm_cmpgt_pd(len, zero);  // all ones where len > 0
+    const __m128d divisor = _mm_or_pd(_mm_and_pd(some, len), _mm_andnot_pd(some, one));
+    _mm_storeu_pd(x + k, _mm_and_pd(some, _mm_div_pd(gx, divisor)));  // else +0
+    _mm_storeu_pd(y + k, _mm_and_pd(some, _mm_div_pd(gy, divisor)));
+  }
+#endif
+  for (; k < n; ++k) {
+    const double len = std::sqrt(x[k] * x[k] + y[k] * y[k]);
+    x[k] = len > 0.0 ? x[k] / len : 0.0;
+    y[k] = len > 0.0 ? y[k] / len : 0.0;
+  }
+}
 
 double portable_exp(double x) { return Sleef_expd1_u10purec(x); }
 double portable_log(double x) { return Sleef_logd1_u10purec(x); }

@@ -159,12 +159,11 @@ void desired_headings(const Scenario& s, const State& st, StepScratch& w, StepOu
     }
     batch_atan2(w.to_target_y.data() + b, w.to_target_x.data() + b,
                 out.commands.desired.data() + b, e - b);
+    batch_normalise(w.to_target_x.data() + b, w.to_target_y.data() + b, e - b);
+    double* const desired = out.commands.desired.data();  // an arrived aircraft: its heading
     for (std::size_t i = b; i < e; ++i) {
-      const double gx = w.to_target_x[i], gy = w.to_target_y[i];
-      const double len = std::sqrt(gx * gx + gy * gy);
-      if (st.arrived[i]) out.commands.desired[i] = st.heading[i];
-      w.to_target_x[i] = len > 0.0 ? gx / len : 0.0;
-      w.to_target_y[i] = len > 0.0 ? gy / len : 0.0;
+      const double kept = st.heading[i], computed = desired[i];
+      desired[i] = st.arrived[i] ? kept : computed;
     }
   });
 }

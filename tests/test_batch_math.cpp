@@ -1,4 +1,4 @@
-// The batched atan2, sincos, cos, acos and tanh behind the step (core/batch_math.h): accurate to the
+// The batched atan2, sincos, cos, acos, tanh and normalisation behind the step (core/batch_math.h): accurate to the
 // documented 3.5 ulp, and the same bits whatever the batch length, the offset into the
 // arrays or the CPU path, which thread-count and aircraft-order independence rely on.
 #include <gtest/gtest.h>
@@ -100,6 +100,34 @@ TEST(BatchMath, SameBitsForEveryLengthAndOffset) {
     ASSERT_TRUE(same_bits(batch_atan2_one(in.y[k], in.x[k]), whole[k])) << k;
     ASSERT_TRUE(same_bits(batch_sincos_one(in.x[k]).sin, s_whole[k])) << k;
   }
+}
+
+// The two-lane normalisation against the plain scalar formula, bit for bit, for every
+// length and offset: both lanes and the odd last element, zeros, NaN, tiny offsets
+// (whose squares underflow the same way in both) and large ones.
+TEST(BatchMath, NormaliseGivesTheScalarBitsForEveryLengthAndOffset) {
+  Inputs in = inputs(1'000);
+  in.x[3] = in.y[3] = 0.0, in.x[4] = -0.0, in.y[4] = 0.0;
+  in.x[5] = NAN, in.y[6] = NAN, in.x[7] = 1e150, in.y[7] = 0.0, in.y[8] = -1e-200, in.x[8] = 3e-200;
+  const std::size_t n = in.x.size();
+  std::vector<double> ux(n), uy(n);
+  for (std::size_t k = 0; k < n; ++k) {
+    const double len = std::sqrt(in.x[k] * in.x[k] + in.y[k] * in.y[k]);
+    ux[k] = len > 0.0 ? in.x[k] / len : 0.0;
+    uy[k] = len > 0.0 ? in.y[k] / len : 0.0;
+  }
+  for (std::size_t piece : {1, 2, 3, 5, 64, 1000}) {
+    for (std::size_t offset : {0, 1}) {
+      std::vector<double> x = in.x, y = in.y;
+      for (std::size_t b = offset; b < n; b += piece)
+        batch_normalise(&x[b], &y[b], std::min(piece, n - b));
+      for (std::size_t k = offset; k < n; ++k)
+        ASSERT_TRUE(same_bits(x[k], ux[k]) && same_bits(y[k], uy[k]))
+            << "piece " << piece << " offset " << offset << " element " << k;
+    }
+  }
+  EXPECT_TRUE(same_bits(ux[3], 0.0) && same_bits(uy[5], 0.0));  // zero length, NaN: +0
+  EXPECT_EQ(ux[7], 1.0);  // (1e150, 0): its square still fits
 }
 
 #if defined(__x86_64__)
