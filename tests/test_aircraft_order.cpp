@@ -15,6 +15,7 @@
 #include "core/rng.h"
 #include "core/run.h"
 #include "core/simulation.h"
+#include "field_of.h"
 
 namespace sidestep {
 namespace {
@@ -61,13 +62,6 @@ long first_difference(const std::vector<T>& a, const std::vector<T>& b) {
   for (std::size_t k = 0; k < a.size(); ++k)
     if (std::memcmp(&a[k], &b[k], sizeof(T)) != 0) return static_cast<long>(k);
   return -1;
-}
-
-template <class T, class Field>
-std::vector<double> field_of(const std::vector<T>& v, const Field& field) {
-  std::vector<double> out;
-  for (const T& x : v) out.push_back(field(x));
-  return out;
 }
 
 // s with the file's aircraft shuffle[0], shuffle[1], ... listed first, second, ...

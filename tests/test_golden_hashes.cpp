@@ -17,6 +17,7 @@
 #include "core/hash.h"
 #include "core/run.h"
 #include "core/simulation.h"
+#include "field_of.h"
 #include "scenario_fixture.h"
 
 namespace sidestep {
@@ -26,15 +27,6 @@ struct Hashes {
   std::uint64_t state = 0;    // state_hash after the steps
   std::uint64_t outputs = 0;  // FNV-1a over every step's outputs, in step order
 };
-
-// One field of every element of v, as its own array.
-template <class T, class Field>
-auto field_of(const std::vector<T>& v, const Field& field) {
-  std::vector<decltype(field(v.front()))> out;
-  out.reserve(v.size());
-  for (const T& x : v) out.push_back(field(x));
-  return out;
-}
 
 void add_outputs(const StepOutput& w, Fnv1a& f) {
   const Commands& c = w.commands;
