@@ -26,6 +26,11 @@ void print_summary(std::FILE* to, const Summary& s) {
   std::fprintf(to, "  arrived %zu of %zu, longest blocking spell %.2f s, pairs that lost separation %zu, "
                "infeasible aircraft-steps %lld\n", arrived, s.aircraft.size(), s.longest_blocking,
                s.lost_pairs.size(), static_cast<long long>(s.infeasible_steps));
+  if (s.longest_blocking_aircraft >= 0) {  // where to look closer
+    const AircraftSummary& a = s.aircraft[static_cast<std::size_t>(s.longest_blocking_aircraft)];
+    std::fprintf(to, "  the longest spell: %s (aircraft %d) from %.2f s (sidestep inspect --longest)\n",
+                 a.name.c_str(), a.id, a.longest_blocking_start.value_or(0.0));
+  }
   if (arrived < s.aircraft.size())
     std::fprintf(to, "  NOT FINISHED: %zu aircraft still flying when sim.duration stopped the run at "
                  "%.2f s (a jam, or too short a duration)\n", s.aircraft.size() - arrived, s.time);

@@ -31,6 +31,11 @@ CrowdRow crowd_row(const std::string& case_name, const Scenario& s, const Summar
   r.loss_pairs = static_cast<std::int64_t>(summary.lost_pairs.size());
   r.closest = summary.min_separation;
   r.longest_blocking = summary.longest_blocking;
+  r.longest_blocking_aircraft = summary.longest_blocking_aircraft;
+  r.longest_blocking_start =
+      r.longest_blocking_aircraft >= 0
+          ? *summary.aircraft[static_cast<std::size_t>(r.longest_blocking_aircraft)].longest_blocking_start
+          : nan;
   r.infeasible = summary.infeasible_steps;
   r.time = summary.time;
   r.wall = wall;
@@ -75,6 +80,10 @@ nlohmann::json crowd_rows_json(const std::vector<CrowdRow>& rows) {
                     {"separation_loss_pairs", r.loss_pairs},
                     {"min_separation", number(r.closest)},
                     {"longest_blocking", r.longest_blocking},
+                    {"longest_blocking_aircraft", r.longest_blocking_aircraft >= 0
+                                                      ? nlohmann::json(r.longest_blocking_aircraft)
+                                                      : nlohmann::json(nullptr)},
+                    {"longest_blocking_start", number(r.longest_blocking_start)},
                     {"infeasible_steps", r.infeasible},
                     {"time", r.time},
                     {"ns_per_aircraft_step", number(r.ns_per_aircraft_step)},

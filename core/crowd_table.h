@@ -23,6 +23,8 @@ struct CrowdRow {
   std::int64_t loss_pairs = 0;      // distinct pairs that ever were
   double closest = 0.0;             // m, closest approach of any pair
   double longest_blocking = 0.0;    // s, longest unbroken blocking spell of any aircraft
+  int longest_blocking_aircraft = -1;  // whose; -1: nobody blocked
+  double longest_blocking_start = 0.0; // s, when it began (NaN: nobody blocked)
   std::int64_t infeasible = 0;      // aircraft-steps whose unsafe arcs covered the circle
   double time = 0.0;                // s, simulated time when the run stopped
   double ns_per_aircraft_step = 0.0;  // wall time over aircraft x steps

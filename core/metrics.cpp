@@ -45,9 +45,16 @@ void accumulate(const Scenario& s, const StepOutput& step, Summary& out) {
       case Mode::avoiding: a.time_avoiding += dt; break;
       case Mode::blocking: a.time_blocking += dt; break;
     }
-    a.blocking_spell = c.mode[i] == Mode::blocking ? a.blocking_spell + dt : 0.0;
-    a.longest_blocking = std::max(a.longest_blocking, a.blocking_spell);
-    out.longest_blocking = std::max(out.longest_blocking, a.longest_blocking);
+    if (c.mode[i] == Mode::blocking) {
+      if (a.blocking_spell == 0.0) a.blocking_spell_start = static_cast<double>(out.steps) * dt;
+      a.blocking_spell += dt;
+      if (a.blocking_spell > a.longest_blocking || !a.longest_blocking_start)
+        a.longest_blocking = a.blocking_spell, a.longest_blocking_start = a.blocking_spell_start;
+      if (a.longest_blocking > out.longest_blocking)
+        out.longest_blocking = a.longest_blocking, out.longest_blocking_aircraft = static_cast<int>(i);
+    } else {
+      a.blocking_spell = 0.0;
+    }
     a.path_length += aircraft_speed(s, i) * dt;
     a.final_opinion = c.opinion[i];
   }

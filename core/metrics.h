@@ -22,7 +22,11 @@ struct AircraftSummary {
   double time_cruising = 0.0, time_avoiding = 0.0, time_blocking = 0.0;  // s
   double final_opinion = 0.0;  // z steering it on its last flying step
   double longest_blocking = 0.0;  // s, its longest unbroken spell in blocking mode
-  double blocking_spell = 0.0;    // s, the spell still running (while accumulating)
+  // s, when that spell began (the time of its first step, the first of equal spells);
+  // empty if it never blocked
+  std::optional<double> longest_blocking_start;
+  double blocking_spell = 0.0;        // s, the spell still running (while accumulating)
+  double blocking_spell_start = 0.0;  // s, when it began
 };
 
 struct Summary {
@@ -39,6 +43,7 @@ struct Summary {
   std::int64_t infeasible_steps = 0;  // aircraft-steps whose unsafe arcs covered the circle
   std::vector<AircraftPair> lost_pairs;  // pairs (i < j) ever closer than radius - tolerance, sorted
   double longest_blocking = 0.0;      // s, the longest spell of any aircraft
+  int longest_blocking_aircraft = -1; // whose (the first to reach it); -1: nobody blocked
   std::vector<AircraftSummary> aircraft;
   std::vector<std::string> warnings;
 };

@@ -20,6 +20,13 @@ nlohmann::json summary_json(const Summary& s) {
   j["infeasible_steps"] = s.infeasible_steps;
   j["separation_loss_pairs"] = s.lost_pairs.size();
   j["longest_blocking"] = s.longest_blocking;
+  // Whose spell it is and when it began (null when nobody blocked): where to look, with
+  // sidestep inspect --longest or the editor.
+  const bool blocked = s.longest_blocking_aircraft >= 0;
+  j["longest_blocking_aircraft"] = blocked ? nlohmann::json(s.longest_blocking_aircraft) : nlohmann::json(nullptr);
+  j["longest_blocking_start"] =
+      blocked ? nlohmann::json(*s.aircraft[static_cast<std::size_t>(s.longest_blocking_aircraft)].longest_blocking_start)
+              : nlohmann::json(nullptr);
   j["aircraft"] = nlohmann::json::array();
   for (const AircraftSummary& a : s.aircraft) {
     j["aircraft"].push_back({
@@ -34,6 +41,8 @@ nlohmann::json summary_json(const Summary& s) {
         {"time_blocking", a.time_blocking},
         {"final_opinion", a.final_opinion},
         {"longest_blocking", a.longest_blocking},
+        {"longest_blocking_start", a.longest_blocking_start ? nlohmann::json(*a.longest_blocking_start)
+                                                            : nlohmann::json(nullptr)},
     });
   }
   j["warnings"] = s.warnings;

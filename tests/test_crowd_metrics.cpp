@@ -10,6 +10,7 @@
 #include "core/crowd_table.h"
 #include "core/metrics.h"
 #include "core/run.h"
+#include "core/summary_json.h"
 #include "scenario_fixture.h"
 
 namespace sidestep {
@@ -50,6 +51,37 @@ TEST(CrowdMetrics, LongestBlockingIsTheLongestUnbrokenSpell) {
   EXPECT_EQ(sum.aircraft[2].longest_blocking, 0.0);
   EXPECT_NEAR(sum.longest_blocking, 4 * s.sim.dt, 1e-12);
   EXPECT_NEAR(sum.aircraft[0].time_blocking, 5 * s.sim.dt, 1e-12);  // the total counts both spells
+  // Where each longest spell began, and whose is the run's: aircraft 0's at step 0,
+  // aircraft 1's also at step 0, and aircraft 1 reached the run's longest first.
+  ASSERT_TRUE(sum.aircraft[0].longest_blocking_start.has_value());
+  EXPECT_EQ(*sum.aircraft[0].longest_blocking_start, 0.0);
+  EXPECT_EQ(*sum.aircraft[1].longest_blocking_start, 0.0);
+  EXPECT_FALSE(sum.aircraft[2].longest_blocking_start.has_value());
+  EXPECT_EQ(sum.longest_blocking_aircraft, 1);
+}
+
+TEST(CrowdMetrics, TheLongestSpellStartsWhereItsFirstStepIsAndTheFirstOfEqualSpellsCounts) {
+  const Scenario s = three_aircraft();
+  Summary sum = start_summary(s);
+  const Mode c = Mode::cruising, b = Mode::blocking;
+  // Aircraft 0: a spell of 2 at step 1, one of 3 at step 4, one of 3 at step 8.
+  // Aircraft 2: a spell of 3 at step 6, equal to aircraft 0's but reached later.
+  const std::vector<std::vector<Mode>> steps = {{c, c, c}, {b, c, c}, {b, c, c}, {c, c, c},
+                                                {b, c, c}, {b, c, c}, {b, c, b}, {c, c, b},
+                                                {b, c, b}, {b, c, c}, {b, c, c}, {c, c, c}};
+  for (const auto& m : steps) accumulate(s, step_with(m, {}, {}), sum);
+  const double dt = s.sim.dt;
+  EXPECT_NEAR(sum.aircraft[0].longest_blocking, 3 * dt, 1e-12);
+  EXPECT_NEAR(*sum.aircraft[0].longest_blocking_start, 4 * dt, 1e-12);
+  EXPECT_NEAR(*sum.aircraft[2].longest_blocking_start, 6 * dt, 1e-12);
+  EXPECT_EQ(sum.longest_blocking_aircraft, 0);
+  const nlohmann::json j = outputs::summary_json(sum);
+  EXPECT_EQ(j["longest_blocking_aircraft"], 0);
+  EXPECT_NEAR(j["longest_blocking_start"].get<double>(), 4 * dt, 1e-12);
+  EXPECT_TRUE(j["aircraft"][1]["longest_blocking_start"].is_null());
+  const CrowdRow r = crowd_row("three", s, sum, 1.0);
+  EXPECT_EQ(r.longest_blocking_aircraft, 0);
+  EXPECT_NEAR(r.longest_blocking_start, 4 * dt, 1e-12);
 }
 
 TEST(CrowdMetrics, LostPairsAreCountedOnceEach) {
