@@ -90,4 +90,36 @@ FilterResult filter_union(std::span<const UnsafeArc> arcs, double theta_nom) {
   return {best, true, true};
 }
 
+std::vector<HeadingInterval> free_headings(std::span<const UnsafeArc> arcs) {
+  constexpr double kTwoPi = 2.0 * kPi;
+  struct Span {
+    double from, to;  // rad, unwrapped, from the origin: the arc is the open (from, to)
+  };
+  std::vector<Span> spans;
+  double origin = 0.0;  // rad, the start of the first arc: every span is measured from it
+  for (const UnsafeArc& a : arcs) {
+    if (!(a.half_width > 0.0)) continue;
+    if (spans.empty()) origin = a.bearing - a.half_width;
+    const double from = std::fmod(std::fmod(a.bearing - a.half_width - origin, kTwoPi) + kTwoPi, kTwoPi);
+    spans.push_back({from, from + 2.0 * a.half_width});
+  }
+  if (spans.empty()) return {{-kPi, kPi}};
+  std::sort(spans.begin(), spans.end(), [](const Span& a, const Span& b) { return a.from < b.from; });
+  std::vector<Span> gaps;  // closed, from the origin
+  double covered_to = spans.front().to;
+  for (std::size_t k = 1; k < spans.size(); ++k) {
+    if (spans[k].from >= covered_to) gaps.push_back({covered_to, spans[k].from});  // = : one heading
+    covered_to = std::max(covered_to, spans[k].to);
+  }
+  if (covered_to <= kTwoPi) gaps.push_back({covered_to, kTwoPi});  // up to the first arc's start
+  // An arc that runs past a full turn covers the first gaps again.
+  const double over = covered_to - kTwoPi;
+  std::vector<HeadingInterval> out;
+  for (const Span& g : gaps) {
+    if (g.to < over) continue;
+    out.push_back({wrap(origin + std::max(g.from, over)), wrap(origin + g.to)});
+  }
+  return out;
+}
+
 }  // namespace sidestep

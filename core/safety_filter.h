@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <span>
+#include <vector>
 
 #include "angles.h"
 #include "batch_math.h"
@@ -74,6 +75,16 @@ inline FilterResult filter_many(std::span<const UnsafeArc> arcs, double theta_no
   const double th = arcs.empty() ? theta_nom : filter_one(arcs[0], theta_nom);
   return {th, th != theta_nom, true};
 }
+
+// The headings outside every arc, as closed intervals running counter-clockwise from
+// `from` to `to` (rad, in [-pi, pi); from == to is one heading), counter-clockwise from
+// where the first non-empty arc starts; none when the arcs cover the circle, and
+// {-pi, pi} (every heading) when no arc is non-empty. For reading a crowd
+// (sidestep inspect): the filter itself needs only the nearest free heading.
+struct HeadingInterval {
+  double from = 0.0, to = 0.0;  // rad
+};
+std::vector<HeadingInterval> free_headings(std::span<const UnsafeArc> arcs);
 
 // Strictly inside the open arc (the filter's boundary headings are safe).
 inline bool inside(const UnsafeArc& arc, double theta) {
