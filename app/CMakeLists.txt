@@ -36,6 +36,7 @@ add_executable(sidestep
   cmd_bench.cpp
   cmd_bifurcation.cpp
   cmd_crowds.cpp
+  cmd_inspect.cpp
   cmd_keys.cpp
   cmd_map.cpp
   cmd_render.cpp

@@ -18,5 +18,6 @@ int map_command(const Args& args);
 int reproduce_command(const Args& args);
 int keys_command(const Args& args);
 int crowds_command(const Args& args);
+int inspect_command(const Args& args);
 
 }  // namespace sidestep::app

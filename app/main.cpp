@@ -25,6 +25,7 @@ constexpr Command kCommands[] = {
     {"reproduce", sidestep::app::reproduce_command, "rerun the paper's experiments, write a report"},
     {"bifurcation", sidestep::app::bifurcation_command, "equilibria of the opinion dynamics vs attention"},
     {"crowds", sidestep::app::crowds_command, "the conflict benchmark set: rings, streams, dense airspace"},
+    {"inspect", sidestep::app::inspect_command, "one aircraft step by step: its neighbours' arcs, free headings"},
     {"bench", sidestep::app::bench_command, "time the step on a dense crowd"},
     {"keys", sidestep::app::keys_command, "every scenario key: unit, default, rule, meaning"},
 };

@@ -11,6 +11,7 @@ add_library(sidestep_core STATIC
   encounters.cpp
   generators.cpp
   hash.cpp
+  inspect.cpp
   map_grid.cpp
   metrics.cpp
   normal_batch.cpp

@@ -10,6 +10,8 @@ add_executable(sidestep_tests
   test_cli_outputs.cpp
   test_cli_messages.cpp
   test_crowds_cli.cpp
+  test_free_headings.cpp
+  test_inspect_cli.cpp
   test_commands_repro.cpp
   test_crowd_metrics.cpp
   test_determinism.cpp

@@ -1,0 +1,236 @@
+// sidestep inspect SCENARIO: one aircraft step by step, with its neighbours' arcs.
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <optional>
+#include <ostream>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "commands.h"
+#include "core/inspect.h"
+#include "core/run.h"
+#include "core/scenario_io.h"
+#include "core/simulation.h"
+#include "options.h"
+#include "output_files.h"
+#include "output_note.h"
+#include "progress_bar.h"
+#include "run_progress.h"
+#include "scenario_options.h"
+
+namespace sidestep::app {
+
+namespace {
+
+constexpr const char* kHelp = R"(usage: sidestep inspect SCENARIO (--aircraft A [--time T] | --longest) [options]
+
+Fly the scenario and print, for each step of a window, what one aircraft saw and
+decided: its mode (Def. 1), desired, nominal and safe headings, the opinion that
+steered it, the headings its unsafe arcs leave free, and for every neighbour the
+pair found (nearest first) the distance, bearing, the arc's half-width, whether
+the arc covers the desired heading, the line of sight's rate beta_dot, whether
+the pair blocks (covers with |beta_dot| < model.blocking_rate_eps), the
+neighbour's heading and the aircraft's opinion z, estimate zhat and attention u
+about the pair after the step. Angles in rad, counter-clockwise from +x.
+
+options:
+  --aircraft A             the aircraft: its index (from 0, as in run --json) or name
+  --time T                 the window's first step (s, default 0)
+  --duration D             the window's length (s, default 0.1)
+  --longest                the longest blocking spell of the run (of --aircraft A if
+                           given), from the step before it to the step after it;
+                           runs the scenario twice
+  --every K                every K-th step of the window (default 1)
+  --no-opinion             the safety filter alone
+  --seed N                 override sim.seed
+  --set SECTION.KEY=VALUE  override a value of the file (repeatable)
+  --max-work N             accept up to N aircraft-steps (default 1e10)
+  --json FILE              the rows as JSON ('-' is standard output)
+  --quiet                  no table on stdout, no progress or "wrote" lines on stderr
+  --help                   this text
+
+At most 10000 rows. A window past the run's end (everyone arrived, or sim.duration)
+is cut there.
+
+exit codes: 0 success, 2 bad usage or input.
+)";
+
+constexpr long kMaxRows = 10000;
+
+// The aircraft named by --aircraft: an index from 0 or a name.
+int aircraft_named(const Scenario& s, const std::string& file, const std::string& given) {
+  const std::size_t n = s.aircraft.size();
+  for (std::size_t i = 0; i < n; ++i)
+    if (s.aircraft[i].name == given) return static_cast<int>(i);
+  char* end = nullptr;
+  const long index = std::strtol(given.c_str(), &end, 10);
+  if (!given.empty() && *end == '\0' && index >= 0 && static_cast<std::size_t>(index) < n)
+    return static_cast<int>(index);
+  throw UsageError{"--aircraft: " + file + " has no aircraft '" + given + "' (names, or indices 0 to " +
+                   std::to_string(n - 1) + ")"};
+}
+
+std::string angle(double rad) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%+.3f", rad);
+  return b;
+}
+
+void print_view(std::FILE* to, const Scenario& s, const AircraftView& v) {
+  std::fprintf(to, "t = %.2f s  aircraft %d (%s): %s%s  heading %s  desired %s  nominal %s  safe %s  z %+.2f  u %.2f\n",
+               v.time, v.id, s.aircraft[static_cast<std::size_t>(v.id)].name.c_str(), mode_name(v.mode),
+               v.infeasible ? " (infeasible)" : "", angle(v.heading).c_str(), angle(v.desired).c_str(),
+               angle(v.nominal).c_str(), angle(v.safe).c_str(), v.opinion, v.attention);
+  std::fprintf(to, "  free headings:");
+  if (v.free.empty()) std::fprintf(to, " none (the arcs cover the circle)");
+  for (const HeadingInterval& f : v.free) std::fprintf(to, " [%s, %s]", angle(f.from).c_str(), angle(f.to).c_str());
+  std::fprintf(to, "\n");
+  if (v.neighbours.empty()) return;
+  std::fprintf(to, "  %-18s %6s %8s %8s %6s %9s %5s %8s %6s %6s %6s\n", "neighbour", "dist", "bearing",
+               "half-w", "covers", "beta_dot", "blocks", "heading", "z", "zhat", "u");
+  for (const NeighbourView& n : v.neighbours) {
+    const std::string who = std::to_string(n.id) + " (" + s.aircraft[static_cast<std::size_t>(n.id)].name + ")";
+    std::fprintf(to, "  %-18s %6.2f %8s %8.3f %6s %+9.4f %5s %8s %+6.2f %+6.2f %6.2f\n", who.c_str(),
+                 n.distance, angle(n.bearing).c_str(), n.half_width, n.covers_desired ? "yes" : "no",
+                 n.bearing_rate, n.blocking ? "yes" : "no", angle(n.heading).c_str(), n.opinion, n.estimate,
+                 n.attention);
+  }
+}
+
+nlohmann::json view_json(const AircraftView& v) {
+  nlohmann::json free = nlohmann::json::array(), neighbours = nlohmann::json::array();
+  for (const HeadingInterval& f : v.free) free.push_back({f.from, f.to});
+  for (const NeighbourView& n : v.neighbours)
+    neighbours.push_back({{"id", n.id}, {"distance", n.distance}, {"bearing", n.bearing},
+                          {"half_width", n.half_width}, {"covers_desired", n.covers_desired},
+                          {"bearing_rate", n.bearing_rate}, {"blocking", n.blocking},
+                          {"heading", n.heading}, {"opinion", n.opinion}, {"estimate", n.estimate},
+                          {"attention", n.attention}});
+  return {{"t", v.time}, {"mode", mode_name(v.mode)}, {"infeasible", v.infeasible},
+          {"heading", v.heading}, {"desired", v.desired}, {"nominal", v.nominal}, {"safe", v.safe},
+          {"opinion", v.opinion}, {"attention", v.attention}, {"free", free},
+          {"neighbours", neighbours}};
+}
+
+struct Window {
+  int aircraft = 0;
+  double from = 0.0, to = 0.0;  // s, the first and last step's time
+};
+
+// The window --longest asks for, from a first run; empty if nobody (or A) blocked.
+std::optional<Window> longest_window(const Scenario& s, std::optional<int> aircraft, bool quiet) {
+  ProgressBar bar("finding the longest spell", static_cast<long>(max_steps(s)), progress_style(quiet));
+  const Summary summary = run(s, {}, 1, progress_of(bar)).summary;
+  const int a = aircraft ? *aircraft : summary.longest_blocking_aircraft;
+  if (a < 0) return std::nullopt;
+  const AircraftSummary& as = summary.aircraft[static_cast<std::size_t>(a)];
+  if (!as.longest_blocking_start) return std::nullopt;
+  const double dt = s.sim.dt;  // one step before the spell and one after it
+  return Window{a, *as.longest_blocking_start - dt, *as.longest_blocking_start + as.longest_blocking};
+}
+
+}  // namespace
+
+int inspect_command(const Args& args) {
+  try {
+    std::vector<std::string> flags = {"--longest", "--quiet", "--help"}, valued = {
+        "--aircraft", "--time", "--duration", "--every", "--json", "--max-work"};
+    flags.insert(flags.end(), kScenarioFlags.begin(), kScenarioFlags.end());
+    valued.insert(valued.end(), kScenarioValued.begin(), kScenarioValued.end());
+    const Options opt(args, flags, valued, kScenarioRepeatable);
+    if (opt.has("--help")) {
+      std::fputs(kHelp, stdout);
+      return 0;
+    }
+    if (opt.positionals().size() != 1)
+      throw UsageError{"expected one scenario file (sidestep inspect --help)"};
+    const bool longest = opt.has("--longest");
+    if (longest && (opt.has("--time") || opt.has("--duration")))
+      throw UsageError{"--longest picks the window; it takes neither --time nor --duration"};
+    if (!longest && !opt.has("--aircraft"))
+      throw UsageError{"give --aircraft A (with --time T), or --longest"};
+    const double start = opt.number("--time", 0.0).value_or(0.0);
+    const double length = opt.number("--duration", 0.0).value_or(0.1);
+    const long every = static_cast<long>(opt.integer("--every", 1).value_or(1));
+    std::vector<OutputPath> paths;
+    if (const auto path = opt.value("--json")) paths.push_back({"--json", *path});
+    check_output_paths(paths);
+
+    const WorkLimits limits = work_limits(max_work(opt));
+    const std::string file = opt.positionals()[0];
+    const ScenarioLoad load = load_scenario_file(file, scenario_overrides(opt), {}, limits.aircraft_steps);
+    if (!load.ok()) {
+      std::fprintf(stderr, "sidestep inspect: %s\n", load.error.c_str());
+      return 2;
+    }
+    const Scenario& s = load.scenario;
+    if (const std::string e = flights_over_limit(s, longest ? 2 : 1, limits); !e.empty()) throw UsageError{e};
+    std::optional<int> chosen;
+    if (const auto given = opt.value("--aircraft")) chosen = aircraft_named(s, file, *given);
+    const double dt = s.sim.dt;
+    const double rows = std::floor(length / dt / static_cast<double>(every)) + 1.0;
+    if (!longest && rows > static_cast<double>(kMaxRows))
+      throw UsageError{"--duration " + opt.value("--duration").value_or("") + " gives more than " +
+                       std::to_string(kMaxRows) + " rows; shorten it or raise --every"};
+
+    const bool quiet = opt.has("--quiet");
+    Window window{chosen.value_or(0), start, start + length};
+    if (longest) {
+      const std::optional<Window> found = longest_window(s, chosen, quiet);
+      if (!found) {
+        const std::string who = chosen ? "aircraft " + std::to_string(*chosen) + " never blocked"
+                                       : "no aircraft blocked";
+        std::fprintf(stderr, "sidestep inspect: %s\n", who.c_str());
+      } else {
+        window = *found;
+        if ((window.to - window.from) / dt / static_cast<double>(every) + 1.0 > static_cast<double>(kMaxRows))
+          throw UsageError{"the longest spell gives more than " + std::to_string(kMaxRows) +
+                           " rows; raise --every"};
+      }
+      if (!found) window.to = window.from - 1.0;  // no rows
+    }
+
+    OutputFiles files(paths);
+    const bool table = !quiet && !files.any_to_stdout();
+    nlohmann::json list = nlohmann::json::array();
+    State st = initial_state(s);
+    StepWork work(1);
+    fix_aircraft(s, work);
+    const std::int64_t last = max_steps(s);
+    constexpr double kSlack = 1e-9;  // s: a step's time as a sum of dt
+    ProgressBar bar("flying to the window", static_cast<long>(std::min<double>(
+                                                 static_cast<double>(last), window.to / dt + 1.0)),
+                    progress_style(quiet));
+    long in_window = 0;
+    while (st.step < last && !all_arrived(st) && st.time <= window.to + kSlack) {
+      const bool inside = st.time >= window.from - kSlack;
+      const bool wanted = inside && in_window++ % every == 0;
+      if (!wanted) {
+        step(s, st, work);
+        if (st.step % 100 == 0) bar.update(static_cast<long>(st.step));
+        continue;
+      }
+      const State before = st;
+      step(s, st, work);
+      const AircraftView v = view_aircraft(s, before, st, work.output, window.aircraft);
+      if (table) print_view(stdout, s, v);
+      list.push_back(view_json(v));
+    }
+    if (!paths.empty()) {
+      const nlohmann::json out = {{"scenario", s.name}, {"aircraft", window.aircraft},
+                                  {"name", s.aircraft[static_cast<std::size_t>(window.aircraft)].name},
+                                  {"rows", list}};
+      files.stream(0) << out.dump(2) << "\n";
+    }
+    files.commit();
+    if (!paths.empty()) note_written("inspect", *opt.value("--json"), "rows JSON", quiet);
+    return 0;
+  } catch (const UsageError& e) {
+    std::fprintf(stderr, "sidestep inspect: %s\n", e.message.c_str());
+    return 2;
+  }
+}
+
+}  // namespace sidestep::app
