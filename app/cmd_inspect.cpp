@@ -177,6 +177,7 @@ int inspect_command(const Args& args) {
 
     const bool quiet = opt.has("--quiet");
     Window window{chosen.value_or(0), start, start + length};
+    bool no_spell = false, nobody = false;  // --longest found no spell (of anybody): no rows
     if (longest) {
       const std::optional<Window> found = longest_window(s, chosen, quiet);
       if (!found) {
@@ -189,7 +190,7 @@ int inspect_command(const Args& args) {
           throw UsageError{"the longest spell gives more than " + std::to_string(kMaxRows) +
                            " rows; raise --every"};
       }
-      if (!found) window.to = window.from - 1.0;  // no rows
+      if (!found) window.to = window.from - 1.0, no_spell = true, nobody = !chosen;
     }
 
     OutputFiles files(paths);
@@ -218,9 +219,14 @@ int inspect_command(const Args& args) {
       if (table) print_view(stdout, s, v);
       list.push_back(view_json(v));
     }
+    if (list.empty() && !no_spell)
+      std::fprintf(stderr, "sidestep inspect: the run ended at %.2f s (everyone arrived or sim.duration), "
+                           "before the window\n", st.time);
     if (!paths.empty()) {
-      const nlohmann::json out = {{"scenario", s.name}, {"aircraft", window.aircraft},
-                                  {"name", s.aircraft[static_cast<std::size_t>(window.aircraft)].name},
+      const auto& named = s.aircraft[static_cast<std::size_t>(window.aircraft)];
+      const nlohmann::json out = {{"scenario", s.name},
+                                  {"aircraft", nobody ? nlohmann::json(nullptr) : nlohmann::json(window.aircraft)},
+                                  {"name", nobody ? nlohmann::json(nullptr) : nlohmann::json(named.name)},
                                   {"rows", list}};
       files.stream(0) << out.dump(2) << "\n";
     }
