@@ -135,11 +135,9 @@ std::optional<Window> longest_window(const Scenario& s, std::optional<int> aircr
 
 int inspect_command(const Args& args) {
   try {
-    std::vector<std::string> flags = {"--longest", "--quiet", "--help"}, valued = {
-        "--aircraft", "--time", "--duration", "--every", "--json", "--max-work"};
-    flags.insert(flags.end(), kScenarioFlags.begin(), kScenarioFlags.end());
-    valued.insert(valued.end(), kScenarioValued.begin(), kScenarioValued.end());
-    const Options opt(args, flags, valued, kScenarioRepeatable);
+    const Options opt = with_scenario_options(
+        args, {"--longest", "--quiet", "--help"},
+        {"--aircraft", "--time", "--duration", "--every", "--json", "--max-work"});
     if (opt.has("--help")) {
       std::fputs(kHelp, stdout);
       return 0;

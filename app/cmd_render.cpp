@@ -60,13 +60,11 @@ exit codes: 0 success, 2 bad usage or input (nothing is written then).
 
 int render_command(const Args& args) {
   try {
-    std::vector<std::string> flags = {"--compare", "--figure", "--ghost", "--quiet", "--help",
-                                      "--supersample", "--no-supersample", "--progress-lines"};
-    std::vector<std::string> valued = {"--out", "--width", "--height", "--fps", "--speed",
-                                       "--time", "--hold", "--select", "--max-work"};
-    flags.insert(flags.end(), kScenarioFlags.begin(), kScenarioFlags.end());
-    valued.insert(valued.end(), kScenarioValued.begin(), kScenarioValued.end());
-    const Options opt(args, flags, valued, kScenarioRepeatable);
+    const Options opt = with_scenario_options(
+        args, {"--compare", "--figure", "--ghost", "--quiet", "--help", "--supersample",
+               "--no-supersample", "--progress-lines"},
+        {"--out", "--width", "--height", "--fps", "--speed", "--time", "--hold", "--select",
+         "--max-work"});
     if (opt.has("--help")) {
       std::fputs(kHelp, stdout);
       return 0;

@@ -10,4 +10,11 @@ std::vector<std::string> scenario_overrides(const Options& opt) {
   return overrides;
 }
 
+Options with_scenario_options(const Args& args, std::vector<std::string> flags,
+                              std::vector<std::string> valued) {
+  flags.insert(flags.end(), kScenarioFlags.begin(), kScenarioFlags.end());
+  valued.insert(valued.end(), kScenarioValued.begin(), kScenarioValued.end());
+  return Options(args, flags, valued, kScenarioRepeatable);
+}
+
 }  // namespace sidestep::app
