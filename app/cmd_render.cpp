@@ -38,6 +38,8 @@ options:
                            opinions under --no-opinion) faintly behind this one
   --figure                 the paper-style figure (trajectories, opinions below);
                            with --compare the two runs side by side
+  --zoom R                 show the square of half-side R (m) around the selected
+                           aircraft, following it (with --select N in a crowd)
   --select N               draw the filter arcs of aircraft N (default 0 when the
                            scenario has at most 4 aircraft; -1: none)
   --no-opinion, --seed N, --set SECTION.KEY=VALUE   as for `sidestep run`
@@ -64,7 +66,7 @@ int render_command(const Args& args) {
         args, {"--compare", "--figure", "--ghost", "--quiet", "--help", "--supersample",
                "--no-supersample", "--progress-lines"},
         {"--out", "--width", "--height", "--fps", "--speed", "--time", "--hold", "--select",
-         "--max-work"});
+         "--zoom", "--max-work"});
     if (opt.has("--help")) {
       std::fputs(kHelp, stdout);
       return 0;
@@ -85,6 +87,7 @@ int render_command(const Args& args) {
     request.hold = opt.number("--hold", 0.0).value_or(request.hold);
     request.time = opt.number("--time", 0.0);
     if (const auto select = opt.integer("--select", -1)) request.select = static_cast<int>(*select);
+    if (opt.has("--zoom")) request.zoom = opt.number("--zoom", 0.0);
     request.compare = opt.has("--compare");
     request.ghost = opt.has("--ghost");
     request.figure = opt.has("--figure");

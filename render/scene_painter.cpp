@@ -210,6 +210,21 @@ Camera fit_run(const Scenario& s, const Recording* run, const Viewport& scene_vp
   return fit_camera(run_bounds(s, run), scene_vp, fit_margin(scene_vp));
 }
 
+namespace {
+
+// The background over vp outside the scene, where the decorations go.
+void mask_outside(DrawList& out, const Viewport& vp, const Viewport& scene) {
+  const auto f = [](int v) { return static_cast<float>(v); };
+  const float x0 = f(vp.x), y0 = f(vp.y), x1 = f(vp.x + vp.width), y1 = f(vp.y + vp.height);
+  const float sx0 = f(scene.x), sy0 = f(scene.y), sx1 = f(scene.x + scene.width), sy1 = f(scene.y + scene.height);
+  if (sy0 > y0) out.rect({x0, y0}, {x1, sy0}, palette::background);
+  if (sy1 < y1) out.rect({x0, sy1}, {x1, y1}, palette::background);
+  if (sx0 > x0) out.rect({x0, sy0}, {sx0, sy1}, palette::background);
+  if (sx1 < x1) out.rect({sx1, sy0}, {x1, sy1}, palette::background);
+}
+
+}  // namespace
+
 void paint_frame(DrawList& out, const FrameInput& in, const Viewport& vp, const Camera& cam) {
   if (!in.scenario || !in.run || in.run->frames() == 0) return;
   const Scenario& s = *in.scenario;
@@ -261,6 +276,9 @@ void paint_frame(DrawList& out, const FrameInput& in, const Viewport& vp, const 
                series_colour(i));
     }
 
+  // The world stays inside the scene: a camera that follows one aircraft (render
+  // --zoom) leaves the rest of the world around it, under the header and the plot.
+  mask_outside(out, vp, scene);
   if (o.header) paint_header(out, in, vp, rec.time[frame]);
   if (o.opinion_plot) {
     const int h = plot_height(vp);

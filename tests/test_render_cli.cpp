@@ -12,6 +12,8 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include "render/image_io.h"
+
 namespace {
 
 namespace fs = std::filesystem;
@@ -91,6 +93,32 @@ TEST(RenderCli, PngFrameAndFigureAreWritten) {
   fs::remove_all(dir);
 }
 
+// --zoom: the frame shows a few metres around the selected aircraft, so the world runs
+// past the scene's edges; the band above the header stays the background (the world is
+// masked there), and the picture differs from the whole run's.
+TEST(RenderCli, ZoomFollowsTheSelectedAircraftAndKeepsTheWorldInTheScene) {
+  const fs::path dir = scratch_dir("zoom");
+  const std::string common = kSidestep + " render " + kBlocking + " --time 6 --width 320 --height 200 --out ";
+  Result r = shell(common + (dir / "zoom.png").string() + " --zoom 1");
+  ASSERT_EQ(r.code, 0) << r.output;
+  r = shell(common + (dir / "whole.png").string());
+  ASSERT_EQ(r.code, 0) << r.output;
+  sidestep::render::Image zoom, whole;
+  std::string err;
+  ASSERT_TRUE(sidestep::render::read_png((dir / "zoom.png").string(), zoom, err)) << err;
+  ASSERT_TRUE(sidestep::render::read_png((dir / "whole.png").string(), whole, err)) << err;
+  ASSERT_EQ(zoom.rgba.size(), whole.rgba.size());
+  EXPECT_NE(zoom.rgba, whole.rgba);
+  int foreign = 0;  // pixels of the top rows that are not the background
+  for (int y = 0; y < 4; ++y)
+    for (int x = 0; x < zoom.width; ++x) {
+      const std::uint8_t* p = &zoom.rgba[static_cast<std::size_t>(4 * (y * zoom.width + x))];
+      foreign += p[0] != 250 || p[1] != 250 || p[2] != 247;
+    }
+  EXPECT_EQ(foreign, 0);
+  fs::remove_all(dir);
+}
+
 TEST(RenderCli, FolderGetsNumberedFrames) {
   const fs::path dir = scratch_dir("frames");
   const Result r = shell(kSidestep + " render " + kBlocking + " --width 160 --height 100 --fps 2 --speed 10 --out " +
@@ -133,6 +161,9 @@ INSTANTIATE_TEST_SUITE_P(
                       BadCase{"--out DIR/x.mp4 --fps 0", "--fps"},
                       BadCase{"--out DIR/x.png --set model.radius=-1", "radius"},
                       BadCase{"--out DIR/x.mp4 --figure", "--figure"},
+                      BadCase{"--out DIR/x.png --zoom 0", "--zoom"},
+                      BadCase{"--out DIR/x.png --zoom 2 --figure", "--figure"},
+                      BadCase{"--out DIR/x.png --zoom 2 --select -1", "--select"},
                       BadCase{"--width 100", "--out"}),
     // Named after the expected message, so ctest lists what each case checks.
     [](const ::testing::TestParamInfo<BadCase>& info) {

@@ -17,7 +17,8 @@ namespace {
 
 long render(const Scenario& scenario, const std::filesystem::path& path, bool compare, bool figure,
             bool ghost, bool opinion, std::optional<double> time, int width, int height, double fps,
-            double speed, double hold, std::optional<int> select, std::optional<bool> supersample) {
+            double speed, double hold, std::optional<int> select, std::optional<bool> supersample,
+            std::optional<double> zoom) {
   outputs::RenderRequest request;
   request.out = path.string();
   request.compare = compare, request.figure = figure, request.ghost = ghost;
@@ -26,6 +27,7 @@ long render(const Scenario& scenario, const std::filesystem::path& path, bool co
   request.fps = fps, request.speed = speed, request.hold = hold;
   request.select = select;
   request.supersample = supersample;
+  request.zoom = zoom;
   Scenario s = scenario;
   s.opinion.enabled = opinion;
   if (const std::string err = outputs::check_render_request(request, s, ""); !err.empty())
@@ -48,12 +50,13 @@ void bind_render(py::module_& m) {
   m.def("render", &render, "scenario"_a, "path"_a, py::kw_only(), "compare"_a = false,
         "figure"_a = false, "ghost"_a = false, "opinion"_a = true, "time"_a = py::none(),
         "width"_a = 1280, "height"_a = 720, "fps"_a = 30.0, "speed"_a = 1.0, "hold"_a = 1.0,
-        "select"_a = py::none(), "supersample"_a = py::none(),
+        "select"_a = py::none(), "supersample"_a = py::none(), "zoom"_a = py::none(),
         "Draw the scenario headless (OSMesa) as `sidestep render` does: path ending in .png "
         "(one frame at `time` s, default the end, or the figure with figure=True), .mp4 (H.264, "
         "needs ffmpeg) or a folder of numbered PNG frames. compare: filter only and with "
         "opinions side by side; ghost: the other mode faintly behind; opinion: the mode of a "
-        "single panel. Returns the number of frames written; nothing is written on error "
+        "single panel; zoom: the square of that half-side (m) around the selected aircraft, "
+        "following it. Returns the number of frames written; nothing is written on error "
         "(ValueError). The GIL is released while it draws.");
 }
 

@@ -73,6 +73,7 @@ struct Job {
   std::optional<Scenario> ghost;  // the other mode, drawn faintly behind (ghost)
   int width = 1280, height = 720;
   int selected = -1;
+  std::optional<double> zoom;  // m, half-side of the square around the selected aircraft
   bool figure = false;
   double interval = 0.0;   // s between recorded frames
   render::Bounds bounds;   // the world of all runs, one camera for all panels
@@ -123,6 +124,19 @@ void take_whole_runs(Job& job, std::vector<StreamedRun>& runs) {
   }
 }
 
+// The world a frame at time t shows: every run's extent, or with a zoom the square
+// around the selected aircraft where the first panel's run has it at t.
+render::Bounds world_shown(const Job& job, const std::vector<StreamedRun>& runs, double t) {
+  if (!job.zoom || job.selected < 0) return job.bounds;
+  const Recording& rec = runs.front().recording();
+  if (rec.frames() == 0) return job.bounds;
+  const std::size_t at = rec.at(rec.frame_at(t), static_cast<std::size_t>(job.selected));
+  const double x = rec.x[at], y = rec.y[at], r = *job.zoom;
+  render::Bounds b;
+  b.add(x - r, y - r), b.add(x + r, y + r);
+  return b;
+}
+
 // Draws all panels side by side at time t into the bound framebuffer; runs holds
 // one recording per panel, then the ghost's.
 void draw_frame(render::Renderer& r, const Job& job, const std::vector<StreamedRun>& runs, double t,
@@ -158,7 +172,7 @@ void draw_frame(render::Renderer& r, const Job& job, const std::vector<StreamedR
     const int panel_h = job.height - legend_h;
     const render::Viewport first{0, 0, w, panel_h};
     const render::Viewport scene = r.scene_viewport(first, options);
-    const render::Camera cam = render::fit_camera(job.bounds, scene, render::fit_margin(scene));
+    const render::Camera cam = render::fit_camera(world_shown(job, runs, t), scene, render::fit_margin(scene));
     for (int k = 0; k < count; ++k) {
       const Panel& p = job.panels[static_cast<std::size_t>(k)];
       render::FrameInput in;
@@ -191,6 +205,7 @@ Job make_job(const Scenario& s, const RenderRequest& request, OutputKind kind) {
   job.width = request.width, job.height = request.height;
   job.figure = request.figure;
   job.selected = request.select.value_or(s.aircraft.size() <= 4 ? 0 : -1);
+  job.zoom = request.zoom;
   job.interval = record_interval(s, request, kind);
   const auto add_panel = [&](bool opinion, const char* label) {
     Panel& p = job.panels.emplace_back();
@@ -300,6 +315,13 @@ std::string check_render_request(const RenderRequest& r, const Scenario& s,
   if (r.select && (*r.select < -1 || *r.select >= static_cast<int>(s.aircraft.size())))
     return named("select") + ": the scenario has " + std::to_string(s.aircraft.size()) +
            " aircraft (0-based; -1: none)";
+  if (r.zoom) {
+    if (!(*r.zoom > 0.0 && std::isfinite(*r.zoom)))
+      return named("zoom") + ": must be a finite number of metres above 0";
+    if (r.figure) return named("zoom") + " follows an aircraft in frames; it does not take " + named("figure");
+    if (r.select.value_or(s.aircraft.size() <= 4 ? 0 : -1) < 0)
+      return named("zoom") + " follows the selected aircraft: give " + named("select") + " N";
+  }
   return "";
 }
 

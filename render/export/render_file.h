@@ -26,6 +26,8 @@ struct RenderRequest {
   std::optional<int> select;        // aircraft whose arcs are drawn; -1: none;
                                     // default 0 with at most 4 aircraft, else none
   std::optional<bool> supersample;  // 2x2; default: yes for .png, no otherwise
+  std::optional<double> zoom;       // m: the world shown is the square of this half-side
+                                    // around the selected aircraft, following it
 };
 
 // The first thing wrong with the request for scenario s, or "". Messages name the
