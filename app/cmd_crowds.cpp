@@ -81,6 +81,22 @@ CrowdRow fly(const CrowdCase& c, const Scenario& s, int threads, bool quiet) {
   return crowd_row(c.name, s, r.summary, wall);
 }
 
+// Where each case's longest spell with opinions is, and the command that prints it.
+void print_longest_spells(std::FILE* to, const std::vector<CrowdCase>& cases,
+                          const std::vector<CrowdRow>& rows, const std::string& dir) {
+  bool first = true;
+  for (const CrowdRow& r : rows) {
+    if (!r.opinion || r.longest_blocking_aircraft < 0) continue;
+    if (first) std::fprintf(to, "\nthe longest spell with opinions (sidestep inspect FILE --longest):\n");
+    first = false;
+    std::string file = r.case_name;
+    for (const CrowdCase& c : cases)
+      if (c.name == r.case_name) file = dir + "/" + c.file;
+    std::fprintf(to, "  %-11s %.2f s, aircraft %d from %.2f s  (%s)\n", r.case_name.c_str(),
+                 r.longest_blocking, r.longest_blocking_aircraft, r.longest_blocking_start, file.c_str());
+  }
+}
+
 }  // namespace
 
 int crowds_command(const Args& args) {
@@ -120,7 +136,10 @@ int crowds_command(const Args& args) {
       s.opinion.enabled = false;
       rows.push_back(fly(cases[k], s, static_cast<int>(threads), quiet));
     }
-    if (!quiet) std::fputs(crowd_table_text(rows).c_str(), stdout);
+    if (!quiet) {
+      std::fputs(crowd_table_text(rows).c_str(), stdout);
+      print_longest_spells(stdout, cases, rows, dir);
+    }
     if (json_path) {
       const std::string text = crowd_rows_json(rows).dump(2) + "\n";
       if (*json_path == "-") {

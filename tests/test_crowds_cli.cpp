@@ -28,6 +28,14 @@ TEST_F(CrowdsCli, OneCaseBothModesIntoTheTableAndTheJson) {
     EXPECT_GE(r["makespan_ratio"].get<double>(), r["mean_flight_ratio"].get<double>() - 0.5);
   }
   EXPECT_EQ(rows[0]["separation_loss_steps"], 0);
+  // Where the longest spell with opinions is, in the JSON and under the table.
+  ASSERT_TRUE(rows[0]["longest_blocking_aircraft"].is_number());
+  const int who = rows[0]["longest_blocking_aircraft"];
+  EXPECT_GE(who, 0);
+  EXPECT_LT(who, 8);
+  EXPECT_GE(rows[0]["longest_blocking_start"].get<double>(), 0.0);
+  EXPECT_THAT(o.out, HasSubstr("aircraft " + std::to_string(who) + " from"));
+  EXPECT_THAT(o.out, HasSubstr("sidestep inspect FILE --longest"));
 }
 
 TEST_F(CrowdsCli, SetReachesEveryCaseAndOpinionsOnlySkipsTheFilter) {
