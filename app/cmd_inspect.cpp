@@ -12,7 +12,6 @@
 #include "core/inspect.h"
 #include "core/run.h"
 #include "core/scenario_io.h"
-#include "core/simulation.h"
 #include "options.h"
 #include "output_files.h"
 #include "output_note.h"
@@ -99,38 +98,6 @@ void print_view(std::FILE* to, const Scenario& s, const AircraftView& v) {
   }
 }
 
-nlohmann::json view_json(const AircraftView& v) {
-  nlohmann::json free = nlohmann::json::array(), neighbours = nlohmann::json::array();
-  for (const HeadingInterval& f : v.free) free.push_back({f.from, f.to});
-  for (const NeighbourView& n : v.neighbours)
-    neighbours.push_back({{"id", n.id}, {"distance", n.distance}, {"bearing", n.bearing},
-                          {"half_width", n.half_width}, {"covers_desired", n.covers_desired},
-                          {"bearing_rate", n.bearing_rate}, {"blocking", n.blocking},
-                          {"heading", n.heading}, {"opinion", n.opinion}, {"estimate", n.estimate},
-                          {"attention", n.attention}});
-  return {{"t", v.time}, {"mode", mode_name(v.mode)}, {"infeasible", v.infeasible},
-          {"heading", v.heading}, {"desired", v.desired}, {"nominal", v.nominal}, {"safe", v.safe},
-          {"opinion", v.opinion}, {"attention", v.attention}, {"free", free},
-          {"neighbours", neighbours}};
-}
-
-struct Window {
-  int aircraft = 0;
-  double from = 0.0, to = 0.0;  // s, the first and last step's time
-};
-
-// The window --longest asks for, from a first run; empty if nobody (or A) blocked.
-std::optional<Window> longest_window(const Scenario& s, std::optional<int> aircraft, bool quiet) {
-  ProgressBar bar("finding the longest spell", static_cast<long>(max_steps(s)), progress_style(quiet));
-  const Summary summary = run(s, {}, 1, progress_of(bar)).summary;
-  const int a = aircraft ? *aircraft : summary.longest_blocking_aircraft;
-  if (a < 0) return std::nullopt;
-  const AircraftSummary& as = summary.aircraft[static_cast<std::size_t>(a)];
-  if (!as.longest_blocking_start) return std::nullopt;
-  const double dt = s.sim.dt;  // one step before the spell and one after it
-  return Window{a, *as.longest_blocking_start - dt, *as.longest_blocking_start + as.longest_blocking};
-}
-
 }  // namespace
 
 int inspect_command(const Args& args) {
@@ -174,52 +141,39 @@ int inspect_command(const Args& args) {
                        std::to_string(kMaxRows) + " rows; shorten it or raise --every"};
 
     const bool quiet = opt.has("--quiet");
-    Window window{chosen.value_or(0), start, start + length};
+    InspectWindow window{chosen.value_or(0), start, start + length, every};
     bool no_spell = false, nobody = false;  // --longest found no spell (of anybody): no rows
     if (longest) {
-      const std::optional<Window> found = longest_window(s, chosen, quiet);
+      ProgressBar bar("finding the longest spell", static_cast<long>(max_steps(s)), progress_style(quiet));
+      const Summary summary = run(s, {}, 1, progress_of(bar)).summary;
+      const std::optional<InspectWindow> found = longest_spell_window(s, summary, chosen.value_or(-1), every);
       if (!found) {
         const std::string who = chosen ? "aircraft " + std::to_string(*chosen) + " never blocked"
                                        : "no aircraft blocked";
         std::fprintf(stderr, "sidestep inspect: %s\n", who.c_str());
+        window.to = window.from - 1.0, no_spell = true, nobody = !chosen;  // no rows
       } else {
         window = *found;
         if ((window.to - window.from) / dt / static_cast<double>(every) + 1.0 > static_cast<double>(kMaxRows))
           throw UsageError{"the longest spell gives more than " + std::to_string(kMaxRows) +
                            " rows; raise --every"};
       }
-      if (!found) window.to = window.from - 1.0, no_spell = true, nobody = !chosen;
     }
 
     OutputFiles files(paths);
-    const bool table = !quiet && !files.any_to_stdout();
-    nlohmann::json list = nlohmann::json::array();
-    State st = initial_state(s);
-    StepWork work(1);
-    fix_aircraft(s, work);
-    const std::int64_t last = max_steps(s);
-    constexpr double kSlack = 1e-9;  // s: a step's time as a sum of dt
-    ProgressBar bar("flying to the window", static_cast<long>(std::min<double>(
-                                                 static_cast<double>(last), window.to / dt + 1.0)),
+    ProgressBar bar("flying to the window",
+                    static_cast<long>(std::min<double>(static_cast<double>(max_steps(s)), window.to / dt + 1.0)),
                     progress_style(quiet));
-    long in_window = 0;
-    while (st.step < last && !all_arrived(st) && st.time <= window.to + kSlack) {
-      const bool inside = st.time >= window.from - kSlack;
-      const bool wanted = inside && in_window++ % every == 0;
-      if (!wanted) {
-        step(s, st, work);
-        if (st.step % 100 == 0) bar.update(static_cast<long>(st.step));
-        continue;
-      }
-      const State before = st;
-      step(s, st, work);
-      const AircraftView v = view_aircraft(s, before, st, work.output, window.aircraft);
-      if (table) print_view(stdout, s, v);
-      list.push_back(view_json(v));
+    const std::vector<AircraftView> views =
+        no_spell ? std::vector<AircraftView>{} : inspect_window(s, window, progress_of(bar));
+    nlohmann::json list = nlohmann::json::array();
+    for (const AircraftView& v : views) {
+      if (!quiet && !files.any_to_stdout()) print_view(stdout, s, v);
+      list.push_back(aircraft_view_json(v));
     }
-    if (list.empty() && !no_spell)
-      std::fprintf(stderr, "sidestep inspect: the run ended at %.2f s (everyone arrived or sim.duration), "
-                           "before the window\n", st.time);
+    if (views.empty() && !no_spell)
+      std::fprintf(stderr, "sidestep inspect: no step of the run lies in the window (a run ends when "
+                           "everyone has arrived, or at sim.duration)\n");
     if (!paths.empty()) {
       const auto& named = s.aircraft[static_cast<std::size_t>(window.aircraft)];
       const nlohmann::json out = {{"scenario", s.name},

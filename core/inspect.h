@@ -2,8 +2,14 @@
 // What one aircraft saw and decided in one step, for reading a crowd closely (`sidestep
 // inspect`, docs/crowds.md, "Looking at one spell"): its commands, each neighbour's arc
 // and line of sight, and the headings its arcs leave free.
+#include <cstdint>
+#include <functional>
+#include <optional>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
+#include "metrics.h"
 #include "params.h"
 #include "safety_filter.h"
 #include "state.h"
@@ -41,5 +47,28 @@ struct AircraftView {
 // after.pairs in the order of out.pair).
 AircraftView view_aircraft(const Scenario& s, const State& before, const State& after,
                            const StepOutput& out, int a);
+
+// Which steps to look at: those whose state's time lies in [from, to] (s), every
+// `every`-th of them, of aircraft `aircraft`.
+struct InspectWindow {
+  int aircraft = 0;
+  double from = 0.0, to = 0.0;  // s
+  long every = 1;
+};
+
+// Flies s from its start (one thread, file order: the bits of `run`) to the window's
+// end, or until everyone arrives or sim.duration, and views the window's steps.
+// counter, if given, is told the steps taken every 100 steps (progress).
+std::vector<AircraftView> inspect_window(const Scenario& s, const InspectWindow& w,
+                                         const std::function<void(std::int64_t)>& counter = {});
+
+// The window of the aircraft's longest blocking spell in a run's summary, from the step
+// before it to the step after it; empty if it never blocked. aircraft < 0: the run's
+// longest spell, whoever's it is.
+std::optional<InspectWindow> longest_spell_window(const Scenario& s, const Summary& summary,
+                                                  int aircraft, long every = 1);
+
+// One view as the JSON row of `sidestep inspect --json` (keys in docs/crowds.md).
+nlohmann::json aircraft_view_json(const AircraftView& v);
 
 }  // namespace sidestep
