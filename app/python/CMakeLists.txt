@@ -1,6 +1,7 @@
 # The Python module `sidestep` (pybind11), built into build/python/ so that
 # `PYTHONPATH=build/python python3 -c "import sidestep"` works (docs/python.md).
 pybind11_add_module(sidestep_python MODULE NO_EXTRAS
+  inspect_binding.cpp
   json_to_python.cpp
   module.cpp
   overrides.cpp

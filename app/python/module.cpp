@@ -9,4 +9,5 @@ PYBIND11_MODULE(sidestep, m) {
   sidestep::python::bind_run(m);
   sidestep::python::bind_studies(m);
   sidestep::python::bind_render(m);
+  sidestep::python::bind_inspect(m);
 }
