@@ -26,8 +26,8 @@ void print_summary(std::FILE* to, const Summary& s) {
   std::fprintf(to, "  arrived %zu of %zu, longest blocking spell %.2f s, pairs that lost separation %zu, "
                "infeasible aircraft-steps %lld\n", arrived, s.aircraft.size(), s.longest_blocking,
                s.lost_pairs.size(), static_cast<long long>(s.infeasible_steps));
-  if (s.longest_blocking_aircraft >= 0) {  // where to look closer
-    const AircraftSummary& a = s.aircraft[static_cast<std::size_t>(s.longest_blocking_aircraft)];
+  if (const int who = longest_spell_aircraft(s); who >= 0) {  // where to look closer
+    const AircraftSummary& a = s.aircraft[static_cast<std::size_t>(who)];
     std::fprintf(to, "  the longest spell: %s (aircraft %d) from %.2f s (sidestep inspect --longest)\n",
                  a.name.c_str(), a.id, a.longest_blocking_start.value_or(0.0));
   }

@@ -31,7 +31,7 @@ CrowdRow crowd_row(const std::string& case_name, const Scenario& s, const Summar
   r.loss_pairs = static_cast<std::int64_t>(summary.lost_pairs.size());
   r.closest = summary.min_separation;
   r.longest_blocking = summary.longest_blocking;
-  r.longest_blocking_aircraft = summary.longest_blocking_aircraft;
+  r.longest_blocking_aircraft = longest_spell_aircraft(summary);
   r.longest_blocking_start =
       r.longest_blocking_aircraft >= 0
           ? *summary.aircraft[static_cast<std::size_t>(r.longest_blocking_aircraft)].longest_blocking_start

@@ -69,7 +69,7 @@ std::vector<AircraftView> inspect_window(const Scenario& s, const InspectWindow&
 
 std::optional<InspectWindow> longest_spell_window(const Scenario& s, const Summary& summary,
                                                   int aircraft, long every) {
-  const int a = aircraft >= 0 ? aircraft : summary.longest_blocking_aircraft;
+  const int a = aircraft >= 0 ? aircraft : longest_spell_aircraft(summary);
   if (a < 0 || static_cast<std::size_t>(a) >= summary.aircraft.size()) return std::nullopt;
   const AircraftSummary& as = summary.aircraft[static_cast<std::size_t>(a)];
   if (!as.longest_blocking_start) return std::nullopt;

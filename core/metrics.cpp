@@ -50,8 +50,7 @@ void accumulate(const Scenario& s, const StepOutput& step, Summary& out) {
       a.blocking_spell += dt;
       if (a.blocking_spell > a.longest_blocking || !a.longest_blocking_start)
         a.longest_blocking = a.blocking_spell, a.longest_blocking_start = a.blocking_spell_start;
-      if (a.longest_blocking > out.longest_blocking)
-        out.longest_blocking = a.longest_blocking, out.longest_blocking_aircraft = static_cast<int>(i);
+      out.longest_blocking = std::max(out.longest_blocking, a.longest_blocking);
     } else {
       a.blocking_spell = 0.0;
     }
@@ -66,6 +65,24 @@ void accumulate(const Scenario& s, const StepOutput& step, Summary& out) {
   }
   out.infeasible_steps += step.infeasible_count;
   ++out.steps;
+}
+
+int longest_spell_aircraft(const Summary& s) {
+  int best = -1;
+  for (std::size_t i = 0; i < s.aircraft.size(); ++i) {
+    const AircraftSummary& a = s.aircraft[i];
+    if (!a.longest_blocking_start) continue;
+    if (best >= 0) {
+      const AircraftSummary& b = s.aircraft[static_cast<std::size_t>(best)];
+      if (a.longest_blocking < b.longest_blocking) continue;
+      if (a.longest_blocking == b.longest_blocking &&
+          (*a.longest_blocking_start > *b.longest_blocking_start ||
+           (*a.longest_blocking_start == *b.longest_blocking_start && a.id > b.id)))
+        continue;
+    }
+    best = static_cast<int>(i);
+  }
+  return best;
 }
 
 double flight_time_saving(double filter_only, double with_opinion) {

@@ -43,12 +43,17 @@ struct Summary {
   std::int64_t infeasible_steps = 0;  // aircraft-steps whose unsafe arcs covered the circle
   std::vector<AircraftPair> lost_pairs;  // pairs (i < j) ever closer than radius - tolerance, sorted
   double longest_blocking = 0.0;      // s, the longest spell of any aircraft
-  int longest_blocking_aircraft = -1; // whose (the first to reach it); -1: nobody blocked
   std::vector<AircraftSummary> aircraft;
   std::vector<std::string> warnings;
 };
 
 Summary start_summary(const Scenario& s);
+
+// Whose spell the summary's longest blocking spell is: of the aircraft whose longest spell
+// is the longest, the one whose spell began first, then the lowest id; -1 if nobody
+// blocked. From the per-aircraft records, so a run stepped in another order than the
+// file's names the same aircraft.
+int longest_spell_aircraft(const Summary& s);
 
 // Add one step: what it decided from the state at its start.
 void accumulate(const Scenario& s, const StepOutput& step, Summary& out);

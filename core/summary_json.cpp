@@ -22,11 +22,12 @@ nlohmann::json summary_json(const Summary& s) {
   j["longest_blocking"] = s.longest_blocking;
   // Whose spell it is and when it began (null when nobody blocked): where to look, with
   // sidestep inspect --longest or the editor.
-  const bool blocked = s.longest_blocking_aircraft >= 0;
-  j["longest_blocking_aircraft"] = blocked ? nlohmann::json(s.longest_blocking_aircraft) : nlohmann::json(nullptr);
+  const int who = longest_spell_aircraft(s);
+  j["longest_blocking_aircraft"] = who >= 0 ? nlohmann::json(s.aircraft[static_cast<std::size_t>(who)].id)
+                                            : nlohmann::json(nullptr);
   j["longest_blocking_start"] =
-      blocked ? nlohmann::json(*s.aircraft[static_cast<std::size_t>(s.longest_blocking_aircraft)].longest_blocking_start)
-              : nlohmann::json(nullptr);
+      who >= 0 ? nlohmann::json(*s.aircraft[static_cast<std::size_t>(who)].longest_blocking_start)
+               : nlohmann::json(nullptr);
   j["aircraft"] = nlohmann::json::array();
   for (const AircraftSummary& a : s.aircraft) {
     j["aircraft"].push_back({

@@ -215,7 +215,12 @@ TEST(AircraftOrder, SteppedRunReportsInTheFileOrderWithItsBits) {
     ASSERT_EQ(a.path_length, b.path_length) << u;
     ASSERT_EQ(a.time_avoiding, b.time_avoiding) << u;
     ASSERT_EQ(a.final_opinion, b.final_opinion) << u;
+    ASSERT_EQ(a.longest_blocking, b.longest_blocking) << u;
+    ASSERT_EQ(a.longest_blocking_start, b.longest_blocking_start) << u;
   }
+  // The longest spell is named by the file's index, whatever order the run stepped in.
+  EXPECT_GE(longest_spell_aircraft(expected), 0);
+  EXPECT_EQ(longest_spell_aircraft(r.summary), longest_spell_aircraft(expected));
   EXPECT_FALSE(expected.lost_pairs.empty());
   EXPECT_EQ(r.summary.lost_pairs, expected.lost_pairs);
   EXPECT_EQ(r.summary.min_separation, expected.min_separation);

@@ -57,7 +57,7 @@ TEST(CrowdMetrics, LongestBlockingIsTheLongestUnbrokenSpell) {
   EXPECT_EQ(*sum.aircraft[0].longest_blocking_start, 0.0);
   EXPECT_EQ(*sum.aircraft[1].longest_blocking_start, 0.0);
   EXPECT_FALSE(sum.aircraft[2].longest_blocking_start.has_value());
-  EXPECT_EQ(sum.longest_blocking_aircraft, 1);
+  EXPECT_EQ(longest_spell_aircraft(sum), 1);
 }
 
 TEST(CrowdMetrics, TheLongestSpellStartsWhereItsFirstStepIsAndTheFirstOfEqualSpellsCounts) {
@@ -74,7 +74,7 @@ TEST(CrowdMetrics, TheLongestSpellStartsWhereItsFirstStepIsAndTheFirstOfEqualSpe
   EXPECT_NEAR(sum.aircraft[0].longest_blocking, 3 * dt, 1e-12);
   EXPECT_NEAR(*sum.aircraft[0].longest_blocking_start, 4 * dt, 1e-12);
   EXPECT_NEAR(*sum.aircraft[2].longest_blocking_start, 6 * dt, 1e-12);
-  EXPECT_EQ(sum.longest_blocking_aircraft, 0);
+  EXPECT_EQ(longest_spell_aircraft(sum), 0);  // equal to aircraft 2's, and earlier
   const nlohmann::json j = outputs::summary_json(sum);
   EXPECT_EQ(j["longest_blocking_aircraft"], 0);
   EXPECT_NEAR(j["longest_blocking_start"].get<double>(), 4 * dt, 1e-12);
@@ -82,6 +82,18 @@ TEST(CrowdMetrics, TheLongestSpellStartsWhereItsFirstStepIsAndTheFirstOfEqualSpe
   const CrowdRow r = crowd_row("three", s, sum, 1.0);
   EXPECT_EQ(r.longest_blocking_aircraft, 0);
   EXPECT_NEAR(r.longest_blocking_start, 4 * dt, 1e-12);
+}
+
+TEST(CrowdMetrics, EqualSpellsBegunTogetherNameTheLowestId) {
+  const Scenario s = three_aircraft();
+  Summary sum = start_summary(s);
+  const Mode c = Mode::cruising, b = Mode::blocking;
+  for (const auto& m : std::vector<std::vector<Mode>>{{c, b, b}, {c, b, b}, {c, c, c}})
+    accumulate(s, step_with(m, {}, {}), sum);
+  EXPECT_EQ(longest_spell_aircraft(sum), 1);
+  sum.aircraft[1].longest_blocking_start = 0.5;  // aircraft 2's began first now
+  EXPECT_EQ(longest_spell_aircraft(sum), 2);
+  EXPECT_EQ(longest_spell_aircraft(start_summary(s)), -1);  // nobody blocked
 }
 
 TEST(CrowdMetrics, LostPairsAreCountedOnceEach) {
