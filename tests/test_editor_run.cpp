@@ -42,6 +42,31 @@ TEST(EditorRun, SpaceAtTheEndReplaysTheRecordingAndKeepsIt) {
       << dir.err();
 }
 
+// Longest spell: the filter alone blocks A1 for 11.26 s from 4.92 s (`sidestep run
+// scenarios/blocking.toml --no-opinion` says the same); the button scrubs there, selects
+// A1 and says so; before any run it says nobody blocked.
+TEST(EditorRun, LongestSpellScrubsToTheSpellThatRunReportsAndSelectsItsAircraft) {
+  if (!have_xvfb()) GTEST_SKIP() << "xvfb-run is not installed";
+  EditorDir dir;
+  ASSERT_EQ(dir.run(kScenarios + "/blocking.toml",
+                    "set opinion.enabled false\n"
+                    "click item Longest spell\n"
+                    "expect status no aircraft has blocked\n"
+                    "expect selected none\n"
+                    "click item speed\n"
+                    "click item speed 32x\n"
+                    "key space\n"
+                    "wait-for finished 3000\n"
+                    "click item Longest spell\n"
+                    "expect selected 0\n"
+                    "expect paused\n"
+                    "expect time 4.91 4.93\n"
+                    "expect status longest spell: A1, 11.26 s from 4.92 s\n"
+                    "expect live 0 mode blocking\n"),
+            0)
+      << dir.err();
+}
+
 TEST(EditorRun, AnAircraftDraggedInFlightIsMovedTheRunRecoversAndUndoTakesItBack) {
   if (!have_xvfb()) GTEST_SKIP() << "xvfb-run is not installed";
   EditorDir dir;

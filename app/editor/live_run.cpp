@@ -226,6 +226,21 @@ void advance(LiveRun& r, double wall_dt, double budget_s) {
   if (finished(r)) r.playing = false;
 }
 
+RecordedSpell longest_recorded_spell(const RunHistory& h) {
+  RecordedSpell best;
+  const Recording& rec = h.live;
+  for (std::size_t i = 0; i < rec.aircraft; ++i) {
+    std::size_t run = 0;
+    for (std::size_t f = 0; f < rec.frames(); ++f) {
+      run = rec.mode[rec.at(f, i)] == Mode::blocking ? run + 1 : 0;
+      const std::size_t first = f + 1 - run;
+      if (run > best.samples || (run > 0 && run == best.samples && first < best.first))
+        best = {static_cast<int>(i), first, run};
+    }
+  }
+  return best;
+}
+
 void scrub_to(LiveRun& r, std::size_t sample) {
   if (r.history.samples() == 0) return;
   r.playing = false;

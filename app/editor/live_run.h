@@ -76,4 +76,13 @@ void advance(LiveRun& r, double wall_dt, double budget_s);
 void set_playing(LiveRun& r, bool playing);
 void scrub_to(LiveRun& r, std::size_t sample);
 
+// The longest unbroken run of recorded samples in blocking mode, of the live run: its
+// aircraft (-1: nobody blocked) and first sample, the first such run on a tie. Sampled:
+// with several steps per sample it may join spells a short break divides.
+struct RecordedSpell {
+  int aircraft = -1;
+  std::size_t first = 0, samples = 0;
+};
+RecordedSpell longest_recorded_spell(const RunHistory& h);
+
 }  // namespace sidestep::editor

@@ -53,6 +53,26 @@ void draw_run_controls(EditorState& e) {
   ImGui::SameLine();
   if (button("Restart (R)")) restart(r);
   ImGui::SameLine();
+  if (button("Longest spell")) {  // where to look: scrub there and select whose it is
+    const RecordedSpell spell = longest_recorded_spell(r.history);
+    if (spell.aircraft < 0) {
+      set_status(e, "no aircraft has blocked in the recorded run");
+    } else {
+      scrub_to(r, spell.first);
+      e.selected = spell.aircraft;
+      const double dt = r.scenario.sim.dt;  // s
+      char text[160];
+      std::snprintf(text, sizeof text, "longest spell: %s, %.2f s from %.2f s",
+                    r.scenario.aircraft[static_cast<std::size_t>(spell.aircraft)].name.c_str(),
+                    static_cast<double>(spell.samples) * r.history.steps_per_sample * dt,
+                    static_cast<double>(r.history.step[spell.first]) * dt);
+      set_status(e, text);
+    }
+  }
+  if (ImGui::IsItemHovered())
+    ImGui::SetTooltip("scrub to the longest blocking spell recorded so far and select its aircraft "
+                      "(sidestep inspect --longest prints it step by step)");
+  ImGui::SameLine();
   ImGui::SetNextItemWidth(80 * e.ui_scale);
   char speed_text[32];
   std::snprintf(speed_text, sizeof speed_text, "%gx", r.speed);
