@@ -142,7 +142,7 @@ int inspect_command(const Args& args) {
 
     const bool quiet = opt.has("--quiet");
     InspectWindow window{chosen.value_or(0), start, start + length, every};
-    bool no_spell = false, nobody = false;  // --longest found no spell (of anybody): no rows
+    bool no_spell = false;  // --longest found no spell: no rows
     if (longest) {
       ProgressBar bar("finding the longest spell", static_cast<long>(max_steps(s)), progress_style(quiet));
       const Summary summary = run(s, {}, 1, progress_of(bar)).summary;
@@ -151,7 +151,7 @@ int inspect_command(const Args& args) {
         const std::string who = chosen ? "aircraft " + std::to_string(*chosen) + " never blocked"
                                        : "no aircraft blocked";
         std::fprintf(stderr, "sidestep inspect: %s\n", who.c_str());
-        window.to = window.from - 1.0, no_spell = true, nobody = !chosen;  // no rows
+        no_spell = true;
       } else {
         window = *found;
         if ((window.to - window.from) / dt / static_cast<double>(every) + 1.0 > static_cast<double>(kMaxRows))
@@ -159,6 +159,7 @@ int inspect_command(const Args& args) {
                            " rows; raise --every"};
       }
     }
+    const bool nobody = no_spell && !chosen;  // no aircraft to name in the JSON
 
     OutputFiles files(paths);
     ProgressBar bar("flying to the window",

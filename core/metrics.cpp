@@ -48,7 +48,7 @@ void accumulate(const Scenario& s, const StepOutput& step, Summary& out) {
     if (c.mode[i] == Mode::blocking) {
       if (a.blocking_spell == 0.0) a.blocking_spell_start = static_cast<double>(out.steps) * dt;
       a.blocking_spell += dt;
-      if (a.blocking_spell > a.longest_blocking || !a.longest_blocking_start)
+      if (a.blocking_spell > a.longest_blocking)  // the first spell too: longest starts at 0
         a.longest_blocking = a.blocking_spell, a.longest_blocking_start = a.blocking_spell_start;
       out.longest_blocking = std::max(out.longest_blocking, a.longest_blocking);
     } else {
