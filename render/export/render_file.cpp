@@ -61,6 +61,12 @@ std::string flight_times(const Summary& s) {
   return out;
 }
 
+// The aircraft whose arcs are drawn (and --zoom follows): the request's, by default
+// aircraft 0 in a scenario of at most 4; -1: none.
+int selected_aircraft(const RenderRequest& request, const Scenario& s) {
+  return request.select.value_or(s.aircraft.size() <= 4 ? 0 : -1);
+}
+
 // The recording interval: every video frame (stills: every 0.02 s for the trails).
 double record_interval(const Scenario& s, const RenderRequest& request, OutputKind kind) {
   return std::max(s.sim.dt, kind == OutputKind::mp4 ? request.speed / request.fps : 0.02);
@@ -204,7 +210,7 @@ Job make_job(const Scenario& s, const RenderRequest& request, OutputKind kind) {
   Job job;
   job.width = request.width, job.height = request.height;
   job.figure = request.figure;
-  job.selected = request.select.value_or(s.aircraft.size() <= 4 ? 0 : -1);
+  job.selected = selected_aircraft(request, s);
   job.zoom = request.zoom;
   job.interval = record_interval(s, request, kind);
   const auto add_panel = [&](bool opinion, const char* label) {
@@ -319,7 +325,7 @@ std::string check_render_request(const RenderRequest& r, const Scenario& s,
     if (!(*r.zoom > 0.0 && std::isfinite(*r.zoom)))
       return named("zoom") + ": must be a finite number of metres above 0";
     if (r.figure) return named("zoom") + " follows an aircraft in frames; it does not take " + named("figure");
-    if (r.select.value_or(s.aircraft.size() <= 4 ? 0 : -1) < 0)
+    if (selected_aircraft(r, s) < 0)
       return named("zoom") + " follows the selected aircraft: give " + named("select") + " N";
   }
   return "";
