@@ -17,6 +17,8 @@ CrowdRow crowd_row(const std::string& case_name, const Scenario& s, const Summar
   double last = 0.0, longest_straight = 0.0, ratio_sum = 0.0;
   for (std::size_t i = 0; i < summary.aircraft.size(); ++i) {
     const AircraftSummary& a = summary.aircraft[i];
+    constexpr double kSlack = 1e-9;  // s: a spell is a sum of dt (ten of 0.1 s fall short of 1 s)
+    r.aircraft_blocking_1s += a.longest_blocking >= kLongSpell - kSlack ? 1 : 0;
     const double straight = a.straight_distance / aircraft_speed(s, i);  // s
     longest_straight = std::max(longest_straight, straight);
     if (!a.flight_time) continue;
@@ -47,18 +49,18 @@ CrowdRow crowd_row(const std::string& case_name, const Scenario& s, const Summar
 std::string crowd_table_text(const std::vector<CrowdRow>& rows) {
   char line[512];
   std::string out;
-  std::snprintf(line, sizeof line, "%-11s %-8s %10s %9s %7s %8s %6s %8s %9s %10s %8s %8s\n",
+  std::snprintf(line, sizeof line, "%-11s %-8s %10s %9s %7s %8s %6s %8s %9s %6s %10s %8s %8s\n",
                 "case", "model", "arrived", "makespan", "mean", "loss st", "pairs", "closest",
-                "blocking", "infeasible", "ns/ac-st", "wall s");
+                "blocking", ">= 1 s", "infeasible", "ns/ac-st", "wall s");
   out += line;
   for (const CrowdRow& r : rows) {
     const std::string arrived = std::to_string(r.arrived) + "/" + std::to_string(r.aircraft);
-    std::snprintf(line, sizeof line, "%-11s %-8s %10s %9s %7s %8lld %6lld %8s %9s %10lld %8s %8s\n",
+    std::snprintf(line, sizeof line, "%-11s %-8s %10s %9s %7s %8lld %6lld %8s %9s %6d %10lld %8s %8s\n",
                   r.case_name.c_str(), r.opinion ? "opinions" : "filter", arrived.c_str(),
                   printed("%.3fx", r.makespan_ratio).c_str(),
                   printed("%.3fx", r.mean_flight_ratio).c_str(),
                   static_cast<long long>(r.loss_steps), static_cast<long long>(r.loss_pairs),
-                  printed("%.3f", r.closest).c_str(), printed("%.2f s", r.longest_blocking).c_str(),
+                  printed("%.3f", r.closest).c_str(), printed("%.2f s", r.longest_blocking).c_str(), r.aircraft_blocking_1s,
                   static_cast<long long>(r.infeasible), printed("%.0f", r.ns_per_aircraft_step).c_str(),
                   printed("%.1f", r.wall).c_str());
     out += line;
@@ -84,6 +86,7 @@ nlohmann::json crowd_rows_json(const std::vector<CrowdRow>& rows) {
                                                       ? nlohmann::json(r.longest_blocking_aircraft)
                                                       : nlohmann::json(nullptr)},
                     {"longest_blocking_start", number(r.longest_blocking_start)},
+                    {"aircraft_blocking_1s", r.aircraft_blocking_1s},
                     {"infeasible_steps", r.infeasible},
                     {"time", r.time},
                     {"ns_per_aircraft_step", number(r.ns_per_aircraft_step)},

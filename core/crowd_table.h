@@ -12,6 +12,10 @@
 
 namespace sidestep {
 
+// s: the longest spell the benchmark set allows (docs/crowds.md); the rows count the
+// aircraft whose longest spell reaches it.
+inline constexpr double kLongSpell = 1.0;
+
 struct CrowdRow {
   std::string case_name;            // the file's stem: "ring-250"
   bool opinion = true;              // false: the filter alone
@@ -25,6 +29,7 @@ struct CrowdRow {
   double longest_blocking = 0.0;    // s, longest unbroken blocking spell of any aircraft
   int longest_blocking_aircraft = -1;  // whose; -1: nobody blocked
   double longest_blocking_start = 0.0; // s, when it began (NaN: nobody blocked)
+  int aircraft_blocking_1s = 0;     // aircraft whose longest spell reached kLongSpell: the tail
   std::int64_t infeasible = 0;      // aircraft-steps whose unsafe arcs covered the circle
   double time = 0.0;                // s, simulated time when the run stopped
   double ns_per_aircraft_step = 0.0;  // wall time over aircraft x steps

@@ -17,16 +17,16 @@ def main():
     with open(sys.argv[1]) as f:
         rows = json.load(f)["rows"]
     print("| case | model | arrived | makespan / straight | mean flight / straight | "
-          "loss steps | loss pairs | closest (m) | longest blocking (s) | infeasible "
-          "aircraft-steps | ns per aircraft-step | wall (s) |")
-    print("| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |")
+          "loss steps | loss pairs | closest (m) | longest blocking (s) | aircraft blocking "
+          ">= 1 s | infeasible aircraft-steps | ns per aircraft-step | wall (s) |")
+    print("| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |")
     for r in rows:
-        print("| {} | {} | {}/{} | {} | {} | {} | {} | {} | {} | {} | {} | {} |".format(
+        print("| {} | {} | {}/{} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} |".format(
             r["case"], "opinions" if r["opinion"] else "filter only", r["arrived"],
             r["aircraft"], cell(r["makespan_ratio"], "{:.3f}"),
             cell(r["mean_flight_ratio"], "{:.3f}"), r["separation_loss_steps"],
             r["separation_loss_pairs"], cell(r["min_separation"], "{:.3f}"),
-            cell(r["longest_blocking"], "{:.2f}"), r["infeasible_steps"],
+            cell(r["longest_blocking"], "{:.2f}"), r["aircraft_blocking_1s"], r["infeasible_steps"],
             cell(r["ns_per_aircraft_step"], "{:.0f}"), cell(r["wall"], "{:.1f}")))
 
 

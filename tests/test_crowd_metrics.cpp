@@ -131,6 +131,21 @@ TEST(CrowdTable, RowFromASummary) {
   EXPECT_TRUE(crowd_rows_json({jammed})["rows"][0]["makespan_ratio"].is_null());
 }
 
+TEST(CrowdTable, CountsTheAircraftWhoseLongestSpellReachesOneSecond) {
+  const Scenario s = three_aircraft();
+  Summary sum = start_summary(s);
+  double ten_steps = 0.0;  // 1 s as the summary sums it at dt = 0.1 s: 0.9999999999999999
+  for (int k = 0; k < 10; ++k) ten_steps += 0.1;
+  sum.aircraft[0].longest_blocking = 0.99;
+  sum.aircraft[1].longest_blocking = ten_steps;
+  sum.aircraft[2].longest_blocking = 1.5;
+  EXPECT_EQ(crowd_row("three", s, sum, 1.0).aircraft_blocking_1s, 2);
+  sum.aircraft[1].longest_blocking = ten_steps - 0.1;
+  const CrowdRow r = crowd_row("three", s, sum, 1.0);
+  EXPECT_EQ(r.aircraft_blocking_1s, 1);
+  EXPECT_EQ(crowd_rows_json({r})["rows"][0]["aircraft_blocking_1s"], 1);
+}
+
 // The small cases of the benchmark set, flown whole with opinions: everyone arrives
 // and no pair comes closer than the radius (docs/crowds.md has every case).
 TEST(CrowdCases, SmallCasesArriveAndKeepSeparation) {

@@ -34,6 +34,10 @@ TEST_F(CrowdsCli, OneCaseBothModesIntoTheTableAndTheJson) {
   EXPECT_GE(who, 0);
   EXPECT_LT(who, 8);
   EXPECT_GE(rows[0]["longest_blocking_start"].get<double>(), 0.0);
+  for (const auto& r : rows) {  // at most everyone; none unless someone's spell reached 1 s
+    EXPECT_LE(r["aircraft_blocking_1s"].get<int>(), 8);
+    EXPECT_EQ(r["aircraft_blocking_1s"].get<int>() > 0, r["longest_blocking"].get<double>() >= 1.0 - 1e-9);
+  }
   EXPECT_THAT(o.out, HasSubstr("aircraft " + std::to_string(who) + " from"));
   EXPECT_THAT(o.out, HasSubstr("sidestep inspect FILE --longest"));
 }
