@@ -36,6 +36,11 @@ constexpr double kGoalTolerance = 0.1;        // m
 constexpr double kSeparation = 1.0;           // m between centres
 constexpr double kSeparationTolerance = 0.01;  // m; a loss is a pair closer than 0.99 m
 constexpr double kSlowSpeed = 0.5;            // m/s; an agent-step below it counts as slowed
+// Def. 1 of docs/model.md, as sidestep's summary counts it: an agent is blocking when the CBF
+// unsafe arc (E6, alpha 1 /s, speed 1 m/s) of some neighbour covers its desired heading (to
+// its goal) while their line of sight turns slower than eps (E7, from this step's velocities).
+constexpr double kCbfAlpha = 1.0;        // 1/s, model.cbf_alpha
+constexpr double kBlockingRateEps = 0.05;  // rad/s, model.blocking_rate_eps
 
 struct RingCase {
   int count = 0;
@@ -61,6 +66,9 @@ struct RunResult {
   double closest_m = std::numeric_limits<double>::infinity();  // exact when below the cell size
   long loss_steps = 0;
   std::size_t loss_pairs = 0;
+  double longest_blocking_s = 0;  // the longest unbroken spell of any agent (Def. 1)
+  long blocking_agent_steps = 0;
+  int agents_blocking_1s = 0;  // agents whose longest spell reached 1 s
   double slowed_fraction = 0;  // of agent-steps
   double do_step_ns = 0;      // steady_clock around doStep
   double do_step_cpu_ns = 0;  // this thread's CPU time around doStep: less sensitive to load
@@ -74,13 +82,12 @@ struct RunResult {
   std::exit(2);
 }
 
-// The closest pair among the flying agents, exact whenever it is closer than `cell_m` (a uniform
-// grid of that size; pairs further apart are not looked at). Pairs closer than `loss_m` are added
-// to `losses` as (lower id, higher id).
-double closest_pair(const std::vector<RVO::Vector2>& position, const std::vector<int>& flying,
-                    double cell_m, double loss_m, std::set<std::pair<int, int>>& losses) {
-  double closest = std::numeric_limits<double>::infinity();
-  if (flying.size() < 2) return closest;
+// visit(a, b) once for every pair of flying agents in the same or neighbouring cells of a
+// uniform grid of `cell_m`: every pair closer than cell_m, and some further apart.
+template <class Visit>
+void for_close_pairs(const std::vector<RVO::Vector2>& position, const std::vector<int>& flying,
+                     double cell_m, const Visit& visit) {
+  if (flying.size() < 2) return;
   double min_x = std::numeric_limits<double>::infinity(), min_y = min_x;
   double max_x = -min_x, max_y = -min_x;
   for (int i : flying) {
@@ -108,13 +115,6 @@ double closest_pair(const std::vector<RVO::Vector2>& position, const std::vector
     auto [cx, cy] = cell_of(i);
     sorted[fill[std::size_t(cy) * nx + cx]++] = i;
   }
-  auto visit = [&](int a, int b) {
-    const double dx = double(position[a].x()) - position[b].x();
-    const double dy = double(position[a].y()) - position[b].y();
-    const double d = std::sqrt(dx * dx + dy * dy);
-    closest = std::min(closest, d);
-    if (d < loss_m) losses.insert({std::min(a, b), std::max(a, b)});
-  };
   for (int cy = 0; cy < ny; ++cy) {
     for (int cx = 0; cx < nx; ++cx) {
       const std::size_t own = std::size_t(cy) * nx + cx;
@@ -131,7 +131,48 @@ double closest_pair(const std::vector<RVO::Vector2>& position, const std::vector
       }
     }
   }
+}
+
+// The closest pair among the flying agents, exact whenever it is closer than `cell_m`. Pairs
+// closer than `loss_m` are added to `losses` as (lower id, higher id).
+double closest_pair(const std::vector<RVO::Vector2>& position, const std::vector<int>& flying,
+                    double cell_m, double loss_m, std::set<std::pair<int, int>>& losses) {
+  double closest = std::numeric_limits<double>::infinity();
+  for_close_pairs(position, flying, cell_m, [&](int a, int b) {
+    const double dx = double(position[a].x()) - position[b].x();
+    const double dy = double(position[a].y()) - position[b].y();
+    const double d = std::sqrt(dx * dx + dy * dy);
+    closest = std::min(closest, d);
+    if (d < loss_m) losses.insert({std::min(a, b), std::max(a, b)});
+  });
   return closest;
+}
+
+// Whether a neighbour at offset (rx, ry) = p_j - p_i (m) covers the desired heading (ux, uy)
+// (a unit vector) with its unsafe arc: E5 negative there, alpha h / 2 < 2 v (p_j - p_i) . u.
+bool arc_covers(double rx, double ry, double ux, double uy) {
+  const double h = rx * rx + ry * ry - kSeparation * kSeparation;  // E4
+  return kCbfAlpha * h / 2.0 < 2.0 * kSpeed * (rx * ux + ry * uy);
+}
+
+// Marks blocking[i] for each flying agent in Def. 1's blocking mode (see kCbfAlpha).
+void mark_blocking(const std::vector<RVO::Vector2>& position, const std::vector<RVO::Vector2>& velocity,
+                   const std::vector<RVO::Vector2>& goal, const std::vector<int>& flying,
+                   std::vector<char>& blocking) {
+  for (int i : flying) blocking[i] = 0;
+  auto desired = [&](int i) { return RVO::normalize(goal[i] - position[i]); };
+  for_close_pairs(position, flying, kNeighbourDistance, [&](int a, int b) {
+    const double rx = double(position[b].x()) - position[a].x();
+    const double ry = double(position[b].y()) - position[a].y();
+    const double vx = double(velocity[b].x()) - velocity[a].x();
+    const double vy = double(velocity[b].y()) - velocity[a].y();
+    const double d2 = rx * rx + ry * ry;
+    const double rate = d2 > 0 ? (rx * vy - ry * vx) / d2 : 0.0;  // E7
+    if (std::abs(rate) >= kBlockingRateEps) return;
+    const RVO::Vector2 ua = desired(a), ub = desired(b);
+    if (arc_covers(rx, ry, ua.x(), ua.y())) blocking[a] = 1;
+    if (arc_covers(-rx, -ry, ub.x(), ub.y())) blocking[b] = 1;
+  });
 }
 
 double thread_cpu_ns() {
@@ -165,7 +206,10 @@ RunResult fly_ring(const RingCase& ring, const Options& options, std::ofstream* 
   for (int i = 0; i < ring.count; ++i) heading[i] = RVO::normalize(sim.getAgentVelocity(i));
   std::vector<int> flying(std::size_t(ring.count));
   for (int i = 0; i < ring.count; ++i) flying[i] = i;
-  std::vector<RVO::Vector2> position(std::size_t(ring.count));
+  std::vector<RVO::Vector2> position(std::size_t(ring.count)), velocity(std::size_t(ring.count));
+  std::vector<char> blocking(std::size_t(ring.count), 0);
+  std::vector<double> spell_s(std::size_t(ring.count), 0.0);  // each agent's current spell
+  std::vector<double> longest_s(std::size_t(ring.count), 0.0);
   std::set<std::pair<int, int>> losses;
   std::mt19937 perturbation_rng(1);  // RVO2's example uses std::rand(); a seeded one is repeatable
   std::uniform_real_distribution<float> unit(0.0F, 1.0F);
@@ -178,6 +222,14 @@ RunResult fly_ring(const RingCase& ring, const Options& options, std::ofstream* 
   long slowed = 0;
   auto measure = [&] {
     for (int i : flying) position[i] = sim.getAgentPosition(std::size_t(i));
+    for (int i : flying) velocity[i] = sim.getAgentVelocity(std::size_t(i));
+    mark_blocking(position, velocity, goal, flying, blocking);
+    for (int i : flying) {
+      spell_s[i] = blocking[i] ? spell_s[i] + kTimeStep : 0.0;
+      longest_s[i] = std::max(longest_s[i], spell_s[i]);
+      r.longest_blocking_s = std::max(r.longest_blocking_s, spell_s[i]);
+      r.blocking_agent_steps += blocking[i];
+    }
     std::set<std::pair<int, int>> step_losses;
     r.closest_m = std::min(r.closest_m, closest_pair(position, flying, kNeighbourDistance,
                                                      kSeparation - kSeparationTolerance,
@@ -249,6 +301,8 @@ RunResult fly_ring(const RingCase& ring, const Options& options, std::ofstream* 
     write_snapshots(t_s);
   }
   r.mean_flight_s = r.arrived > 0 ? flight_sum_s / r.arrived : 0.0;
+  constexpr double kSlack = 1e-9;  // s: a spell is a sum of dt
+  for (double l : longest_s) r.agents_blocking_1s += l >= 1.0 - kSlack ? 1 : 0;
   r.loss_pairs = losses.size();
   r.slowed_fraction = r.agent_steps > 0 ? double(slowed) / double(r.agent_steps) : 0.0;
   r.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
@@ -258,7 +312,8 @@ RunResult fly_ring(const RingCase& ring, const Options& options, std::ofstream* 
 bool same_flight(const RunResult& a, const RunResult& b) {
   return a.arrived == b.arrived && a.last_arrival_s == b.last_arrival_s &&
          a.mean_flight_s == b.mean_flight_s && a.closest_m == b.closest_m &&
-         a.loss_steps == b.loss_steps && a.loss_pairs == b.loss_pairs && a.steps == b.steps;
+         a.loss_steps == b.loss_steps && a.loss_pairs == b.loss_pairs && a.steps == b.steps &&
+         a.longest_blocking_s == b.longest_blocking_s && a.agents_blocking_1s == b.agents_blocking_1s;
 }
 
 double median(std::vector<double> values) {
@@ -345,9 +400,11 @@ int main(int argc, char** argv) {
               o.constant_speed ? "constant" : "free", double(o.perturb_mps), double(kTimeStep),
               o.repetitions);
   std::printf("| N | R m | arrived | makespan / straight | mean flight / straight | closest m | "
-              "steps < 0.99 m | pairs < 0.99 m | agent-steps < 0.5 m/s | ns per agent-step "
-              "(median; min-max) | CPU ns per agent-step (median) | wall s (median) |\n");
-  std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+              "steps < 0.99 m | pairs < 0.99 m | longest blocking s | agents blocking >= 1 s | "
+              "blocking agent-steps | "
+              "agent-steps < 0.5 m/s | ns per agent-step (median; min-max) | CPU ns per "
+              "agent-step (median) | wall s (median) |\n");
+  std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
   for (const RingCase& ring : o.cases) {
     std::vector<RunResult> runs;
     for (int rep = 0; rep < o.repetitions; ++rep) {
@@ -370,9 +427,10 @@ int main(int argc, char** argv) {
     } else {
       std::snprintf(closest, sizeof closest, "> %.2f", double(kNeighbourDistance));
     }
-    std::printf("| %d | %g | %d | %.3f | %.3f | %s | %ld | %zu | %.1f%% | %.0f; %.0f-%.0f | %.0f | %.2f |\n",
+    std::printf("| %d | %g | %d | %.3f | %.3f | %s | %ld | %zu | %.2f | %d | %ld | %.1f%% | %.0f; %.0f-%.0f | %.0f | %.2f |\n",
                 ring.count, ring.radius_m, r.arrived, r.last_arrival_s / straight_s,
                 r.mean_flight_s / straight_s, closest, r.loss_steps, r.loss_pairs,
+                r.longest_blocking_s, r.agents_blocking_1s, r.blocking_agent_steps,
                 100.0 * r.slowed_fraction, median(ns), *std::min_element(ns.begin(), ns.end()),
                 *std::max_element(ns.begin(), ns.end()), median(cpu_ns), median(wall));
     std::fflush(stdout);
