@@ -15,9 +15,9 @@ CrowdRow crowd_row(const std::string& case_name, const Scenario& s, const Summar
   r.opinion = summary.opinion;
   r.aircraft = static_cast<int>(summary.aircraft.size());
   double last = 0.0, longest_straight = 0.0, ratio_sum = 0.0;
+  constexpr double kSlack = 1e-9;  // s: a spell is a sum of dt (ten of 0.1 s fall short of 1 s)
   for (std::size_t i = 0; i < summary.aircraft.size(); ++i) {
     const AircraftSummary& a = summary.aircraft[i];
-    constexpr double kSlack = 1e-9;  // s: a spell is a sum of dt (ten of 0.1 s fall short of 1 s)
     r.aircraft_blocking_1s += a.longest_blocking >= kLongSpell - kSlack ? 1 : 0;
     const double straight = a.straight_distance / aircraft_speed(s, i);  // s
     longest_straight = std::max(longest_straight, straight);
@@ -60,7 +60,8 @@ std::string crowd_table_text(const std::vector<CrowdRow>& rows) {
                   printed("%.3fx", r.makespan_ratio).c_str(),
                   printed("%.3fx", r.mean_flight_ratio).c_str(),
                   static_cast<long long>(r.loss_steps), static_cast<long long>(r.loss_pairs),
-                  printed("%.3f", r.closest).c_str(), printed("%.2f s", r.longest_blocking).c_str(), r.aircraft_blocking_1s,
+                  printed("%.3f", r.closest).c_str(), printed("%.2f s", r.longest_blocking).c_str(),
+                  r.aircraft_blocking_1s,
                   static_cast<long long>(r.infeasible), printed("%.0f", r.ns_per_aircraft_step).c_str(),
                   printed("%.1f", r.wall).c_str());
     out += line;
