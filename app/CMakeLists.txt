@@ -2,7 +2,7 @@
 # of sidestep_reproduce.
 
 # What both executables share: the command-line reader.
-add_library(sidestep_app STATIC options.cpp)
+add_library(sidestep_app STATIC options.cpp seed_list.cpp)
 target_include_directories(sidestep_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(sidestep_app PUBLIC sidestep_core PRIVATE sidestep_warnings)  # core/work_limits.h
 

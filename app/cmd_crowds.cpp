@@ -13,6 +13,7 @@
 #include "core/scenario_io.h"
 #include "options.h"
 #include "run_progress.h"
+#include "seed_list.h"
 
 namespace sidestep::app {
 
@@ -32,6 +33,9 @@ options:
   --opinions-only          skip the filter-only runs
   --set SECTION.KEY=VALUE  override a value in every case (repeatable), e.g.
                            --set opinion.coupling=network
+  --seeds LIST             fly every case once per seed (sim.seed), e.g. 1-8 or 1,3,5:
+                           the table gains a seed column, and a line per case and model
+                           gives the ranges over the seeds (at most 1000 seeds)
   --threads T              step on T threads (default 1; the result is identical)
   --json FILE              the rows as JSON ('-' for stdout)
   --scenarios DIR          the scenario folder (default: the source tree's scenarios/)
@@ -81,20 +85,38 @@ CrowdRow fly(const CrowdCase& c, const Scenario& s, int threads, bool quiet) {
   return crowd_row(c.name, s, r.summary, wall);
 }
 
-// Where each case's longest spell with opinions is, and the command that prints it.
+// Where each case's longest spell with opinions is (over its seeds: the first seed's of
+// equal spells), and the command that prints it.
 void print_longest_spells(std::FILE* to, const std::vector<CrowdCase>& cases,
-                          const std::vector<CrowdRow>& rows, const std::string& dir) {
+                          const std::vector<CrowdRow>& rows, const std::string& dir, bool seeds) {
   bool first = true;
-  for (const CrowdRow& r : rows) {
-    if (!r.opinion || r.longest_blocking_aircraft < 0) continue;
-    if (first) std::fprintf(to, "\nthe longest spell with opinions (sidestep inspect FILE --longest):\n");
+  for (const CrowdCase& c : cases) {
+    const CrowdRow* longest = nullptr;
+    for (const CrowdRow& r : rows)
+      if (r.opinion && r.longest_blocking_aircraft >= 0 && r.case_name == c.name &&
+          (!longest || r.longest_blocking > longest->longest_blocking))
+        longest = &r;
+    if (!longest) continue;
+    if (first)
+      std::fprintf(to, "\nthe longest spell with opinions (sidestep inspect FILE --longest%s):\n",
+                   seeds ? " --seed S" : "");
     first = false;
-    std::string file = r.case_name;
-    for (const CrowdCase& c : cases)
-      if (c.name == r.case_name) file = dir + "/" + c.file;
-    std::fprintf(to, "  %-11s %.2f s, aircraft %d from %.2f s  (%s)\n", r.case_name.c_str(),
-                 r.longest_blocking, r.longest_blocking_aircraft, r.longest_blocking_start, file.c_str());
+    const std::string seed = seeds ? ", seed " + std::to_string(longest->seed) : "";
+    std::fprintf(to, "  %-11s %.2f s, aircraft %d from %.2f s%s  (%s/%s)\n", c.name,
+                 longest->longest_blocking, longest->longest_blocking_aircraft,
+                 longest->longest_blocking_start, seed.c_str(), dir.c_str(), c.file);
   }
+}
+
+// --seeds, checked against a seed given by --set as well.
+std::vector<std::optional<unsigned long long>> chosen_seeds(const Options& opt) {
+  const std::optional<std::string> list = opt.value("--seeds");
+  if (!list) return {std::nullopt};  // the files' own (or --set's)
+  for (const std::string& v : opt.values("--set"))
+    if (v.rfind("sim.seed=", 0) == 0) throw UsageError{"--seeds: and --set sim.seed= both given"};
+  std::vector<std::optional<unsigned long long>> out;
+  for (unsigned long long s : parse_seed_list("--seeds", *list)) out.emplace_back(s);
+  return out;
 }
 
 }  // namespace
@@ -102,7 +124,7 @@ void print_longest_spells(std::FILE* to, const std::vector<CrowdCase>& cases,
 int crowds_command(const Args& args) {
   try {
     const Options opt(args, {"--opinions-only", "--quiet", "--help"},
-                      {"--only", "--threads", "--json", "--scenarios"}, {"--set"});
+                      {"--only", "--threads", "--json", "--scenarios", "--seeds"}, {"--set"});
     if (opt.has("--help")) {
       std::fputs(kHelp, stdout);
       return 0;
@@ -116,29 +138,39 @@ int crowds_command(const Args& args) {
     const std::string dir = opt.value("--scenarios").value_or(SIDESTEP_SCENARIOS);
     const bool quiet = opt.has("--quiet");
     const std::vector<CrowdCase> cases = chosen_cases(opt.value("--only"));
+    const std::vector<std::optional<unsigned long long>> seeds = chosen_seeds(opt);
 
-    // Every file is read and checked before anything flies.
-    std::vector<Scenario> scenarios;
+    // Every file is read and checked before anything flies, once per seed (a generated
+    // crowd may depend on it).
+    struct Flight {
+      const CrowdCase* c;
+      Scenario s;
+    };
+    std::vector<Flight> flights;
     for (const CrowdCase& c : cases) {
-      const ScenarioLoad load = load_scenario_file(dir + "/" + c.file, opt.values("--set"));
-      if (!load.ok()) {
-        std::fprintf(stderr, "sidestep crowds: %s\n", load.error.c_str());
-        return 2;
+      for (const auto& seed : seeds) {
+        std::vector<std::string> overrides = opt.values("--set");
+        if (seed) overrides.push_back("sim.seed=" + std::to_string(*seed));
+        const ScenarioLoad load = load_scenario_file(dir + "/" + c.file, overrides);
+        if (!load.ok()) {
+          std::fprintf(stderr, "sidestep crowds: %s\n", load.error.c_str());
+          return 2;
+        }
+        flights.push_back({&c, load.scenario});
       }
-      scenarios.push_back(load.scenario);
     }
     std::vector<CrowdRow> rows;
-    for (std::size_t k = 0; k < cases.size(); ++k) {
-      Scenario s = scenarios[k];
-      s.opinion.enabled = true;
-      rows.push_back(fly(cases[k], s, static_cast<int>(threads), quiet));
+    for (Flight& f : flights) {
+      f.s.opinion.enabled = true;
+      rows.push_back(fly(*f.c, f.s, static_cast<int>(threads), quiet));
       if (opt.has("--opinions-only")) continue;
-      s.opinion.enabled = false;
-      rows.push_back(fly(cases[k], s, static_cast<int>(threads), quiet));
+      f.s.opinion.enabled = false;
+      rows.push_back(fly(*f.c, f.s, static_cast<int>(threads), quiet));
     }
     if (!quiet) {
       std::fputs(crowd_table_text(rows).c_str(), stdout);
-      print_longest_spells(stdout, cases, rows, dir);
+      std::fputs(crowd_seed_summary_text(rows).c_str(), stdout);
+      print_longest_spells(stdout, cases, rows, dir, seeds.size() > 1);
     }
     if (json_path) {
       const std::string text = crowd_rows_json(rows).dump(2) + "\n";

@@ -13,6 +13,7 @@ CrowdRow crowd_row(const std::string& case_name, const Scenario& s, const Summar
   CrowdRow r;
   r.case_name = case_name;
   r.opinion = summary.opinion;
+  r.seed = s.sim.seed;
   r.aircraft = static_cast<int>(summary.aircraft.size());
   double last = 0.0, longest_straight = 0.0, ratio_sum = 0.0;
   constexpr double kSlack = 1e-9;  // s: a spell is a sum of dt (ten of 0.1 s fall short of 1 s)
@@ -46,17 +47,29 @@ CrowdRow crowd_row(const std::string& case_name, const Scenario& s, const Summar
   return r;
 }
 
+namespace {
+
+bool several_seeds(const std::vector<CrowdRow>& rows) {
+  return std::any_of(rows.begin(), rows.end(),
+                     [&](const CrowdRow& r) { return r.seed != rows.front().seed; });
+}
+
+}  // namespace
+
 std::string crowd_table_text(const std::vector<CrowdRow>& rows) {
   char line[512];
   std::string out;
-  std::snprintf(line, sizeof line, "%-11s %-8s %10s %9s %7s %8s %6s %8s %9s %6s %10s %8s %8s\n",
-                "case", "model", "arrived", "makespan", "mean", "loss st", "pairs", "closest",
-                "blocking", ">= 1 s", "infeasible", "ns/ac-st", "wall s");
+  const bool seeds = several_seeds(rows);
+  std::snprintf(line, sizeof line, "%-11s %-8s %s%10s %9s %7s %8s %6s %8s %9s %6s %10s %8s %8s\n",
+                "case", "model", seeds ? "    seed " : "", "arrived", "makespan", "mean", "loss st",
+                "pairs", "closest", "blocking", ">= 1 s", "infeasible", "ns/ac-st", "wall s");
   out += line;
   for (const CrowdRow& r : rows) {
     const std::string arrived = std::to_string(r.arrived) + "/" + std::to_string(r.aircraft);
-    std::snprintf(line, sizeof line, "%-11s %-8s %10s %9s %7s %8lld %6lld %8s %9s %6d %10lld %8s %8s\n",
-                  r.case_name.c_str(), r.opinion ? "opinions" : "filter", arrived.c_str(),
+    char seed[32] = "";
+    if (seeds) std::snprintf(seed, sizeof seed, "%8llu ", r.seed);
+    std::snprintf(line, sizeof line, "%-11s %-8s %s%10s %9s %7s %8lld %6lld %8s %9s %6d %10lld %8s %8s\n",
+                  r.case_name.c_str(), r.opinion ? "opinions" : "filter", seed, arrived.c_str(),
                   printed("%.3fx", r.makespan_ratio).c_str(),
                   printed("%.3fx", r.mean_flight_ratio).c_str(),
                   static_cast<long long>(r.loss_steps), static_cast<long long>(r.loss_pairs),
@@ -69,12 +82,72 @@ std::string crowd_table_text(const std::vector<CrowdRow>& rows) {
   return out;
 }
 
+std::string crowd_seed_summary_text(const std::vector<CrowdRow>& rows) {
+  if (!several_seeds(rows)) return "";
+  struct Group {
+    std::string case_name;
+    bool opinion = true;
+    std::vector<const CrowdRow*> runs;
+  };
+  std::vector<Group> groups;  // in the order of the rows
+  for (const CrowdRow& r : rows) {
+    auto g = std::find_if(groups.begin(), groups.end(), [&](const Group& x) {
+      return x.case_name == r.case_name && x.opinion == r.opinion;
+    });
+    if (g == groups.end()) g = groups.insert(groups.end(), Group{r.case_name, r.opinion, {}});
+    g->runs.push_back(&r);
+  }
+  // "lo-hi" of a value over the runs and its unit; a NaN (a run where someone never
+  // arrived has no makespan) adds " and -".
+  auto range = [](const Group& g, double CrowdRow::*field, const char* format, const char* unit) {
+    double lo = kInf, hi = -kInf;
+    bool undefined = false;
+    for (const CrowdRow* r : g.runs) {
+      const double v = r->*field;
+      undefined |= std::isnan(v);
+      if (!std::isnan(v)) lo = std::min(lo, v), hi = std::max(hi, v);
+    }
+    if (lo > hi) return std::string("-");
+    const std::string out = printed(format, lo) + "-" + printed(format, hi) + unit;
+    return undefined ? out + " and -" : out;
+  };
+  std::string out = "\nover the seeds, each case and model:\n";
+  char line[512];
+  for (const Group& g : groups) {
+    int whole = 0, long_spells = 0;
+    std::int64_t most_loss = 0;
+    double closest = kInf;
+    const CrowdRow* longest = g.runs.front();
+    for (const CrowdRow* r : g.runs) {
+      whole += r->arrived == r->aircraft ? 1 : 0;
+      long_spells += r->aircraft_blocking_1s > 0 ? 1 : 0;
+      most_loss = std::max(most_loss, r->loss_steps);
+      closest = std::min(closest, r->closest);
+      if (r->longest_blocking > longest->longest_blocking) longest = r;
+    }
+    const int n = static_cast<int>(g.runs.size());
+    std::snprintf(line, sizeof line,
+                  "  %-11s %-8s %d runs: %d arrived whole, makespan %s, mean flight %s, loss steps "
+                  "at most %lld, closest %s m, longest blocking %s (seed %llu), %d of %d with a "
+                  "spell >= %g s\n",
+                  g.case_name.c_str(), g.opinion ? "opinions" : "filter", n, whole,
+                  range(g, &CrowdRow::makespan_ratio, "%.3f", "x").c_str(),
+                  range(g, &CrowdRow::mean_flight_ratio, "%.3f", "x").c_str(),
+                  static_cast<long long>(most_loss), printed("%.3f", closest).c_str(),
+                  range(g, &CrowdRow::longest_blocking, "%.2f", " s").c_str(), longest->seed, long_spells,
+                  n, kLongSpell);
+    out += line;
+  }
+  return out;
+}
+
 nlohmann::json crowd_rows_json(const std::vector<CrowdRow>& rows) {
   auto number = [](double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); };
   nlohmann::json list = nlohmann::json::array();
   for (const CrowdRow& r : rows)
     list.push_back({{"case", r.case_name},
                     {"opinion", r.opinion},
+                    {"seed", r.seed},
                     {"aircraft", r.aircraft},
                     {"arrived", r.arrived},
                     {"makespan_ratio", number(r.makespan_ratio)},

@@ -19,6 +19,7 @@ inline constexpr double kLongSpell = 1.0;
 struct CrowdRow {
   std::string case_name;            // the file's stem: "ring-250"
   bool opinion = true;              // false: the filter alone
+  unsigned long long seed = 1;      // the run's sim.seed
   int aircraft = 0;
   int arrived = 0;
   double makespan_ratio = 0.0;      // last arrival over the longest straight-line time; NaN if one never arrived
@@ -41,8 +42,14 @@ CrowdRow crowd_row(const std::string& case_name, const Scenario& s, const Summar
                    double wall);
 
 // The rows as the plain-text table `sidestep crowds` prints (a header line, then one
-// line per row).
+// line per row; a seed column when the rows have more than one seed).
 std::string crowd_table_text(const std::vector<CrowdRow>& rows);
+
+// Each case and model over its seeds, one line each, in the order of the rows: runs that
+// arrived whole, the ranges of makespan, mean flight and longest spell (and the seed of the
+// longest), the most loss steps, the closest approach, and the runs with a spell of
+// kLongSpell or more. Empty when the rows have one seed.
+std::string crowd_seed_summary_text(const std::vector<CrowdRow>& rows);
 
 // The rows as `sidestep crowds --json` writes them: {"rows": [{...}, ...]}, NaN as null
 // (keys in docs/crowds.md).

@@ -16,13 +16,14 @@ def main():
         sys.exit("usage: crowds_table.py ROWS.json")
     with open(sys.argv[1]) as f:
         rows = json.load(f)["rows"]
-    print("| case | model | arrived | makespan / straight | mean flight / straight | "
-          "loss steps | loss pairs | closest (m) | longest blocking (s) | aircraft blocking "
-          ">= 1 s | infeasible aircraft-steps | ns per aircraft-step | wall (s) |")
-    print("| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |")
+    seeds = len({r.get("seed") for r in rows}) > 1  # a seed column for `crowds --seeds`
+    print("| case | model | " + ("seed | " if seeds else "") + "arrived | makespan / straight | "
+          "mean flight / straight | loss steps | loss pairs | closest (m) | longest blocking (s) "
+          "| aircraft blocking >= 1 s | infeasible aircraft-steps | ns per aircraft-step | wall (s) |")
+    print("|" + " --- |" * (14 if seeds else 13))
     for r in rows:
-        print("| {} | {} | {}/{} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} |".format(
-            r["case"], "opinions" if r["opinion"] else "filter only", r["arrived"],
+        print(("| {} | {} | " + ("{} | " if seeds else "{}") + "{}/{} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} |").format(
+            r["case"], "opinions" if r["opinion"] else "filter only", r["seed"] if seeds else "", r["arrived"],
             r["aircraft"], cell(r["makespan_ratio"], "{:.3f}"),
             cell(r["mean_flight_ratio"], "{:.3f}"), r["separation_loss_steps"],
             r["separation_loss_pairs"], cell(r["min_separation"], "{:.3f}"),

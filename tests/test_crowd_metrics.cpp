@@ -146,6 +146,31 @@ TEST(CrowdTable, CountsTheAircraftWhoseLongestSpellReachesOneSecond) {
   EXPECT_EQ(crowd_rows_json({r})["rows"][0]["aircraft_blocking_1s"], 1);
 }
 
+TEST(CrowdTable, TheSeedSummaryGivesRangesTheLongestSpellsSeedAndTheRunsOverOneSecond) {
+  const std::string name = "c";
+  std::vector<CrowdRow> rows(3);
+  const double nan = std::nan("");
+  const double makespan[] = {1.2, nan, 1.4}, spell[] = {0.5, 1.5, 0.9}, closest[] = {1.2, 1.1, 1.3};
+  for (int k = 0; k < 3; ++k) {
+    CrowdRow& r = rows[static_cast<std::size_t>(k)];
+    r.case_name = name;
+    r.seed = static_cast<unsigned long long>(k + 4), r.aircraft = 10;
+    r.arrived = k == 1 ? 9 : 10, r.makespan_ratio = makespan[k], r.mean_flight_ratio = 1.1;
+    r.longest_blocking = spell[k], r.aircraft_blocking_1s = spell[k] >= 1.0 ? 2 : 0;
+    r.loss_steps = k, r.closest = closest[k];
+  }
+  const std::string text = crowd_seed_summary_text(rows);
+  EXPECT_NE(text.find("3 runs: 2 arrived whole, makespan 1.200-1.400x and -, mean flight "
+                      "1.100-1.100x, loss steps at most 2, closest 1.100 m, longest blocking "
+                      "0.50-1.50 s (seed 5), 1 of 3 with a spell >= 1 s"),
+            std::string::npos)
+      << text;
+  EXPECT_NE(crowd_table_text(rows).find("seed"), std::string::npos);
+  rows.resize(1);  // one seed: no summary, no seed column
+  EXPECT_EQ(crowd_seed_summary_text(rows), "");
+  EXPECT_EQ(crowd_table_text(rows).find("seed"), std::string::npos);
+}
+
 // The small cases of the benchmark set, flown whole with opinions: everyone arrives
 // and no pair comes closer than the radius (docs/crowds.md has every case).
 TEST(CrowdCases, SmallCasesArriveAndKeepSeparation) {

@@ -66,5 +66,42 @@ TEST_F(CrowdsCli, BadOptionsExitTwoNamingThem) {
   EXPECT_FALSE(fs::exists(path("rows.json")));
 }
 
+TEST_F(CrowdsCli, SeedsFlyEachCaseOncePerSeedAsSetWouldAndSummariseThem) {
+  const CliOutput o =
+      sidestep("crowds --only ring-8 --opinions-only --seeds 1-3 --json " + path("rows.json"));
+  ASSERT_EQ(o.code, 0) << o.err;
+  const nlohmann::json rows = nlohmann::json::parse(slurp(path("rows.json")))["rows"];
+  ASSERT_EQ(rows.size(), 3u);
+  double longest = -1.0;
+  int longest_seed = 0;
+  for (int k = 0; k < 3; ++k) {
+    EXPECT_EQ(rows[k]["seed"], k + 1);
+    const CliOutput one = sidestep("crowds --only ring-8 --opinions-only --quiet --json - --set sim.seed=" +
+                                   std::to_string(k + 1));
+    ASSERT_EQ(one.code, 0) << one.err;
+    nlohmann::json alone = nlohmann::json::parse(one.out)["rows"][0], got = rows[k];
+    for (auto* r : {&alone, &got}) r->erase("wall"), r->erase("ns_per_aircraft_step");
+    EXPECT_EQ(got, alone) << "seed " << k + 1;
+    if (got["longest_blocking"].get<double>() > longest)
+      longest = got["longest_blocking"], longest_seed = k + 1;
+  }
+  EXPECT_NE(rows[0]["makespan_ratio"], rows[1]["makespan_ratio"]);  // the seeds flew differently
+  EXPECT_THAT(o.out, HasSubstr("over the seeds"));
+  EXPECT_THAT(o.out, HasSubstr("ring-8      opinions 3 runs: 3 arrived whole"));
+  EXPECT_THAT(o.out, HasSubstr(", seed " + std::to_string(longest_seed) + "  ("));
+}
+
+TEST_F(CrowdsCli, BadSeedListsExitTwoNamingTheOption) {
+  for (const char* bad : {"3-1", "1,x", "1,1", "1-", "-2", "0-1000"}) {
+    const CliOutput o = sidestep(std::string("crowds --only ring-8 --seeds ") + bad);
+    EXPECT_EQ(o.code, 2) << bad;
+    EXPECT_THAT(o.err, HasSubstr("--seeds")) << bad;
+    EXPECT_TRUE(o.out.empty()) << bad;  // nothing flew
+  }
+  const CliOutput both = sidestep("crowds --only ring-8 --seeds 1-2 --set sim.seed=4");
+  EXPECT_EQ(both.code, 2);
+  EXPECT_THAT(both.err, HasSubstr("sim.seed"));
+}
+
 }  // namespace
 }  // namespace sidestep::testing
