@@ -75,9 +75,11 @@ std::vector<CrowdCase> chosen_cases(const std::optional<std::string>& only) {
   return out;
 }
 
-CrowdRow fly(const CrowdCase& c, const Scenario& s, int threads, bool quiet) {
+// name_seed: the progress line names the seed too (crowds --seeds with several).
+CrowdRow fly(const CrowdCase& c, const Scenario& s, int threads, bool quiet, bool name_seed) {
   const std::int64_t steps = max_steps(s);
-  ProgressBar bar(std::string(c.name) + (s.opinion.enabled ? " opinions" : " filter"),
+  const std::string seed = name_seed ? " seed " + std::to_string(s.sim.seed) : "";
+  ProgressBar bar(std::string(c.name) + seed + (s.opinion.enabled ? " opinions" : " filter"),
                   static_cast<long>(steps), progress_style(quiet));
   const auto t0 = std::chrono::steady_clock::now();
   const RunResult r = run(s, {}, threads, progress_of(bar));
@@ -162,10 +164,10 @@ int crowds_command(const Args& args) {
     std::vector<CrowdRow> rows;
     for (Flight& f : flights) {
       f.s.opinion.enabled = true;
-      rows.push_back(fly(*f.c, f.s, static_cast<int>(threads), quiet));
+      rows.push_back(fly(*f.c, f.s, static_cast<int>(threads), quiet, seeds.size() > 1));
       if (opt.has("--opinions-only")) continue;
       f.s.opinion.enabled = false;
-      rows.push_back(fly(*f.c, f.s, static_cast<int>(threads), quiet));
+      rows.push_back(fly(*f.c, f.s, static_cast<int>(threads), quiet, seeds.size() > 1));
     }
     if (!quiet) {
       std::fputs(crowd_table_text(rows).c_str(), stdout);
