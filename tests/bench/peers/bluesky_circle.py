@@ -91,8 +91,9 @@ class Spells:
         self.longest[acid] = max(self.longest.get(acid, 0.0), self.current[acid])
 
 
-def measure(bs, np, target, rpz_m, spells, dt_ours, losses):
-    """Def. 1 for every flying aircraft and the closest pair (RPZ) of this state."""
+def measure(bs, np, tlat_deg, tlon_deg, rpz_m, spells, dt_ours, losses):
+    """Def. 1 for every flying aircraft and the closest pair (RPZ) of this state; tlat_deg
+    and tlon_deg are the flying aircraft's targets, in BlueSky's order."""
     traf = bs.traf
     n = traf.ntraf
     if n == 0:
@@ -113,8 +114,7 @@ def measure(bs, np, target, rpz_m, spells, dt_ours, losses):
     eps = EPS * v / rpz_m  # rad/s, per ownship
     rate = np.where(np.isfinite(d2), (rx * vy - ry * vx) / np.where(np.isfinite(d2), d2, 1.0), 0.0)
     # Desired headings (to the targets) as unit east/north vectors.
-    tlat = np.radians([target[a][0] for a in traf.id])
-    tlon = np.radians([target[a][1] for a in traf.id])
+    tlat, tlon = np.radians(tlat_deg), np.radians(tlon_deg)
     tdx = EARTH_RADIUS * ((tlon - lon + np.pi) % (2 * np.pi) - np.pi) * np.cos(0.5 * (tlat + lat))
     tdy = EARTH_RADIUS * (tlat - lat)
     tn = np.hypot(tdx, tdy)
@@ -173,13 +173,13 @@ def fly(bs, np, count, radius_ours, a, positions=None):
         steps += 1
         if steps % every:
             continue
-        c, lost = measure(bs, np, target, rpz_m, spells, every * a.dt / unit_s, losses)
+        tlat = np.array([target[acid][0] for acid in bs.traf.id])
+        tlon = np.array([target[acid][1] for acid in bs.traf.id])
+        c, lost = measure(bs, np, tlat, tlon, rpz_m, spells, every * a.dt / unit_s, losses)
         closest = min(closest, c)
         loss_steps += lost
         while snapshots and bs.sim.simt + 0.5 * every * a.dt >= snapshots[0] * straight_s:
             write_positions(bs, np, positions, snapshots.pop(0), rpz_m)
-        tlat = np.array([target[acid][0] for acid in bs.traf.id])
-        tlon = np.array([target[acid][1] for acid in bs.traf.id])
         _, d_nm = bs.tools.geo.kwikqdrdist(bs.traf.lat, bs.traf.lon, tlat, tlon)
         arrived = np.flatnonzero(np.asarray(d_nm) * NM <= TOLERANCE * rpz_m)
         for k in arrived:
