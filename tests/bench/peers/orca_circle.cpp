@@ -1,6 +1,7 @@
 // Peer benchmark, outside the normal build: RVO2's (ORCA's) "circle" matched to sidestep's
 // rings (scenarios/ring-1000.toml, docs/model.md): N agents evenly on a circle of radius R, each
-// flying to the antipodal point. Build and figures: tests/bench/peers/README.md.
+// flying to the antipodal point; or any of sidestep's crowds, its starts and targets read from a
+// CSV (--agents). Build and figures: tests/bench/peers/README.md.
 //
 // Matching: agent radius 0.5 m (centres 1 m apart = model.radius), max speed 1 m/s, preferred
 // velocity the unit vector to the goal times 1 m/s (no slow-down near the goal), neighbour
@@ -42,13 +43,17 @@ constexpr double kSlowSpeed = 0.5;            // m/s; an agent-step below it cou
 constexpr double kCbfAlpha = 1.0;        // 1/s, model.cbf_alpha
 constexpr double kBlockingRateEps = 0.05;  // rad/s, model.blocking_rate_eps
 
-struct RingCase {
-  int count = 0;
-  double radius_m = 0;
+// One crowd: the agents' starts and goals and each one's straight-line time |goal - start| / v.
+struct Case {
+  std::string name;  // "ring R 200 m" or the --agents file's name
+  std::vector<RVO::Vector2> start, goal;
+  std::vector<double> straight_s;
+  double longest_straight_s = 0;  // makespans are over it, as sidestep's crowd table has them
+  int count() const { return int(start.size()); }
 };
 
 struct Options {
-  std::vector<RingCase> cases;
+  std::vector<Case> cases;
   float time_horizon_s = 10.0F;
   float max_speed_mps = kSpeed;  // RVO2's Circle example allows twice its preferred speed
   bool constant_speed = false;  // rescale every new velocity to 1 m/s (our aircraft cannot slow)
@@ -62,7 +67,7 @@ struct Options {
 struct RunResult {
   int arrived = 0;
   double last_arrival_s = 0;
-  double mean_flight_s = 0;
+  double mean_flight_ratio = 0;  // mean over the arrived agents of flight / straight line
   double closest_m = std::numeric_limits<double>::infinity();  // exact when below the cell size
   long loss_steps = 0;
   std::size_t loss_pairs = 0;
@@ -185,31 +190,29 @@ RVO::Vector2 toward(const RVO::Vector2& from, const RVO::Vector2& to, float spee
   return RVO::normalize(to - from) * speed_mps;
 }
 
-RunResult fly_ring(const RingCase& ring, const Options& options, std::ofstream* positions_out) {
+RunResult fly_case(const Case& crowd, const Options& options, std::ofstream* positions_out) {
   const auto wall_start = std::chrono::steady_clock::now();
-  const double straight_s = 2.0 * ring.radius_m / kSpeed;
+  const double straight_s = crowd.longest_straight_s;
   RVO::RVOSimulator sim;
   sim.setTimeStep(kTimeStep);
   // Obstacle horizon irrelevant (no obstacles); agents start flying toward their goals.
   sim.setAgentDefaults(kNeighbourDistance, kMaxNeighbours, options.time_horizon_s,
                        options.time_horizon_s, kAgentRadius, options.max_speed_mps);
-  std::vector<RVO::Vector2> goal;
-  for (int i = 0; i < ring.count; ++i) {
-    const double angle = 2.0 * kPi * i / ring.count;
-    const RVO::Vector2 start(float(ring.radius_m * std::cos(angle)),
-                             float(ring.radius_m * std::sin(angle)));
-    goal.push_back(-start);
-    sim.addAgent(start);
-    sim.setAgentVelocity(std::size_t(i), toward(start, goal.back(), kSpeed));
+  const std::vector<RVO::Vector2>& goal = crowd.goal;
+  const int count = crowd.count();
+  const std::size_t n = crowd.start.size();
+  for (int i = 0; i < count; ++i) {
+    sim.addAgent(crowd.start[i]);
+    sim.setAgentVelocity(std::size_t(i), toward(crowd.start[i], goal[i], kSpeed));
   }
-  std::vector<RVO::Vector2> heading(std::size_t(ring.count));  // last non-zero velocity direction
-  for (int i = 0; i < ring.count; ++i) heading[i] = RVO::normalize(sim.getAgentVelocity(i));
-  std::vector<int> flying(std::size_t(ring.count));
-  for (int i = 0; i < ring.count; ++i) flying[i] = i;
-  std::vector<RVO::Vector2> position(std::size_t(ring.count)), velocity(std::size_t(ring.count));
-  std::vector<char> blocking(std::size_t(ring.count), 0);
-  std::vector<double> spell_s(std::size_t(ring.count), 0.0);  // each agent's current spell
-  std::vector<double> longest_s(std::size_t(ring.count), 0.0);
+  std::vector<RVO::Vector2> heading(n);  // last non-zero velocity direction
+  for (int i = 0; i < count; ++i) heading[i] = RVO::normalize(sim.getAgentVelocity(i));
+  std::vector<int> flying(n);
+  for (int i = 0; i < count; ++i) flying[i] = i;
+  std::vector<RVO::Vector2> position(n), velocity(n);
+  std::vector<char> blocking(n, 0);
+  std::vector<double> spell_s(n, 0.0);  // each agent's current spell
+  std::vector<double> longest_s(n, 0.0);
   std::set<std::pair<int, int>> losses;
   std::mt19937 perturbation_rng(1);  // RVO2's example uses std::rand(); a seeded one is repeatable
   std::uniform_real_distribution<float> unit(0.0F, 1.0F);
@@ -218,7 +221,7 @@ RunResult fly_ring(const RingCase& ring, const Options& options, std::ofstream* 
   std::size_t next_snapshot = 0;
 
   RunResult r;
-  double flight_sum_s = 0;
+  double flight_ratio_sum = 0;
   long slowed = 0;
   auto measure = [&] {
     for (int i : flying) position[i] = sim.getAgentPosition(std::size_t(i));
@@ -287,7 +290,7 @@ RunResult fly_ring(const RingCase& ring, const Options& options, std::ofstream* 
       if (RVO::abs(sim.getAgentPosition(i) - goal[i]) <= kGoalTolerance) {
         ++r.arrived;
         r.last_arrival_s = t_s;
-        flight_sum_s += t_s;
+        flight_ratio_sum += t_s / crowd.straight_s[i];
         sim.setAgentPosition(std::size_t(i), RVO::Vector2(1e6F + float(i), 1e6F));
         sim.setAgentVelocity(std::size_t(i), RVO::Vector2());
         sim.setAgentPrefVelocity(std::size_t(i), RVO::Vector2());
@@ -300,7 +303,7 @@ RunResult fly_ring(const RingCase& ring, const Options& options, std::ofstream* 
     measure();
     write_snapshots(t_s);
   }
-  r.mean_flight_s = r.arrived > 0 ? flight_sum_s / r.arrived : 0.0;
+  r.mean_flight_ratio = r.arrived > 0 ? flight_ratio_sum / r.arrived : 0.0;
   constexpr double kSlack = 1e-9;  // s: a spell is a sum of dt
   for (double l : longest_s) r.agents_blocking_1s += l >= 1.0 - kSlack ? 1 : 0;
   r.loss_pairs = losses.size();
@@ -311,7 +314,7 @@ RunResult fly_ring(const RingCase& ring, const Options& options, std::ofstream* 
 
 bool same_flight(const RunResult& a, const RunResult& b) {
   return a.arrived == b.arrived && a.last_arrival_s == b.last_arrival_s &&
-         a.mean_flight_s == b.mean_flight_s && a.closest_m == b.closest_m &&
+         a.mean_flight_ratio == b.mean_flight_ratio && a.closest_m == b.closest_m &&
          a.loss_steps == b.loss_steps && a.loss_pairs == b.loss_pairs && a.steps == b.steps &&
          a.longest_blocking_s == b.longest_blocking_s && a.agents_blocking_1s == b.agents_blocking_1s;
 }
@@ -320,6 +323,54 @@ double median(std::vector<double> values) {
   std::sort(values.begin(), values.end());
   const std::size_t n = values.size();
   return n % 2 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]);
+}
+
+// RVO2's circle: `count` agents evenly on a circle of radius_m, each to the antipodal point.
+Case ring_case(int count, double radius_m) {
+  Case c;
+  char name[64];
+  std::snprintf(name, sizeof name, "ring R %g m", radius_m);
+  c.name = name;
+  for (int i = 0; i < count; ++i) {
+    const double angle = 2.0 * kPi * i / count;
+    const RVO::Vector2 start(float(radius_m * std::cos(angle)), float(radius_m * std::sin(angle)));
+    c.start.push_back(start);
+    c.goal.push_back(-start);
+    c.straight_s.push_back(2.0 * radius_m / kSpeed);
+  }
+  c.longest_straight_s = 2.0 * radius_m / kSpeed;
+  return c;
+}
+
+double parse_number(const std::string& option, const std::string& text);
+
+// A crowd from a CSV with the header start_x,start_y,target_x,target_y (m), one agent a row.
+Case agents_case(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) fail("--agents: cannot read '" + path + "'");
+  std::string line;
+  if (!std::getline(in, line) || line != "start_x,start_y,target_x,target_y") {
+    fail(path + ":1: expected the header start_x,start_y,target_x,target_y");
+  }
+  Case c;
+  c.name = path.substr(path.find_last_of('/') + 1);
+  for (int row = 2; std::getline(in, line); ++row) {
+    std::stringstream fields(line);
+    double v[4];
+    for (double& x : v) {
+      std::string field;
+      if (!std::getline(fields, field, ',')) fail(path + ":" + std::to_string(row) + ": expected 4 numbers");
+      x = parse_number(path + ":" + std::to_string(row), field);
+    }
+    const double straight_m = std::hypot(v[2] - v[0], v[3] - v[1]);
+    if (!(straight_m > kGoalTolerance)) fail(path + ":" + std::to_string(row) + ": target within 0.1 m of start");
+    c.start.emplace_back(float(v[0]), float(v[1]));
+    c.goal.emplace_back(float(v[2]), float(v[3]));
+    c.straight_s.push_back(straight_m / kSpeed);
+    c.longest_straight_s = std::max(c.longest_straight_s, straight_m / kSpeed);
+  }
+  if (c.count() < 2) fail(path + ": needs at least 2 agents");
+  return c;
 }
 
 double parse_number(const std::string& option, const std::string& text) {
@@ -360,9 +411,12 @@ Options parse(int argc, char** argv) {
       const std::string v = value(k);
       const auto colon = v.find(':');
       if (colon == std::string::npos) fail("--case: expected N:R, got '" + v + "'");
-      const RingCase c{int(parse_number(a, v.substr(0, colon))), parse_number(a, v.substr(colon + 1))};
-      if (c.count < 2 || !(c.radius_m > 0)) fail("--case: needs N >= 2 and R > 0, got '" + v + "'");
-      o.cases.push_back(c);
+      const int count = int(parse_number(a, v.substr(0, colon)));
+      const double radius_m = parse_number(a, v.substr(colon + 1));
+      if (count < 2 || !(radius_m > 0)) fail("--case: needs N >= 2 and R > 0, got '" + v + "'");
+      o.cases.push_back(ring_case(count, radius_m));
+    } else if (a == "--agents") {
+      o.cases.push_back(agents_case(value(k)));
     } else if (a == "--positions") {
       o.positions_file = value(k);
     } else if (a == "--at") {
@@ -372,12 +426,15 @@ Options parse(int argc, char** argv) {
       }
     } else {
       fail("unknown option '" + a +
-           "' (options: --case N:R ... --tau S --max-speed V --constant-speed --perturb V --reps K "
+           "' (options: --case N:R ... --agents FILE ... --tau S --max-speed V --constant-speed --perturb V --reps K "
            "--max-time-factor F --positions FILE --at f1,f2,...)");
     }
   }
-  if (o.cases.empty()) o.cases = {{8, 20}, {32, 50}, {100, 100}, {250, 200}, {1000, 300}};
-  if (!o.positions_file.empty() && o.cases.size() != 1) fail("--positions: give exactly one --case");
+  if (o.cases.empty()) {
+    for (auto [count, radius_m] : {std::pair{8, 20.0}, {32, 50.0}, {100, 100.0}, {250, 200.0}, {1000, 300.0}})
+      o.cases.push_back(ring_case(count, radius_m));
+  }
+  if (!o.positions_file.empty() && o.cases.size() != 1) fail("--positions: give exactly one --case or --agents");
   if (!o.positions_file.empty() && o.snapshot_fractions.empty()) fail("--positions: needs --at");
   return o;
 }
@@ -393,23 +450,23 @@ int main(int argc, char** argv) {
     if (!positions) fail("--positions: cannot write '" + partial + "'");
     positions << "t_over_straight,agent,x_m,y_m\n";
   }
-  std::printf("RVO2 circle, tau %.3g s, max speed %.3g m/s, %s speed, preferred velocity "
+  std::printf("RVO2, tau %.3g s, max speed %.3g m/s, %s speed, preferred velocity "
               "perturbed by up to %.3g m/s, dt %.3g s, %d repetition(s); times over the "
-              "straight-line time 2R/v\n\n",
+              "straight-line time (the makespan over the longest, each flight over its own)\n\n",
               double(o.time_horizon_s), double(o.max_speed_mps),
               o.constant_speed ? "constant" : "free", double(o.perturb_mps), double(kTimeStep),
               o.repetitions);
-  std::printf("| N | R m | arrived | makespan / straight | mean flight / straight | closest m | "
+  std::printf("| N | case | arrived | makespan / straight | mean flight / straight | closest m | "
               "steps < 0.99 m | pairs < 0.99 m | longest blocking s | agents blocking >= 1 s | "
               "blocking agent-steps | "
               "agent-steps < 0.5 m/s | ns per agent-step (median; min-max) | CPU ns per "
               "agent-step (median) | wall s (median) |\n");
   std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
-  for (const RingCase& ring : o.cases) {
+  for (const Case& crowd : o.cases) {
     std::vector<RunResult> runs;
     for (int rep = 0; rep < o.repetitions; ++rep) {
-      runs.push_back(fly_ring(ring, o, rep == 0 && positions.is_open() ? &positions : nullptr));
-      std::fprintf(stderr, "N %d R %g rep %d: %.1f s wall\n", ring.count, ring.radius_m, rep + 1,
+      runs.push_back(fly_case(crowd, o, rep == 0 && positions.is_open() ? &positions : nullptr));
+      std::fprintf(stderr, "%s, N %d, rep %d: %.1f s wall\n", crowd.name.c_str(), crowd.count(), rep + 1,
                    runs.back().wall_s);
       if (!same_flight(runs.front(), runs.back())) fail("repetitions differ: RVO2 not deterministic?");
     }
@@ -420,16 +477,16 @@ int main(int argc, char** argv) {
       wall.push_back(r.wall_s);
     }
     const RunResult& r = runs.front();
-    const double straight_s = 2.0 * ring.radius_m / kSpeed;
+    const double straight_s = crowd.longest_straight_s;
     char closest[32];
     if (std::isfinite(r.closest_m)) {
       std::snprintf(closest, sizeof closest, "%.4f", r.closest_m);
     } else {
       std::snprintf(closest, sizeof closest, "> %.2f", double(kNeighbourDistance));
     }
-    std::printf("| %d | %g | %d | %.3f | %.3f | %s | %ld | %zu | %.2f | %d | %ld | %.1f%% | %.0f; %.0f-%.0f | %.0f | %.2f |\n",
-                ring.count, ring.radius_m, r.arrived, r.last_arrival_s / straight_s,
-                r.mean_flight_s / straight_s, closest, r.loss_steps, r.loss_pairs,
+    std::printf("| %d | %s | %d | %.3f | %.3f | %s | %ld | %zu | %.2f | %d | %ld | %.1f%% | %.0f; %.0f-%.0f | %.0f | %.2f |\n",
+                crowd.count(), crowd.name.c_str(), r.arrived, r.last_arrival_s / straight_s,
+                r.mean_flight_ratio, closest, r.loss_steps, r.loss_pairs,
                 r.longest_blocking_s, r.agents_blocking_1s, r.blocking_agent_steps,
                 100.0 * r.slowed_fraction, median(ns), *std::min_element(ns.begin(), ns.end()),
                 *std::max_element(ns.begin(), ns.end()), median(cpu_ns), median(wall));
