@@ -38,9 +38,9 @@ constexpr double kSeparation = 1.0;           // m between centres
 constexpr double kSeparationTolerance = 0.01;  // m; a loss is a pair closer than 0.99 m
 constexpr double kSlowSpeed = 0.5;            // m/s; an agent-step below it counts as slowed
 // Def. 1 of docs/model.md, as sidestep's summary counts it: an agent is blocking when the CBF
-// unsafe arc (E6, alpha 1 /s, speed 1 m/s) of some neighbour covers its desired heading (to
-// its goal) while their line of sight turns slower than eps (E7, from this step's velocities).
-constexpr double kCbfAlpha = 1.0;        // 1/s, model.cbf_alpha
+// unsafe arc (E6, alpha from --cbf-alpha, default 1 /s; speed 1 m/s) of some neighbour covers
+// its desired heading (to its goal) while their line of sight turns slower than eps (E7, from
+// this step's velocities).
 constexpr double kBlockingRateEps = 0.05;  // rad/s, model.blocking_rate_eps
 
 // One crowd: the agents' starts and goals and each one's straight-line time |goal - start| / v.
@@ -58,6 +58,7 @@ struct Options {
   float max_speed_mps = kSpeed;  // RVO2's Circle example allows twice its preferred speed
   bool constant_speed = false;  // rescale every new velocity to 1 m/s (our aircraft cannot slow)
   float perturb_mps = 0;  // random preferred-velocity offset up to this; RVO2's Blocks: 1e-4
+  double cbf_alpha = 1.0;  // 1/s: the CBF whose arcs Def. 1 judges (model.cbf_alpha of our crowd)
   int repetitions = 3;
   double max_time_factor = 3.0;  // stop at this many straight-line times
   std::string positions_file;    // CSV of positions at the snapshot times (one case only)
@@ -155,15 +156,16 @@ double closest_pair(const std::vector<RVO::Vector2>& position, const std::vector
 
 // Whether a neighbour at offset (rx, ry) = p_j - p_i (m) covers the desired heading (ux, uy)
 // (a unit vector) with its unsafe arc: E5 negative there, alpha h / 2 < 2 v (p_j - p_i) . u.
-bool arc_covers(double rx, double ry, double ux, double uy) {
+bool arc_covers(double rx, double ry, double ux, double uy, double alpha) {
   const double h = rx * rx + ry * ry - kSeparation * kSeparation;  // E4
-  return kCbfAlpha * h / 2.0 < 2.0 * kSpeed * (rx * ux + ry * uy);
+  return alpha * h / 2.0 < 2.0 * kSpeed * (rx * ux + ry * uy);
 }
 
-// Marks blocking[i] for each flying agent in Def. 1's blocking mode (see kCbfAlpha).
+// Marks blocking[i] for each flying agent in Def. 1's blocking mode (see kBlockingRateEps),
+// with the arcs of a CBF of gain alpha (1/s).
 void mark_blocking(const std::vector<RVO::Vector2>& position, const std::vector<RVO::Vector2>& velocity,
                    const std::vector<RVO::Vector2>& goal, const std::vector<int>& flying,
-                   std::vector<char>& blocking) {
+                   double alpha, std::vector<char>& blocking) {
   for (int i : flying) blocking[i] = 0;
   auto desired = [&](int i) { return RVO::normalize(goal[i] - position[i]); };
   for_close_pairs(position, flying, kNeighbourDistance, [&](int a, int b) {
@@ -175,8 +177,8 @@ void mark_blocking(const std::vector<RVO::Vector2>& position, const std::vector<
     const double rate = d2 > 0 ? (rx * vy - ry * vx) / d2 : 0.0;  // E7
     if (std::abs(rate) >= kBlockingRateEps) return;
     const RVO::Vector2 ua = desired(a), ub = desired(b);
-    if (arc_covers(rx, ry, ua.x(), ua.y())) blocking[a] = 1;
-    if (arc_covers(-rx, -ry, ub.x(), ub.y())) blocking[b] = 1;
+    if (arc_covers(rx, ry, ua.x(), ua.y(), alpha)) blocking[a] = 1;
+    if (arc_covers(-rx, -ry, ub.x(), ub.y(), alpha)) blocking[b] = 1;
   });
 }
 
@@ -226,7 +228,7 @@ RunResult fly_case(const Case& crowd, const Options& options, std::ofstream* pos
   auto measure = [&] {
     for (int i : flying) position[i] = sim.getAgentPosition(std::size_t(i));
     for (int i : flying) velocity[i] = sim.getAgentVelocity(std::size_t(i));
-    mark_blocking(position, velocity, goal, flying, blocking);
+    mark_blocking(position, velocity, goal, flying, options.cbf_alpha, blocking);
     for (int i : flying) {
       spell_s[i] = blocking[i] ? spell_s[i] + kTimeStep : 0.0;
       longest_s[i] = std::max(longest_s[i], spell_s[i]);
@@ -401,6 +403,9 @@ Options parse(int argc, char** argv) {
     } else if (a == "--perturb") {
       o.perturb_mps = float(parse_number(a, value(k)));
       if (!(o.perturb_mps >= 0)) fail("--perturb: must be >= 0 m/s");
+    } else if (a == "--cbf-alpha") {
+      o.cbf_alpha = parse_number(a, value(k));
+      if (!(o.cbf_alpha > 0)) fail("--cbf-alpha: must be > 0 /s");
     } else if (a == "--reps") {
       o.repetitions = int(parse_number(a, value(k)));
       if (o.repetitions < 1) fail("--reps: must be >= 1");
@@ -426,7 +431,7 @@ Options parse(int argc, char** argv) {
       }
     } else {
       fail("unknown option '" + a +
-           "' (options: --case N:R ... --agents FILE ... --tau S --max-speed V --constant-speed --perturb V --reps K "
+           "' (options: --case N:R ... --agents FILE ... --tau S --max-speed V --constant-speed --perturb V --cbf-alpha A --reps K "
            "--max-time-factor F --positions FILE --at f1,f2,...)");
     }
   }
@@ -451,11 +456,12 @@ int main(int argc, char** argv) {
     positions << "t_over_straight,agent,x_m,y_m\n";
   }
   std::printf("RVO2, tau %.3g s, max speed %.3g m/s, %s speed, preferred velocity "
-              "perturbed by up to %.3g m/s, dt %.3g s, %d repetition(s); times over the "
+              "perturbed by up to %.3g m/s, dt %.3g s, %d repetition(s), Def. 1 on the arcs of "
+              "a CBF of alpha %.3g /s; times over the "
               "straight-line time (the makespan over the longest, each flight over its own)\n\n",
               double(o.time_horizon_s), double(o.max_speed_mps),
               o.constant_speed ? "constant" : "free", double(o.perturb_mps), double(kTimeStep),
-              o.repetitions);
+              o.repetitions, o.cbf_alpha);
   std::printf("| N | case | arrived | makespan / straight | mean flight / straight | closest m | "
               "steps < 0.99 m | pairs < 0.99 m | longest blocking s | agents blocking >= 1 s | "
               "blocking agent-steps | "
