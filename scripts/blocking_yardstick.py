@@ -1,0 +1,116 @@
+#!/usr/bin/python3
+"""Def. 1's blocking on a sidestep flight, judged with the unsafe arcs of a CBF of another
+gain than the one the aircraft flew (docs/model.md, "The CBF gain alpha in crowds").
+
+    PYTHONPATH=build/python /usr/bin/python3 scripts/blocking_yardstick.py \\
+        scenarios/crowds/dense-high.toml --alpha 1 --set model.cbf_alpha=2.5 \\
+        --set model.sensing_radius=3.12 --seed 2
+
+Flies the scenario with opinions (sidestep.run, every step recorded), then at every step
+marks each flying aircraft that some neighbour blocks by Def. 1 with the yardstick's arcs:
+the neighbour within the yardstick's reach, E5 of gain --alpha (1/s) negative on the
+aircraft's desired heading, and the line of sight turning slower than
+model.blocking_rate_eps (E7, from the velocities flown). Prints, per yardstick, the longest
+unbroken spell and how many aircraft had one of 1 s or more; with --alpha equal to the
+flight's own model.cbf_alpha these are the summary's. Needs sidestep's Python module
+(docs/python.md) and Debian's python3-numpy and python3-scipy. Exit 2 on bad input.
+"""
+import argparse
+import math
+import sys
+
+
+def fail(message):
+    print(f"blocking_yardstick: {message}", file=sys.stderr)
+    sys.exit(2)
+
+
+def parse_value(text):
+    for kind in (int, float):
+        try:
+            return kind(text)
+        except ValueError:
+            pass
+    return {"true": True, "false": False}.get(text, text)
+
+
+def longest_spells(blocked, dt):
+    """Per aircraft, the longest run of consecutive True rows, in s."""
+    import numpy as np
+    run = np.zeros(blocked.shape[1])
+    best = np.zeros(blocked.shape[1])
+    for row in blocked:
+        run = np.where(row, run + dt, 0.0)
+        best = np.maximum(best, run)
+    return best
+
+
+def yardstick_blocking(r, s, alpha):
+    """(rows, aircraft) booleans: Def. 1 with the arcs of a CBF of gain alpha (1/s)."""
+    import numpy as np
+    from scipy.spatial import cKDTree
+    import sidestep
+    radius, eps = s["model.radius"], s["model.blocking_rate_eps"]
+    speed = np.array([a.speed if a.speed is not None else s["model.speed"] for a in s.aircraft])
+    reach = 2 * speed.max() / alpha + math.sqrt(4 * speed.max() ** 2 / alpha ** 2 + radius ** 2)
+    arrived = list(sidestep.MODES).index("arrived")
+    blocked = np.zeros(r.x.shape, bool)
+    for k in range(r.x.shape[0]):
+        fly = np.nonzero(r.mode[k] != arrived)[0]
+        if len(fly) < 2:
+            continue
+        pairs = cKDTree(np.stack([r.x[k, fly], r.y[k, fly]], 1)).query_pairs(reach, output_type="ndarray")
+        if len(pairs) == 0:
+            continue
+        a, b = fly[pairs[:, 0]], fly[pairs[:, 1]]
+        rx, ry = r.x[k, b] - r.x[k, a], r.y[k, b] - r.y[k, a]
+        # The velocity flown into this state: the speed along the heading (E1).
+        rvx = speed[b] * np.cos(r.heading[k, b]) - speed[a] * np.cos(r.heading[k, a])
+        rvy = speed[b] * np.sin(r.heading[k, b]) - speed[a] * np.sin(r.heading[k, a])
+        d2 = rx * rx + ry * ry
+        still = np.abs(np.where(d2 > 0, (rx * rvy - ry * rvx) / np.where(d2 > 0, d2, 1.0), 0.0)) < eps
+        h = d2 - radius * radius  # E4; E5 < 0 on the desired heading: the arc covers it
+        covers_a = alpha * h / 2 < 2 * speed[a] * (rx * np.cos(r.desired[k, a]) + ry * np.sin(r.desired[k, a]))
+        covers_b = alpha * h / 2 < 2 * speed[b] * (-rx * np.cos(r.desired[k, b]) - ry * np.sin(r.desired[k, b]))
+        blocked[k, a[still & covers_a]] = True
+        blocked[k, b[still & covers_b]] = True
+    return blocked
+
+
+def main():
+    p = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    p.add_argument("scenario")
+    p.add_argument("--alpha", action="append", type=float, required=True,
+                   help="a yardstick's CBF gain, 1/s (repeatable)")
+    p.add_argument("--set", action="append", default=[], metavar="SECTION.KEY=VALUE")
+    p.add_argument("--seed", type=int)
+    args = p.parse_args()
+    if any(not (a > 0) for a in args.alpha):
+        fail("--alpha: must be > 0 /s")
+    overrides = {}
+    for item in args.set:
+        key, sep, value = item.partition("=")
+        if not sep:
+            fail(f"--set: expected SECTION.KEY=VALUE, got '{item}'")
+        overrides[key] = parse_value(value)
+    try:
+        import numpy  # noqa: F401
+        import scipy  # noqa: F401
+        import sidestep
+    except ImportError as e:
+        fail(f"{e}: needs sidestep's module (PYTHONPATH=build/python) and python3-numpy, python3-scipy")
+    try:
+        s = sidestep.load(args.scenario, set=overrides)
+        r = sidestep.run(s, opinion=True, seed=args.seed, record_every=1)
+    except Exception as e:  # the reader names the file, line and key
+        fail(str(e))
+    print(f"{args.scenario}: flown at model.cbf_alpha {s['model.cbf_alpha']:g} /s, "
+          f"summary's longest spell {r.summary['longest_blocking']:.2f} s")
+    for alpha in args.alpha:
+        best = longest_spells(yardstick_blocking(r, s, alpha), s["sim.dt"])
+        print(f"  judged at alpha {alpha:g} /s: longest spell {best.max():.2f} s, "
+              f"{int((best >= 1.0 - 1e-9).sum())} aircraft at 1 s or more")
+
+
+if __name__ == "__main__":
+    main()
