@@ -364,6 +364,9 @@ Case agents_case(const std::string& path) {
       if (!std::getline(fields, field, ',')) fail(path + ":" + std::to_string(row) + ": expected 4 numbers");
       x = parse_number(path + ":" + std::to_string(row), field);
     }
+    if (std::string rest; std::getline(fields, rest)) {
+      fail(path + ":" + std::to_string(row) + ": more than 4 numbers");
+    }
     const double straight_m = std::hypot(v[2] - v[0], v[3] - v[1]);
     if (!(straight_m > kGoalTolerance)) fail(path + ":" + std::to_string(row) + ": target within 0.1 m of start");
     c.start.emplace_back(float(v[0]), float(v[1]));
