@@ -70,8 +70,10 @@ def yardstick_blocking(r, s, alpha):
         d2 = rx * rx + ry * ry
         still = np.abs(np.where(d2 > 0, (rx * rvy - ry * rvx) / np.where(d2 > 0, d2, 1.0), 0.0)) < eps
         h = d2 - radius * radius  # E4; E5 < 0 on the desired heading: the arc covers it
-        covers_a = alpha * h / 2 < 2 * speed[a] * (rx * np.cos(r.desired[k, a]) + ry * np.sin(r.desired[k, a]))
-        covers_b = alpha * h / 2 < 2 * speed[b] * (-rx * np.cos(r.desired[k, b]) - ry * np.sin(r.desired[k, b]))
+        ua_x, ua_y = np.cos(r.desired[k, a]), np.sin(r.desired[k, a])
+        ub_x, ub_y = np.cos(r.desired[k, b]), np.sin(r.desired[k, b])
+        covers_a = alpha * h / 2 < 2 * speed[a] * (rx * ua_x + ry * ua_y)
+        covers_b = alpha * h / 2 < 2 * speed[b] * (-rx * ub_x - ry * ub_y)
         blocked[k, a[still & covers_a]] = True
         blocked[k, b[still & covers_b]] = True
     return blocked

@@ -368,7 +368,9 @@ Case agents_case(const std::string& path) {
       fail(path + ":" + std::to_string(row) + ": more than 4 numbers");
     }
     const double straight_m = std::hypot(v[2] - v[0], v[3] - v[1]);
-    if (!(straight_m > kGoalTolerance)) fail(path + ":" + std::to_string(row) + ": target within 0.1 m of start");
+    if (!(straight_m > kGoalTolerance)) {
+      fail(path + ":" + std::to_string(row) + ": target within 0.1 m of start");
+    }
     c.start.emplace_back(float(v[0]), float(v[1]));
     c.goal.emplace_back(float(v[2]), float(v[3]));
     c.straight_s.push_back(straight_m / kSpeed);
