@@ -17,19 +17,22 @@ def main():
     with open(sys.argv[1]) as f:
         rows = json.load(f)["rows"]
     seeds = len({r.get("seed") for r in rows}) > 1  # a seed column for `crowds --seeds`
-    print("| case | model | " + ("seed | " if seeds else "") + "arrived | makespan / straight | "
-          "mean flight / straight | loss steps | loss pairs | closest (m) | longest blocking (s) "
-          "| aircraft blocking >= 1 s | infeasible aircraft-steps | ns per aircraft-step | wall (s) |")
-    print("|" + " --- |" * (14 if seeds else 13))
+    header = ["case", "model"] + (["seed"] if seeds else []) + [
+        "arrived", "makespan / straight", "mean flight / straight", "loss steps", "loss pairs",
+        "closest (m)", "longest blocking (s)", "aircraft blocking >= 1 s",
+        "infeasible aircraft-steps", "ns per aircraft-step", "wall (s)"]
+    print("| " + " | ".join(header) + " |")
+    print("|" + " --- |" * len(header))
     for r in rows:
-        print(("| {} | {} | " + ("{} | " if seeds else "{}") + "{}/{} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} |").format(
-            r["case"], "opinions" if r["opinion"] else "filter only", r["seed"] if seeds else "", r["arrived"],
-            r["aircraft"], cell(r["makespan_ratio"], "{:.3f}"),
-            cell(r["mean_flight_ratio"], "{:.3f}"), r["separation_loss_steps"],
-            r["separation_loss_pairs"], cell(r["min_separation"], "{:.3f}"),
-            cell(r["longest_blocking"], "{:.2f}"), r["aircraft_blocking_1s"], r["infeasible_steps"],
-            cell(r["ns_per_aircraft_step"], "{:.0f}"), cell(r["wall"], "{:.1f}")))
-
+        cells = [r["case"], "opinions" if r["opinion"] else "filter only"]
+        cells += [r["seed"]] if seeds else []
+        cells += [f"{r['arrived']}/{r['aircraft']}", cell(r["makespan_ratio"], "{:.3f}"),
+                  cell(r["mean_flight_ratio"], "{:.3f}"), r["separation_loss_steps"],
+                  r["separation_loss_pairs"], cell(r["min_separation"], "{:.3f}"),
+                  cell(r["longest_blocking"], "{:.2f}"), r["aircraft_blocking_1s"],
+                  r["infeasible_steps"], cell(r["ns_per_aircraft_step"], "{:.0f}"),
+                  cell(r["wall"], "{:.1f}")]
+        print("| " + " | ".join(map(str, cells)) + " |")
 
 if __name__ == "__main__":
     main()
