@@ -26,12 +26,13 @@ def fail(message):
 
 
 def parse_value(text):
-    for kind in (int, float):
-        try:
-            return kind(text)
-        except ValueError:
-            pass
-    return {"true": True, "false": False}.get(text, text)
+    """A --set value as the command line reads it (core/scenario_reader.cpp,
+    apply_override): a TOML value, or else the text as a plain string."""
+    import tomllib
+    try:
+        return tomllib.loads("v = " + text)["v"]
+    except tomllib.TOMLDecodeError:
+        return text
 
 
 def longest_spells(blocked, dt):
