@@ -201,16 +201,15 @@ RunResult fly_case(const Case& crowd, const Options& options, std::ofstream* pos
   sim.setAgentDefaults(kNeighbourDistance, kMaxNeighbours, options.time_horizon_s,
                        options.time_horizon_s, kAgentRadius, options.max_speed_mps);
   const std::vector<RVO::Vector2>& goal = crowd.goal;
-  const int count = crowd.count();
   const std::size_t n = crowd.start.size();
-  for (int i = 0; i < count; ++i) {
-    sim.addAgent(crowd.start[i]);
-    sim.setAgentVelocity(std::size_t(i), toward(crowd.start[i], goal[i], kSpeed));
-  }
   std::vector<RVO::Vector2> heading(n);  // last non-zero velocity direction
-  for (int i = 0; i < count; ++i) heading[i] = RVO::normalize(sim.getAgentVelocity(i));
   std::vector<int> flying(n);
-  for (int i = 0; i < count; ++i) flying[i] = i;
+  for (std::size_t i = 0; i < n; ++i) {
+    sim.addAgent(crowd.start[i]);
+    sim.setAgentVelocity(i, toward(crowd.start[i], goal[i], kSpeed));
+    heading[i] = RVO::normalize(sim.getAgentVelocity(i));
+    flying[i] = int(i);
+  }
   std::vector<RVO::Vector2> position(n), velocity(n);
   std::vector<char> blocking(n, 0);
   std::vector<double> spell_s(n, 0.0);  // each agent's current spell
