@@ -12,7 +12,10 @@ the neighbour within the yardstick's reach, E5 of gain --alpha (1/s) negative on
 aircraft's desired heading, and the line of sight turning slower than
 model.blocking_rate_eps (E7, from the velocities flown). Prints, per yardstick, the longest
 unbroken spell and how many aircraft had one of 1 s or more; with --alpha equal to the
-flight's own model.cbf_alpha these are the summary's. Needs sidestep's Python module
+flight's own model.cbf_alpha these are the summary's. --merge-gap S also prints them with
+breaks of at most S seconds bridged: a rule that makes a stuck aircraft flicker out of
+Def. 1's blocking for a step or two shortens the unbroken spells, not the bridged ones
+(docs/model.md, "Slowing down while blocked"). Needs sidestep's Python module
 (docs/python.md) and Debian's python3-numpy and python3-scipy. Exit 2 on bad input.
 """
 import argparse
@@ -35,13 +38,19 @@ def parse_value(text):
         return text
 
 
-def longest_spells(blocked, dt):
-    """Per aircraft, the longest run of consecutive True rows, in s."""
+def longest_spells(blocked, dt, gap_steps=0):
+    """Per aircraft, the longest spell of True rows, in s. A spell survives up to gap_steps
+    False rows in a row; it then runs from its first True row to its last, gaps included
+    (gap_steps = 0: consecutive True rows, Def. 1 as the summary counts it)."""
     import numpy as np
-    run = np.zeros(blocked.shape[1])
+    run = np.zeros(blocked.shape[1])   # s, the spell so far, to its last True row
+    gap = np.zeros(blocked.shape[1], int)  # False rows since that row
     best = np.zeros(blocked.shape[1])
     for row in blocked:
-        run = np.where(row, run + dt, 0.0)
+        gap = np.where(row, gap, gap + 1)
+        ended = ~row & (gap > gap_steps)
+        run = np.where(row, np.where(run > 0, run + dt * gap, 0.0) + dt, np.where(ended, 0.0, run))
+        gap = np.where(row | ended, 0, gap)
         best = np.maximum(best, run)
     return best
 
@@ -87,9 +96,13 @@ def main():
                    help="a yardstick's CBF gain, 1/s (repeatable)")
     p.add_argument("--set", action="append", default=[], metavar="SECTION.KEY=VALUE")
     p.add_argument("--seed", type=int)
+    p.add_argument("--merge-gap", action="append", type=float, default=[], metavar="S",
+                   help="also bridge breaks of at most S seconds (repeatable)")
     args = p.parse_args()
     if any(not (a > 0) for a in args.alpha):
         fail("--alpha: must be > 0 /s")
+    if any(not (g >= 0 and math.isfinite(g)) for g in args.merge_gap):
+        fail("--merge-gap: must be a finite number of seconds >= 0")
     overrides = {}
     for item in args.set:
         key, sep, value = item.partition("=")
@@ -109,10 +122,15 @@ def main():
         fail(str(e))
     print(f"{args.scenario}: flown at model.cbf_alpha {s['model.cbf_alpha']:g} /s, "
           f"summary's longest spell {r.summary['longest_blocking']:.2f} s")
+    dt = s["sim.dt"]
     for alpha in args.alpha:
-        best = longest_spells(yardstick_blocking(r, s, alpha), s["sim.dt"])
-        print(f"  judged at alpha {alpha:g} /s: longest spell {best.max():.2f} s, "
-              f"{int((best >= 1.0 - 1e-9).sum())} aircraft at 1 s or more")
+        blocked = yardstick_blocking(r, s, alpha)
+        for gap in [0.0] + args.merge_gap:
+            steps = round(gap / dt + 1e-9)  # whole steps: a break shorter than dt bridges nothing
+            best = longest_spells(blocked, dt, steps)
+            bridged = f", breaks of at most {gap:g} s ({steps} steps) bridged" if gap > 0 else ""
+            print(f"  judged at alpha {alpha:g} /s{bridged}: longest spell {best.max():.2f} s, "
+                  f"{int((best >= 1.0 - 1e-9).sum())} aircraft at 1 s or more")
 
 
 if __name__ == "__main__":

@@ -40,3 +40,26 @@ def test_a_smaller_gain_counts_more_headings_as_blocked():
     # With h > 0 (ring-8 keeps 1.7 m), E5 of 2.5 /s negative means E5 of 1 /s is too.
     assert (own & ~strict).sum() == 0
     assert strict.sum() > own.sum()
+
+
+def test_bridged_breaks_join_spells_from_first_to_last_blocked_step():
+    import numpy as np
+    y = load_script()
+    rows = np.array([[1, 1, 0, 1, 0, 0, 1, 1, 1]], bool).T  # one aircraft, dt = 1
+    assert y.longest_spells(rows, 1.0)[0] == 3.0              # unbroken: the last three
+    assert y.longest_spells(rows, 1.0, gap_steps=1)[0] == 4.0  # 1 1 0 1; the break of 2 ends it
+    assert y.longest_spells(rows, 1.0, gap_steps=2)[0] == 9.0  # all of it
+    assert y.longest_spells(~rows[:2], 1.0, gap_steps=5)[0] == 0.0  # leading breaks count nothing
+
+
+def test_bridging_joins_the_filter_alones_flickering_spells():
+    y = load_script()
+    s = sidestep.load(SCENARIOS / "crowds" / "ring-8.toml")
+    r = sidestep.run(s, opinion=False, record_every=1)  # the filter alone blocks 3.36 s
+    blocked = y.yardstick_blocking(r, s, s["model.cbf_alpha"])
+    unbroken = y.longest_spells(blocked, s["sim.dt"])
+    bridged = y.longest_spells(blocked, s["sim.dt"], gap_steps=5)
+    assert unbroken.max() == pytest.approx(r.summary["longest_blocking"], abs=1e-9)
+    assert (bridged >= unbroken - 1e-12).all()
+    # Its longest spell is broken by one- to five-step flickers: bridged it is 3.59 s.
+    assert bridged.max() > unbroken.max() + 0.1
