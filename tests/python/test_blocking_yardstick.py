@@ -61,5 +61,5 @@ def test_bridging_joins_the_filter_alones_flickering_spells():
     bridged = y.longest_spells(blocked, s["sim.dt"], gap_steps=5)
     assert unbroken.max() == pytest.approx(r.summary["longest_blocking"], abs=1e-9)
     assert (bridged >= unbroken - 1e-12).all()
-    # Its longest spell is broken by one- to five-step flickers: bridged it is 3.59 s.
+    # Its spells are broken by flickers of one to five steps: bridged, the longest is 3.59 s.
     assert bridged.max() > unbroken.max() + 0.1
