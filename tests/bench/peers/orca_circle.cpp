@@ -343,7 +343,14 @@ Case ring_case(int count, double radius_m) {
   return c;
 }
 
-double parse_number(const std::string& option, const std::string& text);
+double parse_number(const std::string& option, const std::string& text) {
+  char* end = nullptr;
+  const double value = std::strtod(text.c_str(), &end);
+  if (text.empty() || *end != '\0' || !std::isfinite(value)) {
+    fail(option + ": expected a number, got '" + text + "'");
+  }
+  return value;
+}
 
 // A crowd from a CSV with the header start_x,start_y,target_x,target_y (m), one agent a row.
 Case agents_case(const std::string& path) {
@@ -356,20 +363,17 @@ Case agents_case(const std::string& path) {
   Case c;
   c.name = path.substr(path.find_last_of('/') + 1);
   for (int row = 2; std::getline(in, line); ++row) {
+    const std::string where = path + ":" + std::to_string(row);  // file:line, for every error
     std::stringstream fields(line);
     double v[4];
     for (double& x : v) {
       std::string field;
-      if (!std::getline(fields, field, ',')) fail(path + ":" + std::to_string(row) + ": expected 4 numbers");
-      x = parse_number(path + ":" + std::to_string(row), field);
+      if (!std::getline(fields, field, ',')) fail(where + ": expected 4 numbers");
+      x = parse_number(where, field);
     }
-    if (std::string rest; std::getline(fields, rest)) {
-      fail(path + ":" + std::to_string(row) + ": more than 4 numbers");
-    }
+    if (std::string rest; std::getline(fields, rest)) fail(where + ": more than 4 numbers");
     const double straight_m = std::hypot(v[2] - v[0], v[3] - v[1]);
-    if (!(straight_m > kGoalTolerance)) {
-      fail(path + ":" + std::to_string(row) + ": target within 0.1 m of start");
-    }
+    if (!(straight_m > kGoalTolerance)) fail(where + ": target within 0.1 m of start");
     c.start.emplace_back(float(v[0]), float(v[1]));
     c.goal.emplace_back(float(v[2]), float(v[3]));
     c.straight_s.push_back(straight_m / kSpeed);
@@ -377,15 +381,6 @@ Case agents_case(const std::string& path) {
   }
   if (c.count() < 2) fail(path + ": needs at least 2 agents");
   return c;
-}
-
-double parse_number(const std::string& option, const std::string& text) {
-  char* end = nullptr;
-  const double value = std::strtod(text.c_str(), &end);
-  if (text.empty() || *end != '\0' || !std::isfinite(value)) {
-    fail(option + ": expected a number, got '" + text + "'");
-  }
-  return value;
 }
 
 Options parse(int argc, char** argv) {
