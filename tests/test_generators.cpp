@@ -113,5 +113,23 @@ TEST(StartCheck, GridFindsTheSameFirstClashAsAllPairs) {
   EXPECT_NE(p->what.find("aircraft 1500"), std::string::npos) << p->what;
 }
 
+// tests/bench/peers/sparse-N.toml time ORCA on the benchmark crowd (docs/scaling.md, "Beside
+// ORCA on the sparse crowd"): the same starts and targets, bit for bit, and ORCA's 6.35 m.
+TEST(Generators, ThePeersSparseCrowdFilesAreTheBenchmarkCrowd) {
+  for (int count : {10000, 100000}) {
+    const std::string file = std::string(SIDESTEP_SCENARIOS) + "/../tests/bench/peers/sparse-" +
+                             std::to_string(count) + ".toml";
+    const ScenarioLoad l = load_scenario_file(file);
+    ASSERT_TRUE(l.ok()) << l.error;
+    const Scenario bench = benchmark_crowd(count);
+    ASSERT_EQ(l.scenario.aircraft.size(), bench.aircraft.size()) << file;
+    for (std::size_t i = 0; i < bench.aircraft.size(); ++i) {
+      ASSERT_EQ(l.scenario.aircraft[i].start, bench.aircraft[i].start) << file << " aircraft " << i;
+      ASSERT_EQ(l.scenario.aircraft[i].target, bench.aircraft[i].target) << file << " aircraft " << i;
+    }
+    EXPECT_EQ(l.scenario.model.sensing_radius, 6.35) << file;
+  }
+}
+
 }  // namespace
 }  // namespace sidestep
