@@ -13,6 +13,7 @@ add_library(sidestep_core STATIC
   hash.cpp
   inspect.cpp
   map_grid.cpp
+  bridged_spells.cpp
   metrics.cpp
   normal_batch.cpp
   opinion.cpp

@@ -4,6 +4,7 @@ add_executable(sidestep_tests
   test_bench_cli.cpp
   test_bifurcation.cpp
   test_bounded_recording.cpp
+  test_bridged_spells.cpp
   test_broad_phase.cpp
   test_chart.cpp
   test_cli.cpp
