@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "commands.h"
+#include "core/bridged_spells.h"
 #include "core/crowd_table.h"
 #include "core/run.h"
 #include "core/scenario_io.h"
@@ -36,6 +37,10 @@ options:
   --seeds LIST             fly every case once per seed (sim.seed), e.g. 1-8 or 1,3,5:
                            the table gains a seed column, and a line per case and model
                            gives the ranges over the seeds (at most 1000 seeds)
+  --merge-gap S            also count each aircraft's blocking spells with breaks of at
+                           most S seconds bridged (rounded to whole steps): two more
+                           columns, the longest bridged spell and the aircraft with one of
+                           1 s or more (docs/crowds.md)
   --threads T              step on T threads (default 1; the result is identical)
   --json FILE              the rows as JSON ('-' for stdout)
   --scenarios DIR          the scenario folder (default: the source tree's scenarios/)
@@ -76,15 +81,27 @@ std::vector<CrowdCase> chosen_cases(const std::optional<std::string>& only) {
 }
 
 // name_seed: the progress line names the seed too (crowds --seeds with several).
-CrowdRow fly(const CrowdCase& c, const Scenario& s, int threads, bool quiet, bool name_seed) {
+// merge_gap: s, the breaks to bridge in a second count of the spells (none when empty).
+CrowdRow fly(const CrowdCase& c, const Scenario& s, int threads, bool quiet, bool name_seed,
+             std::optional<double> merge_gap) {
   const std::int64_t steps = max_steps(s);
   const std::string seed = name_seed ? " seed " + std::to_string(s.sim.seed) : "";
   ProgressBar bar(std::string(c.name) + seed + (s.opinion.enabled ? " opinions" : " filter"),
                   static_cast<long>(steps), progress_style(quiet));
   const auto t0 = std::chrono::steady_clock::now();
-  const RunResult r = run(s, {}, threads, progress_of(bar));
+  std::optional<BridgedSpells> spells;
+  StepObserver observer;  // an observer costs a copy of the state per step: only when asked
+  if (merge_gap) {
+    spells = bridged_spells(s.aircraft.size(), bridge_steps(*merge_gap, s.sim.dt));
+    observer = [&](const State&, const StepOutput& out) {
+      add_step(*spells, out.commands.mode, s.sim.dt);
+    };
+  }
+  const RunResult r = run(s, observer, threads, progress_of(bar));
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  return crowd_row(c.name, s, r.summary, wall);
+  CrowdRow row = crowd_row(c.name, s, r.summary, wall);
+  if (spells) add_bridged(row, *spells, s.sim.dt);
+  return row;
 }
 
 // Where each case's longest spell with opinions is (over its seeds: the first seed's of
@@ -126,7 +143,8 @@ std::vector<std::optional<unsigned long long>> chosen_seeds(const Options& opt) 
 int crowds_command(const Args& args) {
   try {
     const Options opt(args, {"--opinions-only", "--quiet", "--help"},
-                      {"--only", "--threads", "--json", "--scenarios", "--seeds"}, {"--set"});
+                      {"--only", "--threads", "--json", "--scenarios", "--seeds", "--merge-gap"},
+                      {"--set"});
     if (opt.has("--help")) {
       std::fputs(kHelp, stdout);
       return 0;
@@ -141,6 +159,7 @@ int crowds_command(const Args& args) {
     const bool quiet = opt.has("--quiet");
     const std::vector<CrowdCase> cases = chosen_cases(opt.value("--only"));
     const std::vector<std::optional<unsigned long long>> seeds = chosen_seeds(opt);
+    const std::optional<double> merge_gap = opt.number("--merge-gap", 0.0);
 
     // Every file is read and checked before anything flies, once per seed (a generated
     // crowd may depend on it).
@@ -164,10 +183,10 @@ int crowds_command(const Args& args) {
     std::vector<CrowdRow> rows;
     for (Flight& f : flights) {
       f.s.opinion.enabled = true;
-      rows.push_back(fly(*f.c, f.s, static_cast<int>(threads), quiet, seeds.size() > 1));
+      rows.push_back(fly(*f.c, f.s, static_cast<int>(threads), quiet, seeds.size() > 1, merge_gap));
       if (opt.has("--opinions-only")) continue;
       f.s.opinion.enabled = false;
-      rows.push_back(fly(*f.c, f.s, static_cast<int>(threads), quiet, seeds.size() > 1));
+      rows.push_back(fly(*f.c, f.s, static_cast<int>(threads), quiet, seeds.size() > 1, merge_gap));
     }
     if (!quiet) {
       std::fputs(crowd_table_text(rows).c_str(), stdout);

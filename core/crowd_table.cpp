@@ -8,6 +8,17 @@
 
 namespace sidestep {
 
+namespace {
+
+constexpr double kSlack = 1e-9;  // s: a spell is a sum of dt (ten of 0.1 s fall short of 1 s)
+
+bool bridged(const std::vector<CrowdRow>& rows) {
+  return std::any_of(rows.begin(), rows.end(),
+                     [](const CrowdRow& r) { return !std::isnan(r.merge_gap); });
+}
+
+}  // namespace
+
 CrowdRow crowd_row(const std::string& case_name, const Scenario& s, const Summary& summary,
                    double wall) {
   CrowdRow r;
@@ -16,7 +27,6 @@ CrowdRow crowd_row(const std::string& case_name, const Scenario& s, const Summar
   r.seed = s.sim.seed;
   r.aircraft = static_cast<int>(summary.aircraft.size());
   double last = 0.0, longest_straight = 0.0, ratio_sum = 0.0;
-  constexpr double kSlack = 1e-9;  // s: a spell is a sum of dt (ten of 0.1 s fall short of 1 s)
   for (std::size_t i = 0; i < summary.aircraft.size(); ++i) {
     const AircraftSummary& a = summary.aircraft[i];
     r.aircraft_blocking_1s += a.longest_blocking >= kLongSpell - kSlack ? 1 : 0;
@@ -47,6 +57,15 @@ CrowdRow crowd_row(const std::string& case_name, const Scenario& s, const Summar
   return r;
 }
 
+void add_bridged(CrowdRow& row, const BridgedSpells& spells, double dt) {
+  row.merge_gap = static_cast<double>(spells.gap_steps) * dt;
+  row.longest_blocking_bridged = 0.0, row.aircraft_blocking_1s_bridged = 0;
+  for (double s : spells.longest) {
+    row.longest_blocking_bridged = std::max(row.longest_blocking_bridged, s);
+    row.aircraft_blocking_1s_bridged += s >= kLongSpell - kSlack ? 1 : 0;
+  }
+}
+
 namespace {
 
 bool several_seeds(const std::vector<CrowdRow>& rows) {
@@ -59,22 +78,31 @@ bool several_seeds(const std::vector<CrowdRow>& rows) {
 std::string crowd_table_text(const std::vector<CrowdRow>& rows) {
   char line[512];
   std::string out;
-  const bool seeds = several_seeds(rows);
-  std::snprintf(line, sizeof line, "%-11s %-8s %s%10s %9s %7s %8s %6s %8s %9s %6s %10s %8s %8s\n",
+  const bool seeds = several_seeds(rows), bridging = bridged(rows);
+  std::snprintf(line, sizeof line, "%-11s %-8s %s%10s %9s %7s %8s %6s %8s %9s %6s %s%10s %8s %8s\n",
                 "case", "model", seeds ? "    seed " : "", "arrived", "makespan", "mean", "loss st",
-                "pairs", "closest", "blocking", ">= 1 s", "infeasible", "ns/ac-st", "wall s");
+                "pairs", "closest", "blocking", ">= 1 s", bridging ? "  bridged >= 1 s " : "",
+                "infeasible", "ns/ac-st", "wall s");
   out += line;
   for (const CrowdRow& r : rows) {
     const std::string arrived = std::to_string(r.arrived) + "/" + std::to_string(r.aircraft);
     char seed[32] = "";
     if (seeds) std::snprintf(seed, sizeof seed, "%8llu ", r.seed);
-    std::snprintf(line, sizeof line, "%-11s %-8s %s%10s %9s %7s %8lld %6lld %8s %9s %6d %10lld %8s %8s\n",
+    char bridge[48] = "";  // the two bridged columns
+    if (bridging) {
+      const std::string count = r.aircraft_blocking_1s_bridged >= 0
+                                    ? std::to_string(r.aircraft_blocking_1s_bridged) : "-";
+      std::snprintf(bridge, sizeof bridge, "%9s %6s ",
+                    printed("%.2f s", r.longest_blocking_bridged).c_str(), count.c_str());
+    }
+    std::snprintf(line, sizeof line,
+                  "%-11s %-8s %s%10s %9s %7s %8lld %6lld %8s %9s %6d %s%10lld %8s %8s\n",
                   r.case_name.c_str(), r.opinion ? "opinions" : "filter", seed, arrived.c_str(),
                   printed("%.3fx", r.makespan_ratio).c_str(),
                   printed("%.3fx", r.mean_flight_ratio).c_str(),
                   static_cast<long long>(r.loss_steps), static_cast<long long>(r.loss_pairs),
                   printed("%.3f", r.closest).c_str(), printed("%.2f s", r.longest_blocking).c_str(),
-                  r.aircraft_blocking_1s,
+                  r.aircraft_blocking_1s, bridge,
                   static_cast<long long>(r.infeasible), printed("%.0f", r.ns_per_aircraft_step).c_str(),
                   printed("%.1f", r.wall).c_str());
     out += line;
@@ -114,13 +142,14 @@ std::string crowd_seed_summary_text(const std::vector<CrowdRow>& rows) {
   std::string out = "\nover the seeds, each case and model:\n";
   char line[512];
   for (const Group& g : groups) {
-    int whole = 0, long_spells = 0;
+    int whole = 0, long_spells = 0, long_bridged = 0;
     std::int64_t most_loss = 0;
     double closest = kInf;
     const CrowdRow* longest = g.runs.front();
     for (const CrowdRow* r : g.runs) {
       whole += r->arrived == r->aircraft ? 1 : 0;
       long_spells += r->aircraft_blocking_1s > 0 ? 1 : 0;
+      long_bridged += r->aircraft_blocking_1s_bridged > 0 ? 1 : 0;
       most_loss = std::max(most_loss, r->loss_steps);
       closest = std::min(closest, r->closest);
       if (r->longest_blocking > longest->longest_blocking) longest = r;
@@ -137,6 +166,15 @@ std::string crowd_seed_summary_text(const std::vector<CrowdRow>& rows) {
                   range(g, &CrowdRow::longest_blocking, "%.2f", " s").c_str(), longest->seed, long_spells,
                   n, kLongSpell);
     out += line;
+    if (!std::isnan(g.runs.front()->merge_gap)) {
+      std::snprintf(line, sizeof line,
+                    "  %-11s %-8s bridged (breaks of at most %s): longest %s, %d of %d with a "
+                    "spell >= %g s\n",
+                    "", "", printed("%.2f s", g.runs.front()->merge_gap).c_str(),
+                    range(g, &CrowdRow::longest_blocking_bridged, "%.2f", " s").c_str(),
+                    long_bridged, n, kLongSpell);
+      out += line;
+    }
   }
   return out;
 }
@@ -161,6 +199,11 @@ nlohmann::json crowd_rows_json(const std::vector<CrowdRow>& rows) {
                                                       : nlohmann::json(nullptr)},
                     {"longest_blocking_start", number(r.longest_blocking_start)},
                     {"aircraft_blocking_1s", r.aircraft_blocking_1s},
+                    {"merge_gap", number(r.merge_gap)},
+                    {"longest_blocking_bridged", number(r.longest_blocking_bridged)},
+                    {"aircraft_blocking_1s_bridged", r.aircraft_blocking_1s_bridged >= 0
+                                                         ? nlohmann::json(r.aircraft_blocking_1s_bridged)
+                                                         : nlohmann::json(nullptr)},
                     {"infeasible_steps", r.infeasible},
                     {"time", r.time},
                     {"ns_per_aircraft_step", number(r.ns_per_aircraft_step)},

@@ -1,12 +1,14 @@
 #pragma once
 // One row of the crowd benchmark (`sidestep crowds`, docs/crowds.md): what a whole run
 // of a crowd case achieved, in the CD&R field's terms, from its summary.
+#include <cmath>
 #include <cstdint>
 #include <string>
 #include <vector>
 
 #include <nlohmann/json.hpp>
 
+#include "bridged_spells.h"
 #include "metrics.h"
 #include "params.h"
 
@@ -31,6 +33,10 @@ struct CrowdRow {
   int longest_blocking_aircraft = -1;  // whose; -1: nobody blocked
   double longest_blocking_start = 0.0; // s, when it began (NaN: nobody blocked)
   int aircraft_blocking_1s = 0;     // aircraft whose longest spell reached kLongSpell: the tail
+  // With breaks bridged (crowds --merge-gap, core/bridged_spells.h); NaN and -1 without.
+  double merge_gap = std::nan("");  // s, the longest break bridged (whole steps)
+  double longest_blocking_bridged = std::nan("");  // s, of any aircraft
+  int aircraft_blocking_1s_bridged = -1;  // aircraft whose longest bridged spell reached kLongSpell
   std::int64_t infeasible = 0;      // aircraft-steps whose unsafe arcs covered the circle
   double time = 0.0;                // s, simulated time when the run stopped
   double ns_per_aircraft_step = 0.0;  // wall time over aircraft x steps
@@ -41,8 +47,12 @@ struct CrowdRow {
 CrowdRow crowd_row(const std::string& case_name, const Scenario& s, const Summary& summary,
                    double wall);
 
+// The bridged spells of the row's run (of steps of dt, s) into its bridged fields.
+void add_bridged(CrowdRow& row, const BridgedSpells& spells, double dt);
+
 // The rows as the plain-text table `sidestep crowds` prints (a header line, then one
-// line per row; a seed column when the rows have more than one seed).
+// line per row; a seed column when the rows have more than one seed, and two columns of
+// bridged spells when they were counted).
 std::string crowd_table_text(const std::vector<CrowdRow>& rows);
 
 // Each case and model over its seeds, one line each, in the order of the rows: runs that

@@ -17,9 +17,11 @@ def main():
     with open(sys.argv[1]) as f:
         rows = json.load(f)["rows"]
     seeds = len({r.get("seed") for r in rows}) > 1  # a seed column for `crowds --seeds`
+    bridged = any(r.get("merge_gap") is not None for r in rows)  # `crowds --merge-gap`
     header = ["case", "model"] + (["seed"] if seeds else []) + [
         "arrived", "makespan / straight", "mean flight / straight", "loss steps", "loss pairs",
-        "closest (m)", "longest blocking (s)", "aircraft blocking >= 1 s",
+        "closest (m)", "longest blocking (s)", "aircraft blocking >= 1 s"] + (
+        ["longest bridged (s)", "aircraft bridged >= 1 s"] if bridged else []) + [
         "infeasible aircraft-steps", "ns per aircraft-step", "wall (s)"]
     print("| " + " | ".join(header) + " |")
     print("|" + " --- |" * len(header))
@@ -29,8 +31,11 @@ def main():
         cells += [f"{r['arrived']}/{r['aircraft']}", cell(r["makespan_ratio"], "{:.3f}"),
                   cell(r["mean_flight_ratio"], "{:.3f}"), r["separation_loss_steps"],
                   r["separation_loss_pairs"], cell(r["min_separation"], "{:.3f}"),
-                  cell(r["longest_blocking"], "{:.2f}"), r["aircraft_blocking_1s"],
-                  r["infeasible_steps"], cell(r["ns_per_aircraft_step"], "{:.0f}"),
+                  cell(r["longest_blocking"], "{:.2f}"), r["aircraft_blocking_1s"]]
+        if bridged:
+            cells += [cell(r.get("longest_blocking_bridged"), "{:.2f}"),
+                      cell(r.get("aircraft_blocking_1s_bridged"), "{}")]
+        cells += [r["infeasible_steps"], cell(r["ns_per_aircraft_step"], "{:.0f}"),
                   cell(r["wall"], "{:.1f}")]
         print("| " + " | ".join(map(str, cells)) + " |")
 

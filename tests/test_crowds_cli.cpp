@@ -91,6 +91,37 @@ TEST_F(CrowdsCli, SeedsFlyEachCaseOncePerSeedAsSetWouldAndSummariseThem) {
   EXPECT_THAT(o.out, HasSubstr(", seed " + std::to_string(longest_seed) + "  ("));
 }
 
+TEST_F(CrowdsCli, MergeGapAddsTheBridgedSpellsToTheTableAndTheJson) {
+  const CliOutput o = sidestep("crowds --only ring-8 --merge-gap 0.05 --json " + path("rows.json"));
+  ASSERT_EQ(o.code, 0) << o.err;
+  EXPECT_THAT(o.out, HasSubstr("bridged"));
+  const nlohmann::json rows = nlohmann::json::parse(slurp(path("rows.json")))["rows"];
+  ASSERT_EQ(rows.size(), 2u);
+  for (const auto& r : rows) {
+    EXPECT_DOUBLE_EQ(r["merge_gap"].get<double>(), 0.05);  // 5 steps of 0.01 s
+    EXPECT_GE(r["longest_blocking_bridged"].get<double>(), r["longest_blocking"].get<double>());
+    EXPECT_GE(r["aircraft_blocking_1s_bridged"].get<int>(), r["aircraft_blocking_1s"].get<int>());
+  }
+  // The filter alone's 3.36 s spell flickers: bridged it is longer (3.59 s).
+  EXPECT_GT(rows[1]["longest_blocking_bridged"].get<double>(), rows[1]["longest_blocking"].get<double>() + 0.1);
+  // Without the option the keys are there, null, and the table has no bridged columns.
+  const CliOutput plain = sidestep("crowds --only ring-8 --opinions-only --json -");
+  ASSERT_EQ(plain.code, 0) << plain.err;
+  const std::size_t json_at = plain.out.find("{\n");  // the table, then the JSON
+  ASSERT_NE(json_at, std::string::npos);
+  const nlohmann::json row = nlohmann::json::parse(plain.out.substr(json_at))["rows"][0];
+  EXPECT_TRUE(row["merge_gap"].is_null());
+  EXPECT_TRUE(row["longest_blocking_bridged"].is_null());
+  EXPECT_TRUE(row["aircraft_blocking_1s_bridged"].is_null());
+  EXPECT_THAT(plain.out.substr(0, json_at), ::testing::Not(HasSubstr("bridged")));
+  for (const char* bad : {"-0.1", "x", "nan", "inf", "0.05s"}) {
+    const CliOutput e = sidestep(std::string("crowds --only ring-8 --merge-gap ") + bad);
+    EXPECT_EQ(e.code, 2) << bad;
+    EXPECT_THAT(e.err, HasSubstr("--merge-gap")) << bad;
+    EXPECT_TRUE(e.out.empty()) << bad;  // nothing flew
+  }
+}
+
 TEST_F(CrowdsCli, BadSeedListsExitTwoNamingTheOption) {
   for (const char* bad : {"3-1", "1,x", "1,1", "1-", "-2", "0-1000"}) {
     const CliOutput o = sidestep(std::string("crowds --only ring-8 --seeds ") + bad);

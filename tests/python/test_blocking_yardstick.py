@@ -63,3 +63,22 @@ def test_bridging_joins_the_filter_alones_flickering_spells():
     assert (bridged >= unbroken - 1e-12).all()
     # Its spells are broken by flickers of one to five steps: bridged, the longest is 3.59 s.
     assert bridged.max() > unbroken.max() + 0.1
+
+
+@pytest.mark.parametrize("gap", [0.05, 0.2])
+def test_crowds_merge_gap_counts_what_the_yardstick_counts(gap):
+    """`sidestep crowds --merge-gap` (core/bridged_spells.h) bridges in the summary what the
+    script bridges in a trace: the same longest spell and count, both models of ring-8."""
+    from conftest import cli_json
+    y = load_script()
+    rows = cli_json("crowds", "--only", "ring-8", "--merge-gap", gap, "--quiet")["rows"]
+    s = sidestep.load(SCENARIOS / "crowds" / "ring-8.toml")
+    steps = round(gap / s["sim.dt"])
+    for row in rows:
+        r = sidestep.run(s, opinion=row["opinion"], record_every=1)
+        bridged = y.longest_spells(y.yardstick_blocking(r, s, s["model.cbf_alpha"]), s["sim.dt"],
+                                   gap_steps=steps)
+        assert row["merge_gap"] == pytest.approx(steps * s["sim.dt"], abs=1e-12)
+        assert row["longest_blocking_bridged"] == pytest.approx(bridged.max(), abs=1e-9)
+        assert row["aircraft_blocking_1s_bridged"] == int((bridged >= 1.0 - 1e-9).sum())
+        assert row["longest_blocking_bridged"] >= row["longest_blocking"]
