@@ -6,6 +6,7 @@ add_library(sidestep_core STATIC
   bifurcation.cpp
   bifurcation_json.cpp
   bounded_recording.cpp
+  bridged_spells.cpp
   broad_phase.cpp
   crowd_table.cpp
   encounters.cpp
@@ -13,7 +14,6 @@ add_library(sidestep_core STATIC
   hash.cpp
   inspect.cpp
   map_grid.cpp
-  bridged_spells.cpp
   metrics.cpp
   normal_batch.cpp
   opinion.cpp

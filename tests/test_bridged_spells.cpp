@@ -2,6 +2,8 @@
 // made-up row of modes, and on a real flight gap 0 gives the summary's spells.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include "core/bridged_spells.h"
 #include "core/run.h"
 #include "scenario_fixture.h"
