@@ -13,7 +13,9 @@ BridgedSpells bridged_spells(std::size_t aircraft, std::int64_t gap_steps) {
 }
 
 std::int64_t bridge_steps(double gap, double dt) {
-  return static_cast<std::int64_t>(std::llround(gap / dt));
+  // The nudge takes a gap of whole steps whose division rounds just under a half (0.145 s
+  // at 0.01 s is 14.499999999999998) to those steps, as scripts/blocking_yardstick.py does.
+  return static_cast<std::int64_t>(std::llround(gap / dt + 1e-9));
 }
 
 void add_step(BridgedSpells& b, const std::vector<Mode>& modes, double dt) {

@@ -34,6 +34,7 @@ TEST(BridgedSpells, GapStepsAreTheNearestWholeSteps) {
   EXPECT_EQ(bridge_steps(0.2, 0.01), 20);
   EXPECT_EQ(bridge_steps(0.004, 0.01), 0);
   EXPECT_EQ(bridge_steps(0.0, 0.01), 0);
+  EXPECT_EQ(bridge_steps(0.145, 0.01), 15);  // 14.499999999999998 steps: the script's 15 too
 }
 
 TEST(BridgedSpells, WithoutBridgingTheyAreTheSummarysSpellsAndBridgingNeverShortensOne) {
