@@ -17,54 +17,10 @@ void for_each_chunk(ThreadPool* pool, std::size_t chunks, const Fn& fn) {
   });
 }
 
-// The first position in a list sorted by i whose i is at least `aircraft`.
-template <class Pair, class First>
-std::size_t first_of(const std::vector<Pair>& list, std::size_t aircraft, const First& first) {
-  const auto it = std::partition_point(list.begin(), list.end(), [&](const Pair& p) {
-    return static_cast<std::size_t>(first(p)) < aircraft;
-  });
-  return static_cast<std::size_t>(it - list.begin());
-}
-
-int pair_i(const PairState& p) { return p.i; }
-
-// Whether the chunk equals list[b, b + its size) in (i, j); list holds at least that.
-template <class Pair, class Same>
-bool equal_at(std::span<const AircraftPair> chunk, const std::vector<Pair>& list, std::size_t b,
-              const Same& same) {
-  return std::equal(chunk.begin(), chunk.end(), list.begin() + static_cast<long>(b), same);
-}
-
-bool same_state(const AircraftPair& p, const PairState& s) {
-  return p.first == s.i && p.second == s.j;
-}
-bool same_pair(const AircraftPair& p, const AircraftPair& q) { return p == q; }
-
-// The merge of one chunk: persisting pairs keep their state, new ones start neutral.
-void merge_chunk(std::span<const AircraftPair> chunk, const std::vector<PairState>& old,
-                 std::size_t k, std::size_t end, PairState* out) {
-  for (const AircraftPair& p : chunk) {
-    while (k < end && std::make_pair(old[k].i, old[k].j) < p) ++k;
-    if (k < end && old[k].i == p.first && old[k].j == p.second) {
-      *out++ = old[k];
-    } else {
-      *out = PairState{};
-      out->i = p.first, out->j = p.second;
-      ++out;
-    }
-  }
-}
-
-// st.pairs becomes the found pairs, each chunk merged with its part of the old list.
-void merge(const FoundPairs& found, std::size_t total, State& st, PairUpdateWork& w,
-           ThreadPool* pool) {
-  resize_with_headroom(w.next, total);
-  for_each_chunk(pool, found.chunk.size(), [&](std::size_t c) {
-    const std::size_t old_begin = first_of(st.pairs, found.begin[c], pair_i);
-    const std::size_t old_end = first_of(st.pairs, found.begin[c + 1], pair_i);
-    merge_chunk(found.chunk[c], st.pairs, old_begin, old_end, w.next.data() + w.base[c]);
-  });
-  st.pairs.swap(w.next);
+// Whether the chunk equals list[b, b + its size); list holds at least that.
+bool equal_at(std::span<const AircraftPair> chunk, const std::vector<AircraftPair>& list,
+              std::size_t b) {
+  return std::equal(chunk.begin(), chunk.end(), list.begin() + static_cast<long>(b));
 }
 
 // The index, built chunk by chunk (chunk c owns the rows of its aircraft and writes
@@ -104,7 +60,7 @@ void rebuild_index(const FoundPairs& found, std::size_t n, std::vector<int>& off
       ++k;
     }
     std::copy(found.chunk[c].begin(), found.chunk[c].end(),
-              w.indexed.begin() + static_cast<long>(w.base[c]));
+              w.pairs.begin() + static_cast<long>(w.base[c]));
   });
   for_each_chunk(pool, chunks, [&](std::size_t c) {  // 2a. row lengths
     const std::size_t b = found.begin[c], e = found.begin[c + 1];
@@ -142,37 +98,45 @@ void rebuild_index(const FoundPairs& found, std::size_t n, std::vector<int>& off
 
 }  // namespace
 
-bool update_pairs(const FoundPairs& found, State& st, std::vector<int>& offsets,
-                  std::vector<int>& index, PairUpdateWork& w, ThreadPool* pool) {
+bool index_pairs(const FoundPairs& found, std::vector<int>& offsets, std::vector<int>& index,
+                 PairUpdateWork& w, ThreadPool* pool) {
   const std::size_t chunks = found.chunk.size();
   const std::size_t n = found.begin.empty() ? 0 : found.begin.back();
   std::size_t total = 0;
   for (const std::span<const AircraftPair>& chunk : found.chunk) total += chunk.size();
-  // Both lists are sorted by (i, j): one of `total` pairs holds the found pairs iff
-  // each chunk equals it at the chunk's own positions. Pairs outside the chunks'
-  // aircraft (none in a state made by step) make the counts differ.
-  const bool same_count = st.pairs.size() == total;
-  const bool indexed_count = w.indexed.size() == total && offsets.size() == n + 1;
-  std::atomic<unsigned> differs{0};  // 1: st.pairs differs, 2: the index does (any chunk)
-  for_each_chunk(pool, chunks, [&](std::size_t c) {
-    const std::span<const AircraftPair> chunk = found.chunk[c];
-    std::size_t b = 0;  // where the chunk starts in the list of all found pairs
-    for (std::size_t p = 0; p < c; ++p) b += found.chunk[p].size();
-    const bool pairs = !same_count || !equal_at(chunk, st.pairs, b, same_state);
-    const bool indexed = pairs || !indexed_count || !equal_at(chunk, w.indexed, b, same_pair);
-    if (pairs || indexed)
-      differs.fetch_or((pairs ? 1u : 0u) | (indexed ? 2u : 0u), std::memory_order_relaxed);
-  });
-  const bool changed = !same_count || (differs.load() & 1u) != 0;
-  const bool stale = changed || !indexed_count || (differs.load() & 2u) != 0;
-  if (!stale) return false;
+  // The index is stale iff some chunk differs from w.pairs at the chunk's own positions.
+  const bool same_count = w.pairs.size() == total && offsets.size() == n + 1;
+  std::atomic<bool> differs{!same_count};
+  if (same_count)
+    for_each_chunk(pool, chunks, [&](std::size_t c) {
+      std::size_t b = 0;  // where the chunk starts in the list of all found pairs
+      for (std::size_t p = 0; p < c; ++p) b += found.chunk[p].size();
+      if (!equal_at(found.chunk[c], w.pairs, b)) differs.store(true, std::memory_order_relaxed);
+    });
+  if (!differs.load()) return false;
   w.base.resize(chunks + 1);
   w.base[0] = 0;
   for (std::size_t c = 0; c < chunks; ++c) w.base[c + 1] = w.base[c] + found.chunk[c].size();
-  if (changed) merge(found, total, st, w, pool);
-  resize_with_headroom(w.indexed, total);
+  resize_with_headroom(w.pairs, total);
   rebuild_index(found, n, offsets, index, w, pool);
-  return changed;
+  return true;
+}
+
+void pairs_before(std::span<const AircraftPair> now, const std::vector<PairState>& before,
+                  int* out) {
+  if (now.empty()) return;
+  auto earlier = [](const PairState& s, const AircraftPair& p) {
+    return std::make_pair(s.i, s.j) < p;
+  };
+  std::size_t k = static_cast<std::size_t>(
+      std::lower_bound(before.begin(), before.end(), now.front(), earlier) - before.begin());
+  const std::size_t end = before.size();
+  for (std::size_t q = 0; q < now.size(); ++q) {
+    const AircraftPair& p = now[q];
+    while (k < end && earlier(before[k], p)) ++k;
+    const bool same = k < end && before[k].i == p.first && before[k].j == p.second;
+    out[q] = same ? static_cast<int>(k) : -1;
+  }
 }
 
 }  // namespace sidestep

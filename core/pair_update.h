@@ -1,8 +1,10 @@
 #pragma once
-// st.pairs and its per-aircraft index (CSR) from the pairs found this step, in
-// chunks by aircraft range, so that T threads share the merge and the index: chunk c
-// writes only its own part, and the result is the same for every chunk count.
+// This step's pairs in one list and their per-aircraft index (CSR), from the pairs
+// found in chunks by aircraft range, so that T threads share the index: chunk c writes
+// only its own part, and the result is the same for every chunk count. And where each
+// pair stood in the state before the step, whose opinions it carries over.
 #include <cstddef>
+#include <span>
 #include <vector>
 
 #include "encounters.h"
@@ -11,10 +13,9 @@
 
 namespace sidestep {
 
-// Scratch of update_pairs, reused between steps.
+// Scratch of index_pairs, reused between steps.
 struct PairUpdateWork {
-  std::vector<AircraftPair> indexed;    // the (i, j) the PairIndex was built for
-  std::vector<PairState> next;          // the merged list before it is swapped in
+  std::vector<AircraftPair> pairs;      // this step's pairs (i, j), the ones the index is for
   std::vector<std::size_t> base;        // per chunk: where its pairs start in the new list
   std::vector<std::size_t> row_total, row_base;  // per chunk: its aircraft's index entries
   std::vector<int> fill;                // per aircraft: its row's length, then next free entry
@@ -27,14 +28,21 @@ struct PairUpdateWork {
   std::vector<CrossList> cross;
 };
 
-// Keep the opinion state of pairs that persist, start new pairs neutral and drop the
-// rest, so st.pairs matches `found`. The index: per aircraft a, its pairs k in
-// increasing k at index[offsets[a]] to index[offsets[a + 1]], each entry 2 k + side
-// (side 0: a is the pair's i, 1: its j; index_pair and index_side take them apart);
-// rebuilt when it was not built for these pairs. Returns whether st.pairs changed.
-// pool may be null.
-bool update_pairs(const FoundPairs& found, State& st, std::vector<int>& offsets,
-                  std::vector<int>& index, PairUpdateWork& w, ThreadPool* pool);
+// w.pairs becomes the found pairs in one list, pair k at position k. The index: per
+// aircraft a, its pairs k in increasing k at index[offsets[a]] to index[offsets[a + 1]],
+// each entry 2 k + side (side 0: a is the pair's i, 1: its j; index_pair and index_side
+// take them apart); rebuilt only when it was not built for these pairs. Returns whether
+// it was rebuilt. pool may be null.
+bool index_pairs(const FoundPairs& found, std::vector<int>& offsets, std::vector<int>& index,
+                 PairUpdateWork& w, ThreadPool* pool);
+
+// For each pair of `now` (sorted by (i, j)), the position of the same (i, j) in `before`
+// (sorted by (i, j): the pairs before the step), whose opinions carry over, or -1 for a
+// pair that is new and starts neutral; into out[0, now.size()). One binary search, then
+// a merge of the two lists: the step calls it per block of pairs, instead of merging
+// every pair's state into a new list.
+void pairs_before(std::span<const AircraftPair> now, const std::vector<PairState>& before,
+                  int* out);
 
 // An index entry's pair k and the aircraft's side of it (0: the pair's i, 1: its j):
 // the side comes with the entry, so the step does not read the pair to find it.

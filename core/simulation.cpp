@@ -68,8 +68,8 @@ void for_blocks(std::size_t b, std::size_t e, std::size_t size, const Fn& fn) {
 }
 
 // ---------------------------------------------------------------------------------
-// Stage 1: who interacts. st.pairs becomes this step's pairs (opinions carried over
-// for pairs that persist) with its per-aircraft index.
+// Stage 1: who interacts. w.pair_update.pairs becomes this step's pairs, with their
+// per-aircraft index; stage 3 carries over the opinions of pairs that persist.
 
 // 0 * a is 0 for finite a and NaN otherwise, so the sum is NaN iff one is not finite.
 bool all_finite(const std::vector<double>& v) {
@@ -97,9 +97,9 @@ void find_interacting(const Scenario& s, const State& st, StepScratch& w) {
   split_pairs(w.pairs, n, chunk_count(w.pool.get(), n, kAircraftGrain), w.found);
 }
 
-void pair_up(const Scenario& s, State& st, StepScratch& w) {
+void pair_up(const Scenario& s, const State& st, StepScratch& w) {
   find_interacting(s, st, w);
-  update_pairs(w.found, st, w.pair_offsets, w.pair_index, w.pair_update, w.pool.get());
+  index_pairs(w.found, w.pair_offsets, w.pair_index, w.pair_update, w.pool.get());
 }
 
 // The per-aircraft opinions exist with network coupling only (it may change between
@@ -111,7 +111,7 @@ void size_opinions(const Scenario& s, State& st) {
 
 // Sizes the per-aircraft and per-pair arrays; refreshes what is cached per scenario.
 void size_arrays(const Scenario& s, const State& st, StepScratch& w, StepOutput& out) {
-  const std::size_t n = st.x.size(), pairs = st.pairs.size();
+  const std::size_t n = st.x.size(), pairs = w.pair_update.pairs.size();
   if (w.noise_key.size() != n || w.noise_seed != s.sim.seed) {
     w.noise_key.resize(n);
     for (std::size_t i = 0; i < n; ++i)
@@ -132,7 +132,7 @@ void size_arrays(const Scenario& s, const State& st, StepScratch& w, StepOutput&
     v->resize(n);
   c.mode.resize(n), c.infeasible.resize(n), w.guided.resize(n);
   resize_pairs(p, pairs);
-  resize_with_headroom(w.pairs_next, pairs);
+  resize_with_headroom(w.pairs_next, pairs), resize_with_headroom(w.pair_before, pairs);
   resize_with_headroom(w.margin_i, pairs), resize_with_headroom(w.margin_j, pairs);
 }
 
@@ -182,8 +182,7 @@ void desired_headings(const Scenario& s, const State& st, StepScratch& w, StepOu
 template <bool Reordered>
 bool pair_geometry(const Scenario& s, const State& st, std::size_t k, std::size_t q,
                    PairBlock& blk, const StepScratch& w, PairCommands& pc) {
-  const PairState& ps = st.pairs[k];
-  const int i = ps.i, j = ps.j;
+  const int i = w.pair_update.pairs[k].first, j = w.pair_update.pairs[k].second;
   const double vi = w.speed[i], vj = w.speed[j];
   const ModelParams& m = s.model;
   // dx, dy and bearing run from the pair's first aircraft in the file to its
@@ -213,6 +212,9 @@ bool pair_geometry(const Scenario& s, const State& st, std::size_t k, std::size_
   return vj != vi;
 }
 
+// The state of a pair new this step: neutral opinions, no estimate yet.
+constexpr PairState kNewPair{};
+
 // Attention (E9, on E5 at the desired headings) and the next estimates (E11) of pair
 // k, q-th of its block, from pair_geometry's results after their batches; zero without
 // opinions. Its next opinions (E8) are zero here without opinions or with network
@@ -221,8 +223,9 @@ template <bool Reordered>
 void pair_opinions(const Scenario& s, const State& st, std::size_t k, std::size_t q,
                    const PairBlock& blk, StepScratch& w, PairCommands& pc) {
   const OpinionParams& op = s.opinion;
-  const PairState& ps = st.pairs[k];
-  const int i = ps.i, j = ps.j;
+  const int i = w.pair_update.pairs[k].first, j = w.pair_update.pairs[k].second;
+  const int before = blk.before[q];
+  const PairState& ps = before >= 0 ? st.pairs[static_cast<std::size_t>(before)] : kNewPair;
   PairState& next = w.pairs_next[k];
   PairCommand& cmd = pc.command[k];
   next.i = i, next.j = j, next.estimate_started = op.enabled;
@@ -288,9 +291,13 @@ double pair_block(const Scenario& s, const State& st, StepScratch& w, StepOutput
                   PairBlock& blk, std::size_t b, std::size_t e) {
   const std::vector<int>& file = w.file_index;
   const std::size_t n = e - b;
+  const std::span<const AircraftPair> pairs(w.pair_update.pairs.data() + b, n);
+  pairs_before(pairs, st.pairs, blk.before);  // whose opinions carry over
+  if (s.opinion.communication)  // stage 4 then reads the other side's opinion before the step
+    std::copy(blk.before, blk.before + n, w.pair_before.data() + b);
   for (std::size_t q = 0; q < n; ++q) {  // from the first in the file to the second
-    const PairState& ps = st.pairs[b + q];
-    const std::size_t i = static_cast<std::size_t>(ps.i), j = static_cast<std::size_t>(ps.j);
+    const std::size_t i = static_cast<std::size_t>(pairs[q].first);
+    const std::size_t j = static_cast<std::size_t>(pairs[q].second);
     const int flipped = Reordered && file[i] > file[j] ? 1 : 0;
     const std::size_t ends[2] = {i, j};  // selected by index, as in pair_geometry
     const std::size_t first = ends[flipped], second = ends[1 - flipped];
@@ -324,7 +331,7 @@ double pair_block(const Scenario& s, const State& st, StepScratch& w, StepOutput
 }
 
 void pair_stage(const Scenario& s, const State& st, StepScratch& w, StepOutput& out) {
-  const std::size_t np = st.pairs.size();
+  const std::size_t np = w.pair_update.pairs.size();
   w.chunk_min.resize(static_cast<std::size_t>(chunk_count(w.pool.get(), np, kPairGrain)));
   if (w.pair_blocks.size() < w.chunk_min.size()) w.pair_blocks.resize(w.chunk_min.size());
   const bool reordered = !w.file_index.empty();
@@ -362,7 +369,7 @@ NetworkOpinion network_opinion(const Scenario& s, const State& st, std::size_t i
   double sum = 0.0, least_margin = kInf;
   for (int q = begin; q < end; ++q) {
     const std::size_t k = index_pair(w.pair_index[q]);
-    const PairState& ps = st.pairs[k];
+    const PairState& ps = w.pairs_next[k];  // (i, j) from stage 3
     const bool first = index_side(w.pair_index[q]) == 0;
     const double zhat = s.opinion.communication ? st.opinion[static_cast<std::size_t>(first ? ps.j : ps.i)]
                         : w.pairs_next[k].zhat[first ? 0 : 1];
@@ -380,6 +387,12 @@ NetworkOpinion network_opinion(const Scenario& s, const State& st, std::size_t i
   return n;
 }
 
+// The opinion of pair k's other side before the step (0 for a pair new this step).
+double other_opinion_before(const State& st, const StepScratch& w, std::size_t k, int side) {
+  const int before = w.pair_before[k];
+  return before >= 0 ? st.pairs[static_cast<std::size_t>(before)].z[1 - side] : 0.0;
+}
+
 // Pair coupling: aircraft i's opinion about each of its encounters after the step (E8,
 // its a from self_weight_for with `threats` unsafe arcs); zero if it flies the filter
 // alone. Each side of a pair is written by its own aircraft only, so chunks of aircraft
@@ -395,9 +408,9 @@ void step_pair_opinions(const Scenario& s, const State& st, std::size_t i, std::
     const int side = index_side(w.pair_index[q]);
     PairState& next = w.pairs_next[k];
     const double z = next.z[side];  // before the step: stage 3 copied it (pair_opinions)
-    // The other side's opinion (communication) from the state: its aircraft may have
-    // stepped it in pairs_next already.
-    const double other = op.communication ? st.pairs[k].z[1 - side] : next.zhat[side];
+    // The other side's opinion (communication) from the state before the step (0 for a
+    // new pair): its aircraft may have stepped it in pairs_next already.
+    const double other = !op.communication ? next.zhat[side] : other_opinion_before(st, w, k, side);
     next.z[side] =
         guided ? z + dt * opinion_rate(op, a, z, other, pc.command[k].attention[side], bias) : 0.0;
   }
@@ -614,7 +627,7 @@ void fix_aircraft(const Scenario& s, StepWork& work) {
 void step(const Scenario& s, State& st, StepWork& work) {
   StepScratch& w = *work.scratch;
   StepOutput& out = work.output;
-  pair_up(s, st, w);                // 1. st.pairs: this step's pairs, and their index
+  pair_up(s, st, w);                // 1. this step's pairs, and their index
   size_opinions(s, st);
   size_arrays(s, st, w, out);
   desired_headings(s, st, w, out);  // 2. per aircraft: theta*

@@ -34,6 +34,7 @@ struct alignas(64) PairBlock {
   double half_width_i[kPairs], half_width_j[kPairs];  // cos(Delta), then Delta (rad), of each side
   double heading_gap_cos[kPairs];                  // theta_first - theta_second (rad), then its cos
   double rate_ratio_tanh[kPairs];                  // beta_dot / eps (-), then its tanh
+  int before[kPairs];                              // where the pair stood before the step, or -1
 };
 
 // One chunk's working arrays of stage 5, for a block of at most kAircraft of its aircraft
@@ -52,11 +53,11 @@ struct StepScratch {
   std::vector<int> file_index;
 
   // Who interacts this step.
-  FoundPairs found;                           // this step's pairs, = State::pairs (i, j)
+  FoundPairs found;                           // this step's pairs, in chunks
   std::vector<AircraftPair> pairs;            // the all-pairs search's list (found points in)
   std::vector<std::uint8_t> pairs_arrived;    // State::arrived when pairs were found (all-pairs)
   std::vector<int> pair_offsets, pair_index;  // per aircraft: its pairs (CSR), entries 2 k + side
-  PairUpdateWork pair_update;                 // scratch of update_pairs
+  PairUpdateWork pair_update;                 // this step's pairs in one list (.pairs)
   BroadPhase broad_phase;                     // used when model.sensing_radius is finite
 
   // Per aircraft: what later stages need of Scenario::aircraft, copied in stage 2 in
@@ -76,6 +77,7 @@ struct StepScratch {
   // opinions before the step, stage 4 replaces each side's opinion by the stepped one,
   // and stage 6 swaps the list into State::pairs instead of copying.
   std::vector<PairState> pairs_next;
+  std::vector<int> pair_before;                  // where it stood in State::pairs, or -1 (new)
   std::vector<double> margin_i, margin_j;        // m^2/s, E5 on each side's desired heading
 
   // Per aircraft, network coupling.

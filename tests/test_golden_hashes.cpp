@@ -179,5 +179,23 @@ TEST(GoldenHashes, DefaultsInCrowds) {
                  op.estimate, op.coupling, op.crowd_detour, op.crowd_self_weight});
 }
 
+// opinion.communication in a crowd: each side reads the other's opinion before the step,
+// from the pair's state of the last step or 0 for a pair new this step, while pairs
+// appear and vanish (pinned 2026-12-24 on main at 184b568, before the pairs' states
+// stopped being merged into a new list ahead of stage 3, and kept by that change). With
+// communication and no bias a pair's opinions never leave 0, so the aircraft get biases.
+TEST(GoldenHashes, CommunicationInCrowds) {
+  Scenario crowd = benchmark_crowd(2000);
+  for (std::size_t k = 0; k < crowd.aircraft.size(); ++k)
+    crowd.aircraft[k].bias = 0.3 * static_cast<double>(static_cast<int>(k % 3) - 1);  // -0.3, 0, 0.3
+  const OpinionParams op = default_scenario().opinion;
+  crowd.opinion.communication = true;
+  expect_pinned({"benchmark_crowd(2000), defaults, communication", crowd, 300,
+                 {0x5e7dfdeb4db2b194ULL, 0x8d1dc761a7c2e333ULL}, kCrowd2000FilterOnly,
+                 op.estimate, op.coupling, op.crowd_detour, op.crowd_self_weight});
+  expect_pinned({"benchmark_crowd(2000), rotation, network, communication", crowd, 300,
+                 {0x0c1fe9399f86339bULL, 0xf016e8bce116023eULL}, kCrowd2000FilterOnly, Estimate::rotation, Coupling::network});
+}
+
 }  // namespace
 }  // namespace sidestep
