@@ -57,8 +57,8 @@ StepWork& StepWork::operator=(StepWork&&) noexcept = default;
 
 namespace {
 
-// Grains: below these many items per thread a loop stays on one thread.
-constexpr std::size_t kAircraftGrain = 2048, kPairGrain = 1024;
+// Grain: below this many aircraft per thread a loop stays on one thread.
+constexpr std::size_t kAircraftGrain = 2048;
 
 // fn(block_begin, block_end) over [b, e) in blocks of at most `size`: a chunk's work in
 // pieces whose working arrays stay in L1 (PairBlock, FlightBlock).
@@ -284,17 +284,20 @@ inline void prefetch_aircraft(const State& st, const StepScratch& w, std::size_t
   __builtin_prefetch(&w.to_target_x[a]), __builtin_prefetch(&w.to_target_y[a]);
 }
 
-// Pairs [b, e) of chunk c, in blocks of PairBlock::kPairs: stage 3 (compiled twice, so
-// that a step in file order pays nothing for the other order). Returns the least distance.
+// Stage 3 for n pairs, at most PairBlock::kPairs in increasing order: kb, kb + 1, ...,
+// or if `listed` those of blk.pair[0, n). Compiled for each order of the aircraft, so
+// that a step in file order pays nothing for the other. Returns the least distance.
 template <bool Reordered>
 double pair_block(const Scenario& s, const State& st, StepScratch& w, StepOutput& out,
-                  PairBlock& blk, std::size_t b, std::size_t e) {
+                  PairBlock& blk, bool listed, std::size_t kb, std::size_t n) {
   const std::vector<int>& file = w.file_index;
-  const std::size_t n = e - b;
-  const std::span<const AircraftPair> pairs(w.pair_update.pairs.data() + b, n);
+  auto pair_k = [&](std::size_t q) { return listed ? blk.pair[q] : kb + q; };
+  if (listed)
+    for (std::size_t q = 0; q < n; ++q) blk.ends[q] = w.pair_update.pairs[blk.pair[q]];
+  const std::span<const AircraftPair> pairs(listed ? blk.ends : w.pair_update.pairs.data() + kb, n);
   pairs_before(pairs, st.pairs, blk.before);  // whose opinions carry over
   if (s.opinion.communication)  // stage 4 then reads the other side's opinion before the step
-    std::copy(blk.before, blk.before + n, w.pair_before.data() + b);
+    for (std::size_t q = 0; q < n; ++q) w.pair_before[pair_k(q)] = blk.before[q];
   for (std::size_t q = 0; q < n; ++q) {  // from the first in the file to the second
     const std::size_t i = static_cast<std::size_t>(pairs[q].first);
     const std::size_t j = static_cast<std::size_t>(pairs[q].second);
@@ -310,7 +313,7 @@ double pair_block(const Scenario& s, const State& st, StepScratch& w, StepOutput
   batch_atan2(blk.dy, blk.dx, blk.bearing, n);
   bool speeds_differ = false;
   for (std::size_t q = 0; q < n; ++q)
-    speeds_differ |= pair_geometry<Reordered>(s, st, b + q, q, blk, w, out.pair);
+    speeds_differ |= pair_geometry<Reordered>(s, st, pair_k(q), q, blk, w, out.pair);
   batch_acos(blk.half_width_i, blk.half_width_i, n);
   if (speeds_differ) batch_acos(blk.half_width_j, blk.half_width_j, n);
   const Estimate estimate = s.opinion.estimate;
@@ -320,7 +323,7 @@ double pair_block(const Scenario& s, const State& st, StepScratch& w, StepOutput
     batch_cos(blk.heading_gap_cos, blk.heading_gap_cos, n);
   double closest = kInf;
   for (std::size_t q = 0; q < n; ++q) {
-    const std::size_t k = b + q;
+    const std::size_t k = pair_k(q);
     PairCommand& cmd = out.pair.command[k];
     cmd.arc[0].half_width = blk.half_width_i[q];  // j's holds i's cos if not taken
     cmd.arc[1].half_width = speeds_differ ? blk.half_width_j[q] : blk.half_width_i[q];
@@ -330,21 +333,48 @@ double pair_block(const Scenario& s, const State& st, StepScratch& w, StepOutput
   return closest;
 }
 
-void pair_stage(const Scenario& s, const State& st, StepScratch& w, StepOutput& out) {
-  const std::size_t np = w.pair_update.pairs.size();
-  w.chunk_min.resize(static_cast<std::size_t>(chunk_count(w.pool.get(), np, kPairGrain)));
-  if (w.pair_blocks.size() < w.chunk_min.size()) w.pair_blocks.resize(w.chunk_min.size());
-  const bool reordered = !w.file_index.empty();
-  for_chunks(w.pool.get(), np, kPairGrain, [&](int c, std::size_t b, std::size_t e) {
-    PairBlock& blk = w.pair_blocks[static_cast<std::size_t>(c)];
-    double closest = kInf;
-    for_blocks(b, e, PairBlock::kPairs, [&](std::size_t sb, std::size_t se) {
-      closest = std::min(closest, reordered ? pair_block<true>(s, st, w, out, blk, sb, se)
-                                            : pair_block<false>(s, st, w, out, blk, sb, se));
+double pair_block_in_order(const Scenario& s, const State& st, StepScratch& w, StepOutput& out,
+                           PairBlock& blk, bool listed, std::size_t kb, std::size_t n) {
+  return w.file_index.empty() ? pair_block<false>(s, st, w, out, blk, listed, kb, n)
+                              : pair_block<true>(s, st, w, out, blk, listed, kb, n);
+}
+
+// Stage 3 for the pairs of [kb, ke) whose j is at least e (those that link the chunk
+// ending at e to a later one), gathered into blocks. Returns the least distance.
+double linking_pairs(const Scenario& s, const State& st, StepScratch& w, StepOutput& out,
+                     PairBlock& blk, std::size_t kb, std::size_t ke, std::size_t e) {
+  const std::vector<AircraftPair>& pairs = w.pair_update.pairs;
+  double closest = kInf;
+  std::size_t n = 0;
+  for (std::size_t k = kb; k < ke; ++k) {
+    blk.pair[n] = k;
+    n += static_cast<std::size_t>(pairs[k].second) >= e ? 1 : 0;  // kept only if it links
+    if (n == PairBlock::kPairs || (k + 1 == ke && n > 0)) {
+      closest = std::min(closest, pair_block_in_order(s, st, w, out, blk, true, 0, n));
+      n = 0;
+    }
+  }
+  return closest;
+}
+
+// Stage 3 for the pairs of [kb, ke) whose j is below e (within the chunk), in runs of
+// consecutive pairs cut into blocks; one run in the last chunk (e = the aircraft count),
+// which no pair leaves. Returns the least distance.
+double chunk_pairs(const Scenario& s, const State& st, StepScratch& w, StepOutput& out,
+                   PairBlock& blk, std::size_t kb, std::size_t ke, std::size_t e,
+                   std::size_t aircraft) {
+  const std::vector<AircraftPair>& pairs = w.pair_update.pairs;
+  double closest = kInf;
+  for (std::size_t k = kb; k < ke;) {
+    const std::size_t run = k;
+    if (e == aircraft) k = ke;
+    while (k < ke && static_cast<std::size_t>(pairs[k].second) < e) ++k;
+    for_blocks(run, k, PairBlock::kPairs, [&](std::size_t sb, std::size_t se) {
+      closest = std::min(closest, pair_block_in_order(s, st, w, out, blk, false, sb, se - sb));
     });
-    w.chunk_min[static_cast<std::size_t>(c)] = closest;
-  });
-  out.min_distance = *std::min_element(w.chunk_min.begin(), w.chunk_min.end());
+    while (k < ke && static_cast<std::size_t>(pairs[k].second) >= e) ++k;  // done by linking_pairs
+  }
+  return closest;
 }
 
 // ---------------------------------------------------------------------------------
@@ -506,23 +536,6 @@ void decide_aircraft(const Scenario& s, const State& st, std::size_t i,
   c.mode[i] = !desired_unsafe ? Mode::cruising : blocking ? Mode::blocking : Mode::avoiding;
 }
 
-void decide(const Scenario& s, const State& st, StepScratch& w, StepOutput& out) {
-  const std::size_t n = st.x.size();
-  const std::size_t chunks = static_cast<std::size_t>(chunk_count(w.pool.get(), n, kAircraftGrain));
-  w.chunk_infeasible.resize(chunks);
-  if (w.chunk_arcs.size() < chunks) w.chunk_arcs.resize(chunks);
-  for_chunks(w.pool.get(), n, kAircraftGrain, [&](int c, std::size_t b, std::size_t e) {
-    int infeasible = 0;
-    for (std::size_t i = b; i < e; ++i) {
-      decide_aircraft(s, st, i, w.chunk_arcs[static_cast<std::size_t>(c)].arcs, w, out);
-      infeasible += out.commands.infeasible[i];
-    }
-    w.chunk_infeasible[static_cast<std::size_t>(c)] = infeasible;
-  });
-  out.infeasible_count = 0;
-  for (int f : w.chunk_infeasible) out.infeasible_count += f;
-}
-
 // ---------------------------------------------------------------------------------
 // Stage 5, per aircraft: track the safe heading, add noise, fly and arrive.
 
@@ -588,17 +601,73 @@ void integrate_block(const Scenario& s, const Flight& f, State& st, const StepSc
     fly_aircraft(f, st, b + q, blk.sin_heading[q], blk.cos_heading[q], w);
 }
 
-void integrate(const Scenario& s, State& st, StepScratch& w, const StepOutput& out) {
-  const Flight f = flight(s);
+// ---------------------------------------------------------------------------------
+// Aircraft per block of stages 3-5: the block's pairs and aircraft stay in the L2 cache
+// (sparse: about 512 pairs, 200 KB), and its pairs fill whole blocks of PairBlock.
+constexpr std::size_t kFusedBlock = 1024;
+
+// Stages 3-5 together, aircraft block by aircraft block: a block's pairs (stage 3), then
+// its aircraft decide (4) and fly (5). What stage 3 wrote of a block's pairs is then
+// still in the cache when stage 4 reads it, and so are stage 4's headings and the
+// aircraft's state when stage 5 flies them (a million aircraft: otherwise read back from
+// memory). It computes what the stages one after the other would, because a pair is
+// listed under its i, the smaller index: when a block decides, every pair of its
+// aircraft is done (under this block or an earlier one), and a later block's pairs read
+// no aircraft of a block that has flown. On several threads a pair that links two
+// chunks would break that (one chunk's aircraft could fly before the other reads them,
+// or decide before their pair is done), so those pairs go first, before any chunk
+// flies. Arrays per chunk: see StepScratch.
+void pairs_decide_fly(const Scenario& s, State& st, StepScratch& w, StepOutput& out) {
   const std::size_t n = st.x.size();
-  const std::size_t chunks = static_cast<std::size_t>(chunk_count(w.pool.get(), n, kAircraftGrain));
+  ThreadPool* const pool = w.pool.get();
+  const std::vector<AircraftPair>& pairs = w.pair_update.pairs;
+  // Each chunk at least kAircraftGrain units of work, an aircraft and each side of a
+  // pair one unit each: a dense crowd (ring-1000: 2.7 pairs per aircraft) splits sooner.
+  const std::size_t units = n + 2 * pairs.size();
+  const std::size_t grain =
+      units == 0 ? kAircraftGrain : std::max<std::size_t>(1, kAircraftGrain * n / units);
+  const std::size_t chunks = static_cast<std::size_t>(chunk_count(pool, n, grain));
+  w.chunk_min.assign(chunks, kInf), w.chunk_infeasible.assign(chunks, 0);
+  if (w.pair_blocks.size() < chunks) w.pair_blocks.resize(chunks);
   if (w.flight_blocks.size() < chunks) w.flight_blocks.resize(chunks);
-  for_chunks(w.pool.get(), n, kAircraftGrain, [&](int c, std::size_t b, std::size_t e) {
-    FlightBlock& blk = w.flight_blocks[static_cast<std::size_t>(c)];
-    for_blocks(b, e, FlightBlock::kAircraft, [&](std::size_t sb, std::size_t se) {
-      integrate_block(s, f, st, w, out.commands, blk, sb, se);
+  if (w.chunk_arcs.size() < chunks) w.chunk_arcs.resize(chunks);
+  auto first_pair_of = [&](std::size_t from, std::size_t a) {  // the first from `from` whose i >= a
+    const auto at = std::partition_point(
+        pairs.begin() + static_cast<long>(from), pairs.end(),
+        [&](const AircraftPair& p) { return static_cast<std::size_t>(p.first) < a; });
+    return static_cast<std::size_t>(at - pairs.begin());
+  };
+  const Flight f = flight(s);
+  if (chunks > 1)  // the pairs that link two chunks (none leaves the last)
+    for_chunks(pool, n, grain, [&](int c, std::size_t b, std::size_t e) {
+      const std::size_t cc = static_cast<std::size_t>(c);
+      if (e < n)
+        w.chunk_min[cc] =
+            linking_pairs(s, st, w, out, w.pair_blocks[cc], first_pair_of(0, b), first_pair_of(0, e), e);
     });
+  for_chunks(pool, n, grain, [&](int c, std::size_t b, std::size_t e) {
+    const std::size_t cc = static_cast<std::size_t>(c);
+    double closest = w.chunk_min[cc];
+    int infeasible = 0;
+    std::size_t kb = first_pair_of(0, b);
+    for_blocks(b, e, kFusedBlock, [&](std::size_t sb, std::size_t se) {
+      const std::size_t ke = first_pair_of(kb, se);  // the block's pairs: [kb, ke)
+      closest = std::min(closest, chunk_pairs(s, st, w, out, w.pair_blocks[cc], kb, ke, e, n));
+      kb = ke;
+      for (std::size_t i = sb; i < se; ++i) {
+        decide_aircraft(s, st, i, w.chunk_arcs[cc].arcs, w, out);
+        infeasible += out.commands.infeasible[i];
+      }
+      for_blocks(sb, se, FlightBlock::kAircraft, [&](std::size_t fb, std::size_t fe) {
+        integrate_block(s, f, st, w, out.commands, w.flight_blocks[cc], fb, fe);
+      });
+    });
+    w.chunk_min[cc] = closest, w.chunk_infeasible[cc] = infeasible;
   });
+  out.min_distance = kInf, out.infeasible_count = 0;
+  for (std::size_t c = 0; c < chunks; ++c)
+    out.min_distance = std::min(out.min_distance, w.chunk_min[c]),
+    out.infeasible_count += w.chunk_infeasible[c];
 }
 
 // ---------------------------------------------------------------------------------
@@ -631,9 +700,9 @@ void step(const Scenario& s, State& st, StepWork& work) {
   size_opinions(s, st);
   size_arrays(s, st, w, out);
   desired_headings(s, st, w, out);  // 2. per aircraft: theta*
-  pair_stage(s, st, w, out);        // 3. per pair: geometry, arcs, attention, next opinions
-  decide(s, st, w, out);            // 4. per aircraft: nominal and safe heading, mode
-  integrate(s, st, w, out);         // 5. per aircraft: turn, fly, arrive
+  pairs_decide_fly(s, st, w, out);  // 3-5, block by block: per pair: geometry, arcs, attention,
+                                    //   next estimates; per aircraft: opinions, nominal and safe
+                                    //   heading, mode (4); turn, fly, arrive (5)
   update_opinions(st, w);           // 6. the pairs' next state (and opinions) swapped in
   ++st.step;
   st.time = static_cast<double>(st.step) * s.sim.dt;

@@ -34,7 +34,9 @@ struct alignas(64) PairBlock {
   double half_width_i[kPairs], half_width_j[kPairs];  // cos(Delta), then Delta (rad), of each side
   double heading_gap_cos[kPairs];                  // theta_first - theta_second (rad), then its cos
   double rate_ratio_tanh[kPairs];                  // beta_dot / eps (-), then its tanh
-  int before[kPairs];                              // where the pair stood before the step, or -1
+  std::size_t pair[kPairs];                        // which pairs: their k
+  AircraftPair ends[kPairs];                       // their (i, j)
+  int before[kPairs];                              // where each stood before the step, or -1
 };
 
 // One chunk's working arrays of stage 5, for a block of at most kAircraft of its aircraft
