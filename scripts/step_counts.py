@@ -24,6 +24,12 @@ import tempfile
 EVENTS = ["Ir", "Dr", "Dw", "D1mr", "D1mw", "DLmr", "DLmw"]
 
 
+def die(message):
+    """Bad input or a failed run: the message on stderr, exit code 2."""
+    print(f"step_counts.py: {message}", file=sys.stderr)
+    sys.exit(2)
+
+
 def counts(binary, aircraft, steps, ll_bytes, extra):
     """The cachegrind totals of one `sidestep bench` run, by event name."""
     with tempfile.TemporaryDirectory() as tmp:
@@ -33,7 +39,7 @@ def counts(binary, aircraft, steps, ll_bytes, extra):
                "--aircraft", str(aircraft), "--steps", str(steps)] + extra
         run = subprocess.run(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
         if run.returncode != 0:
-            sys.exit(f"step_counts.py: {' '.join(cmd)} failed ({run.returncode}):\n{run.stderr}")
+            die(f"{' '.join(cmd)} failed ({run.returncode}):\n{run.stderr}")
         names, total = None, None
         with open(out) as f:
             for line in f:
@@ -42,7 +48,7 @@ def counts(binary, aircraft, steps, ll_bytes, extra):
                 elif line.startswith("summary:"):
                     total = [int(v) for v in line.split()[1:]]
         if names is None or total is None:
-            sys.exit(f"step_counts.py: no events or summary in cachegrind's output {out}")
+            die(f"no events or summary in cachegrind's output {out}")
         return dict(zip(names, total))
 
 
@@ -55,7 +61,9 @@ def main():
     p.add_argument("extra", nargs="*", help="after --: more options of `sidestep bench`")
     a = p.parse_args()
     if a.aircraft < 2 or a.steps < 1 or a.ll_mib <= 0:
-        sys.exit("step_counts.py: --aircraft at least 2, --steps at least 1, --ll-mib above 0")
+        die("--aircraft at least 2, --steps at least 1, --ll-mib above 0")
+    if not os.access(a.binary, os.X_OK):
+        die(f"--binary {a.binary}: no such program (build first, or give its path)")
     ll_bytes = int(a.ll_mib * 1024 * 1024)
     short = counts(a.binary, a.aircraft, a.steps, ll_bytes, a.extra)
     long = counts(a.binary, a.aircraft, 2 * a.steps, ll_bytes, a.extra)
