@@ -180,7 +180,7 @@ void desired_headings(const Scenario& s, const State& st, StepScratch& w, StepOu
 // Reordered: the aircraft are stepped in another order than the file's (StepWork's
 // file_index).
 template <bool Reordered>
-bool pair_geometry(const Scenario& s, const State& st, std::size_t k, std::size_t q,
+[[gnu::always_inline]] inline bool pair_geometry(const Scenario& s, const State& st, std::size_t k, std::size_t q,
                    PairBlock& blk, const StepScratch& w, PairCommands& pc) {
   const int i = w.pair_update.pairs[k].first, j = w.pair_update.pairs[k].second;
   const double vi = w.speed[i], vj = w.speed[j];
@@ -220,7 +220,7 @@ constexpr PairState kNewPair{};
 // opinions. Its next opinions (E8) are zero here without opinions or with network
 // coupling; otherwise stage 4 steps them (step_pair_opinions).
 template <bool Reordered>
-void pair_opinions(const Scenario& s, const State& st, std::size_t k, std::size_t q,
+[[gnu::always_inline]] inline void pair_opinions(const Scenario& s, const State& st, std::size_t k, std::size_t q,
                    const PairBlock& blk, StepScratch& w, PairCommands& pc) {
   const OpinionParams& op = s.opinion;
   const int i = w.pair_update.pairs[k].first, j = w.pair_update.pairs[k].second;
@@ -286,10 +286,12 @@ inline void prefetch_aircraft(const State& st, const StepScratch& w, std::size_t
 
 // Stage 3 for n pairs, at most PairBlock::kPairs in increasing order: kb, kb + 1, ...,
 // or if `listed` those of blk.pair[0, n). Compiled for each order of the aircraft, so
-// that a step in file order pays nothing for the other. Returns the least distance.
-template <bool Reordered>
+// that a step in file order pays nothing for the other, and for each kind of list (the
+// per-pair functions are always inlined: in four copies GCC otherwise stops inlining
+// them). Returns the least distance.
+template <bool Reordered, bool listed>
 double pair_block(const Scenario& s, const State& st, StepScratch& w, StepOutput& out,
-                  PairBlock& blk, bool listed, std::size_t kb, std::size_t n) {
+                  PairBlock& blk, std::size_t kb, std::size_t n) {
   const std::vector<int>& file = w.file_index;
   auto pair_k = [&](std::size_t q) { return listed ? blk.pair[q] : kb + q; };
   if (listed)
@@ -335,8 +337,11 @@ double pair_block(const Scenario& s, const State& st, StepScratch& w, StepOutput
 
 double pair_block_in_order(const Scenario& s, const State& st, StepScratch& w, StepOutput& out,
                            PairBlock& blk, bool listed, std::size_t kb, std::size_t n) {
-  return w.file_index.empty() ? pair_block<false>(s, st, w, out, blk, listed, kb, n)
-                              : pair_block<true>(s, st, w, out, blk, listed, kb, n);
+  if (listed)
+    return w.file_index.empty() ? pair_block<false, true>(s, st, w, out, blk, kb, n)
+                                : pair_block<true, true>(s, st, w, out, blk, kb, n);
+  return w.file_index.empty() ? pair_block<false, false>(s, st, w, out, blk, kb, n)
+                              : pair_block<true, false>(s, st, w, out, blk, kb, n);
 }
 
 // Stage 3 for the pairs of [kb, ke) whose j is at least e (those that link the chunk
