@@ -23,7 +23,7 @@ struct alignas(64) ChunkArcs {
 
 // One chunk's working arrays of stage 3, for a block of at most kPairs of its pairs at a
 // time: what a pair needs between the chunk's batches of atan2, acos, tanh and cos stays
-// in the L1 cache (17 KB) instead of going through memory (a million aircraft: half a
+// in the L1 cache (22 KB) instead of going through memory (a million aircraft: half a
 // million pairs x 72 bytes per step); on its own cache lines, one per chunk.
 struct alignas(64) PairBlock {
   static constexpr std::size_t kPairs = 256;
