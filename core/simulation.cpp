@@ -180,8 +180,9 @@ void desired_headings(const Scenario& s, const State& st, StepScratch& w, StepOu
 // Reordered: the aircraft are stepped in another order than the file's (StepWork's
 // file_index).
 template <bool Reordered>
-[[gnu::always_inline]] inline bool pair_geometry(const Scenario& s, const State& st, std::size_t k, std::size_t q,
-                   PairBlock& blk, const StepScratch& w, PairCommands& pc) {
+[[gnu::always_inline]] inline bool pair_geometry(const Scenario& s, const State& st, std::size_t k,
+                                                 std::size_t q, PairBlock& blk, const StepScratch& w,
+                                                 PairCommands& pc) {
   const int i = w.pair_update.pairs[k].first, j = w.pair_update.pairs[k].second;
   const double vi = w.speed[i], vj = w.speed[j];
   const ModelParams& m = s.model;
@@ -220,8 +221,9 @@ constexpr PairState kNewPair{};
 // opinions. Its next opinions (E8) are zero here without opinions or with network
 // coupling; otherwise stage 4 steps them (step_pair_opinions).
 template <bool Reordered>
-[[gnu::always_inline]] inline void pair_opinions(const Scenario& s, const State& st, std::size_t k, std::size_t q,
-                   const PairBlock& blk, StepScratch& w, PairCommands& pc) {
+[[gnu::always_inline]] inline void pair_opinions(const Scenario& s, const State& st, std::size_t k,
+                                                 std::size_t q, const PairBlock& blk, StepScratch& w,
+                                                 PairCommands& pc) {
   const OpinionParams& op = s.opinion;
   const int i = w.pair_update.pairs[k].first, j = w.pair_update.pairs[k].second;
   const int before = blk.before[q];
@@ -294,7 +296,7 @@ double pair_block(const Scenario& s, const State& st, StepScratch& w, StepOutput
                   PairBlock& blk, std::size_t kb, std::size_t n) {
   const std::vector<int>& file = w.file_index;
   auto pair_k = [&](std::size_t q) { return listed ? blk.pair[q] : kb + q; };
-  if (listed)
+  if constexpr (listed)
     for (std::size_t q = 0; q < n; ++q) blk.ends[q] = w.pair_update.pairs[blk.pair[q]];
   const std::span<const AircraftPair> pairs(listed ? blk.ends : w.pair_update.pairs.data() + kb, n);
   pairs_before(pairs, st.pairs, blk.before);  // whose opinions carry over
@@ -647,8 +649,8 @@ void pairs_decide_fly(const Scenario& s, State& st, StepScratch& w, StepOutput& 
     for_chunks(pool, n, grain, [&](int c, std::size_t b, std::size_t e) {
       const std::size_t cc = static_cast<std::size_t>(c);
       if (e < n)
-        w.chunk_min[cc] =
-            linking_pairs(s, st, w, out, w.pair_blocks[cc], first_pair_of(0, b), first_pair_of(0, e), e);
+        w.chunk_min[cc] = linking_pairs(s, st, w, out, w.pair_blocks[cc], first_pair_of(0, b),
+                                        first_pair_of(0, e), e);
     });
   for_chunks(pool, n, grain, [&](int c, std::size_t b, std::size_t e) {
     const std::size_t cc = static_cast<std::size_t>(c);

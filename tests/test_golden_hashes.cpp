@@ -194,7 +194,8 @@ TEST(GoldenHashes, CommunicationInCrowds) {
                  {0x5e7dfdeb4db2b194ULL, 0x8d1dc761a7c2e333ULL}, kCrowd2000FilterOnly,
                  op.estimate, op.coupling, op.crowd_detour, op.crowd_self_weight});
   expect_pinned({"benchmark_crowd(2000), rotation, network, communication", crowd, 300,
-                 {0x0c1fe9399f86339bULL, 0xf016e8bce116023eULL}, kCrowd2000FilterOnly, Estimate::rotation, Coupling::network});
+                 {0x0c1fe9399f86339bULL, 0xf016e8bce116023eULL}, kCrowd2000FilterOnly,
+                 Estimate::rotation, Coupling::network});
 }
 
 }  // namespace
