@@ -5,6 +5,7 @@
 
 #include "angles.h"
 #include "batch_math.h"
+#include "flight.h"
 #include "headroom.h"
 #include "normal_batch.h"
 #include "opinion.h"
@@ -546,66 +547,19 @@ void decide_aircraft(const Scenario& s, const State& st, std::size_t i,
 // ---------------------------------------------------------------------------------
 // Stage 5, per aircraft: track the safe heading, add noise, fly and arrive.
 
-// What the integration needs from the parameters, the same for every aircraft of a step.
-struct Flight {
-  double dt = 0.0;          // s
-  double decay = 0.0;       // exp(-heading_gain dt), used when heading_gain is finite
-  double turn_limit = 0.0;  // rad per step, used when max_turn_rate is finite
-  double noise_std = 0.0;   // rad per step
-  double goal_tolerance2 = 0.0;  // m^2
-};
-
-Flight flight(const Scenario& s) {
-  const ModelParams& m = s.model;
-  Flight f;
-  f.dt = s.sim.dt;
-  if (std::isfinite(m.heading_gain)) f.decay = portable_exp(-m.heading_gain * f.dt);
-  if (std::isfinite(m.max_turn_rate)) f.turn_limit = m.max_turn_rate * f.dt;
-  f.noise_std = m.noise_std * (m.noise_per_sqrt_time ? std::sqrt(f.dt) : 1.0);
-  f.goal_tolerance2 = m.goal_tolerance * m.goal_tolerance;
-  return f;
-}
-
-// The new heading: track the safe heading (E2/E3) and add noise (a standard normal draw).
-void turn_aircraft(const Scenario& s, const Flight& f, State& st, std::size_t i, double noise,
-                   const Commands& c) {
-  if (st.arrived[i]) return;
-  const ModelParams& m = s.model;
-  const double safe = c.safe[i], previous = st.heading[i];
-  double h = safe;
-  if (std::isfinite(m.heading_gain))  // exact decay of the tracking error: no overshoot
-    h = safe + wrap(previous - safe) * f.decay;
-  if (std::isfinite(m.max_turn_rate))
-    h = previous + std::clamp(wrap(h - previous), -f.turn_limit, f.turn_limit);
-  if (f.noise_std > 0.0) h += f.noise_std * noise;  // standard_normal(key, step)
-  st.heading[i] = wrap(h);
-}
-
-// Fly one step on the new heading, of sine sin_h and cosine cos_h (E1).
-void fly_aircraft(const Flight& f, State& st, std::size_t i, double sin_h, double cos_h,
-                  const StepScratch& w) {
-  if (st.arrived[i]) return;
-  const double dt = f.dt, v = w.speed[i];
-  st.vx[i] = v * cos_h, st.vy[i] = v * sin_h;
-  st.x[i] += dt * st.vx[i];
-  st.y[i] += dt * st.vy[i];
-  const double gx = w.target_x[i] - st.x[i], gy = w.target_y[i] - st.y[i];
-  if (gx * gx + gy * gy <= f.goal_tolerance2) {
-    st.arrived[i] = 1;
-    st.arrival_time[i] = static_cast<double>(st.step + 1) * dt;
-  }
-}
-
 // Aircraft [b, e) of one chunk, at most FlightBlock::kAircraft.
-void integrate_block(const Scenario& s, const Flight& f, State& st, const StepScratch& w,
-                     const Commands& c, FlightBlock& blk, std::size_t b, std::size_t e) {
+void integrate_block(const Flight& f, State& st, const StepScratch& w, const Commands& c,
+                     FlightBlock& blk, std::size_t b, std::size_t e) {
   const std::size_t n = e - b;
   if (f.noise_std > 0.0)  // arrived aircraft draw too, unused: the lanes do not branch
     batch_standard_normal(w.noise_key.data() + b, static_cast<std::uint64_t>(st.step), blk.noise, n);
-  for (std::size_t q = 0; q < n; ++q) turn_aircraft(s, f, st, b + q, blk.noise[q], c);
+  turn_block(f, c.safe.data() + b, blk.noise, st.arrived.data() + b, st.heading.data() + b, n);
   batch_sincos(st.heading.data() + b, blk.sin_heading, blk.cos_heading, n);
-  for (std::size_t q = 0; q < n; ++q)
-    fly_aircraft(f, st, b + q, blk.sin_heading[q], blk.cos_heading[q], w);
+  const FlyArrays a{blk.sin_heading, blk.cos_heading, w.speed.data() + b, w.target_x.data() + b,
+                    w.target_y.data() + b,    st.x.data() + b,   st.y.data() + b,
+                    st.vx.data() + b,         st.vy.data() + b,  st.arrived.data() + b,
+                    st.arrival_time.data() + b};
+  fly_block(f, a, static_cast<double>(st.step + 1) * f.dt, n);
 }
 
 // ---------------------------------------------------------------------------------
@@ -666,7 +620,7 @@ void pairs_decide_fly(const Scenario& s, State& st, StepScratch& w, StepOutput& 
         infeasible += out.commands.infeasible[i];
       }
       for_blocks(sb, se, FlightBlock::kAircraft, [&](std::size_t fb, std::size_t fe) {
-        integrate_block(s, f, st, w, out.commands, w.flight_blocks[cc], fb, fe);
+        integrate_block(f, st, w, out.commands, w.flight_blocks[cc], fb, fe);
       });
     });
     w.chunk_min[cc] = closest, w.chunk_infeasible[cc] = infeasible;

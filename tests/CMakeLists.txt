@@ -18,6 +18,7 @@ add_executable(sidestep_tests
   test_determinism.cpp
   test_eight.cpp
   test_filter.cpp
+  test_flight.cpp
   test_fuzz_corpus.cpp
   test_generators.cpp
   test_golden_hashes.cpp
