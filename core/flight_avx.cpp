@@ -14,6 +14,14 @@ namespace {
 constexpr double kPi = 3.14159265358979323846;  // angles.h's
 constexpr double kTwoPi = 2.0 * kPi;
 
+// if_set where mask is set, else if_clear; mask lanes all ones or all zeros (a
+// comparison's). Bitwise, not _mm256_blendv_pd: GCC rewrites that blend as a comparison
+// of the mask with zero, which AVX (without AVX2) has no 256-bit instruction for, and
+// falls back to one lane at a time.
+__m256d select(__m256d mask, __m256d if_set, __m256d if_clear) {
+  return _mm256_or_pd(_mm256_and_pd(mask, if_set), _mm256_andnot_pd(mask, if_clear));
+}
+
 // All bits set in the lanes of aircraft not arrived (arrived[0, 4) == 0).
 __m256d not_arrived(const std::uint8_t* arrived) {
   std::int32_t four = 0;
@@ -29,15 +37,14 @@ __m256d wrap(__m256d a, __m256d& slow) {
   slow = _mm256_or_pd(slow, _mm256_cmp_pd(shifted, _mm256_set1_pd(2.0 * kTwoPi), _CMP_NLT_UQ));
   const __m256d below = _mm256_cmp_pd(shifted, _mm256_setzero_pd(), _CMP_LT_OQ);
   const __m256d above = _mm256_cmp_pd(shifted, _mm256_set1_pd(kTwoPi), _CMP_GE_OQ);
-  __m256d turn = _mm256_blendv_pd(_mm256_setzero_pd(), _mm256_set1_pd(-kTwoPi), above);
-  turn = _mm256_blendv_pd(turn, _mm256_set1_pd(kTwoPi), below);
+  const __m256d turn = select(below, _mm256_set1_pd(kTwoPi), _mm256_and_pd(above, _mm256_set1_pd(-kTwoPi)));
   return _mm256_sub_pd(_mm256_add_pd(shifted, turn), _mm256_set1_pd(kPi));
 }
 
 // std::clamp(v, lo, hi) as libstdc++ computes it: min(max(v, lo), hi).
 __m256d clamp(__m256d v, __m256d lo, __m256d hi) {
-  const __m256d m = _mm256_blendv_pd(v, lo, _mm256_cmp_pd(v, lo, _CMP_LT_OQ));
-  return _mm256_blendv_pd(m, hi, _mm256_cmp_pd(hi, m, _CMP_LT_OQ));
+  const __m256d m = select(_mm256_cmp_pd(v, lo, _CMP_LT_OQ), lo, v);
+  return select(_mm256_cmp_pd(hi, m, _CMP_LT_OQ), hi, m);
 }
 
 }  // namespace
@@ -59,7 +66,7 @@ std::size_t turn(const Flight& f, const double* safe, const double* noise,
     if (noisy) h = _mm256_add_pd(h, _mm256_mul_pd(noise_std, _mm256_loadu_pd(noise + k)));
     h = wrap(h, slow);
     const __m256d moving = not_arrived(arrived + k);
-    _mm256_storeu_pd(heading + k, _mm256_blendv_pd(previous, h, _mm256_andnot_pd(slow, moving)));
+    _mm256_storeu_pd(heading + k, select(_mm256_andnot_pd(slow, moving), h, previous));
     for (int bits = _mm256_movemask_pd(_mm256_and_pd(slow, moving)); bits != 0; bits &= bits - 1)
       redo[redo_count++] = static_cast<std::uint32_t>(k) + static_cast<std::uint32_t>(__builtin_ctz(bits));
   }
@@ -68,26 +75,32 @@ std::size_t turn(const Flight& f, const double* safe, const double* noise,
 
 std::size_t fly(const Flight& f, const FlyArrays& a, double arrival_at, std::size_t n) {
   const __m256d dt = _mm256_set1_pd(f.dt), tolerance2 = _mm256_set1_pd(f.goal_tolerance2);
+  // The arrays' addresses in locals: a byte store (arrived) may alias a's members, which
+  // the compiler would then read again on every iteration.
+  const double *sin_heading = a.sin_heading, *cos_heading = a.cos_heading, *speed = a.speed;
+  const double *target_x = a.target_x, *target_y = a.target_y;
+  double *x = a.x, *y = a.y, *vx = a.vx, *vy = a.vy, *arrival_time = a.arrival_time;
+  std::uint8_t* const arrived = a.arrived;
   std::size_t k = 0;
   for (; k + 4 <= n; k += 4) {
-    const __m256d moving = not_arrived(a.arrived + k);
-    const __m256d v = _mm256_loadu_pd(a.speed + k);
-    const __m256d vx = _mm256_mul_pd(v, _mm256_loadu_pd(a.cos_heading + k));
-    const __m256d vy = _mm256_mul_pd(v, _mm256_loadu_pd(a.sin_heading + k));
-    const __m256d x0 = _mm256_loadu_pd(a.x + k), y0 = _mm256_loadu_pd(a.y + k);
-    const __m256d x = _mm256_add_pd(x0, _mm256_mul_pd(dt, vx));
-    const __m256d y = _mm256_add_pd(y0, _mm256_mul_pd(dt, vy));
-    const __m256d gx = _mm256_sub_pd(_mm256_loadu_pd(a.target_x + k), x);
-    const __m256d gy = _mm256_sub_pd(_mm256_loadu_pd(a.target_y + k), y);
+    const __m256d moving = not_arrived(arrived + k);
+    const __m256d v = _mm256_loadu_pd(speed + k);
+    const __m256d vx1 = _mm256_mul_pd(v, _mm256_loadu_pd(cos_heading + k));
+    const __m256d vy1 = _mm256_mul_pd(v, _mm256_loadu_pd(sin_heading + k));
+    const __m256d x0 = _mm256_loadu_pd(x + k), y0 = _mm256_loadu_pd(y + k);
+    const __m256d x1 = _mm256_add_pd(x0, _mm256_mul_pd(dt, vx1));
+    const __m256d y1 = _mm256_add_pd(y0, _mm256_mul_pd(dt, vy1));
+    const __m256d gx = _mm256_sub_pd(_mm256_loadu_pd(target_x + k), x1);
+    const __m256d gy = _mm256_sub_pd(_mm256_loadu_pd(target_y + k), y1);
     const __m256d g2 = _mm256_add_pd(_mm256_mul_pd(gx, gx), _mm256_mul_pd(gy, gy));
-    _mm256_storeu_pd(a.vx + k, _mm256_blendv_pd(_mm256_loadu_pd(a.vx + k), vx, moving));
-    _mm256_storeu_pd(a.vy + k, _mm256_blendv_pd(_mm256_loadu_pd(a.vy + k), vy, moving));
-    _mm256_storeu_pd(a.x + k, _mm256_blendv_pd(x0, x, moving));
-    _mm256_storeu_pd(a.y + k, _mm256_blendv_pd(y0, y, moving));
+    _mm256_storeu_pd(vx + k, select(moving, vx1, _mm256_loadu_pd(vx + k)));
+    _mm256_storeu_pd(vy + k, select(moving, vy1, _mm256_loadu_pd(vy + k)));
+    _mm256_storeu_pd(x + k, select(moving, x1, x0));
+    _mm256_storeu_pd(y + k, select(moving, y1, y0));
     const __m256d arrives = _mm256_and_pd(moving, _mm256_cmp_pd(g2, tolerance2, _CMP_LE_OQ));
     for (int bits = _mm256_movemask_pd(arrives); bits != 0; bits &= bits - 1) {
       const std::size_t q = k + static_cast<std::size_t>(__builtin_ctz(bits));
-      a.arrived[q] = 1, a.arrival_time[q] = arrival_at;
+      arrived[q] = 1, arrival_time[q] = arrival_at;
     }
   }
   return k;
