@@ -223,12 +223,16 @@ bool BroadPhase::exact_pairs(const State& st, ThreadPool* pool, int chunks) {
   std::vector<char> far(static_cast<std::size_t>(chunks), 0);
   for_chunks(pool, n, kGrain, [&](int c, std::size_t b, std::size_t e) {
     const std::size_t cc = static_cast<std::size_t>(c);
+    const double *x = st.x.data(), *y = st.y.data(), *ax = anchor_x_.data(), *ay = anchor_y_.data();
+    const std::uint8_t* arrived = st.arrived.data();
+    int moved = 0;  // over the whole chunk, without a branch: the loop vectorises
     for (std::size_t i = b; i < e; ++i) {
-      const double dx = st.x[i] - anchor_x_[i], dy = st.y[i] - anchor_y_[i];
-      if (dx * dx + dy * dy > limit2 && !st.arrived[i]) {
-        far[cc] = 1;
-        return;
-      }
+      const double dx = x[i] - ax[i], dy = y[i] - ay[i];
+      moved |= static_cast<int>(dx * dx + dy * dy > limit2) & static_cast<int>(arrived[i] == 0);
+    }
+    if (moved != 0) {
+      far[cc] = 1;
+      return;
     }
     const std::vector<AircraftPair>& candidates = chunk_candidates_[cc].list;
     std::vector<AircraftPair>& pairs = chunk_pairs_[cc].list;
