@@ -90,6 +90,7 @@ void batch_tanh(const double* x, double* out, std::size_t n) { SIDESTEP_SLEEF_UN
 void batch_normalise(double* x, double* y, std::size_t n) {
   std::size_t k = 0;
 #if defined(__x86_64__)
+  if (__builtin_cpu_supports("avx")) k = avx::normalise(x, y, n);
   const __m128d zero = _mm_setzero_pd(), one = _mm_set1_pd(1.0);
   for (; k + 2 <= n; k += 2) {
     const __m128d gx = _mm_loadu_pd(x + k), gy = _mm_loadu_pd(y + k);

@@ -24,7 +24,7 @@ void batch_tanh(const double* x, double* out, std::size_t n);
 
 // (x[k], y[k]) becomes its unit vector, (0, 0) where its length is 0 (or NaN), for
 // k < n: the bits of x / sqrt(x^2 + y^2) computed one at a time (sqrt and division are
-// exact), two at a time on x86-64.
+// exact), four at a time with AVX, else two at a time on x86-64.
 void batch_normalise(double* x, double* y, std::size_t n);
 
 // One element with the same bits as the batches (for one-off and reference uses).

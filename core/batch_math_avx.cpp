@@ -46,4 +46,18 @@ std::size_t tanh(const double* x, double* out, std::size_t n) {
   return unary<Sleef_tanhd4_u35avx>(x, out, n);
 }
 
+std::size_t normalise(double* x, double* y, std::size_t n) {
+  const __m256d zero = _mm256_setzero_pd(), one = _mm256_set1_pd(1.0);
+  std::size_t k = 0;
+  for (; k + 4 <= n; k += 4) {  // batch_math.cpp's two lanes, four at a time
+    const __m256d gx = _mm256_loadu_pd(x + k), gy = _mm256_loadu_pd(y + k);
+    const __m256d len = _mm256_sqrt_pd(_mm256_add_pd(_mm256_mul_pd(gx, gx), _mm256_mul_pd(gy, gy)));
+    const __m256d some = _mm256_cmp_pd(len, zero, _CMP_GT_OQ);  // all ones where len > 0
+    const __m256d divisor = _mm256_or_pd(_mm256_and_pd(some, len), _mm256_andnot_pd(some, one));
+    _mm256_storeu_pd(x + k, _mm256_and_pd(some, _mm256_div_pd(gx, divisor)));  // else +0
+    _mm256_storeu_pd(y + k, _mm256_and_pd(some, _mm256_div_pd(gy, divisor)));
+  }
+  return k;
+}
+
 }  // namespace sidestep::avx

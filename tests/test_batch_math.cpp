@@ -102,7 +102,7 @@ TEST(BatchMath, SameBitsForEveryLengthAndOffset) {
   }
 }
 
-// The two-lane normalisation against the plain scalar formula, bit for bit, for every
+// The normalisation (four lanes with AVX, two without) against the plain scalar formula, bit for bit, for every
 // length and offset: both lanes and the odd last element, zeros, NaN, tiny offsets
 // (whose squares underflow the same way in both) and large ones.
 TEST(BatchMath, NormaliseGivesTheScalarBitsForEveryLengthAndOffset) {
