@@ -1,53 +1,15 @@
-// Compiled with -mavx. Uses intrinsics and plain loops only: an inline function from a
-// shared header compiled here could be picked by the linker for non-AVX callers (so
-// wrap() and std::clamp are spelled out below, operation for operation).
+// Compiled with -mavx. Uses intrinsics, plain loops and core/avx_lanes.h only: an inline
+// function from a header shared with other files, compiled here, could be picked by the
+// linker for non-AVX callers (so wrap() and std::clamp are spelled out in avx_lanes.h).
 #include "flight_avx.h"
 
-#include <immintrin.h>
-
-#include <cstring>
+#include "avx_lanes.h"
 
 namespace sidestep::avx {
 
-namespace {
-
-constexpr double kPi = 3.14159265358979323846;  // angles.h's
-constexpr double kTwoPi = 2.0 * kPi;
-
-// if_set where mask is set, else if_clear; mask lanes all ones or all zeros (a
-// comparison's). Bitwise, not _mm256_blendv_pd: GCC rewrites that blend as a comparison
-// of the mask with zero, which AVX (without AVX2) has no 256-bit instruction for, and
-// falls back to one lane at a time.
-__m256d select(__m256d mask, __m256d if_set, __m256d if_clear) {
-  return _mm256_or_pd(_mm256_and_pd(mask, if_set), _mm256_andnot_pd(mask, if_clear));
-}
-
-// All bits set in the lanes of aircraft not arrived (arrived[0, 4) == 0).
-__m256d not_arrived(const std::uint8_t* arrived) {
-  std::int32_t four = 0;
-  std::memcpy(&four, arrived, sizeof four);
-  const __m256d flags = _mm256_cvtepi32_pd(_mm_cvtepu8_epi32(_mm_cvtsi32_si128(four)));
-  return _mm256_cmp_pd(flags, _mm256_setzero_pd(), _CMP_EQ_OQ);
-}
-
-// wrap()'s fast path in four lanes; a lane outside its range (or NaN) is set in `slow`.
-__m256d wrap(__m256d a, __m256d& slow) {
-  const __m256d shifted = _mm256_add_pd(a, _mm256_set1_pd(kPi));
-  slow = _mm256_or_pd(slow, _mm256_cmp_pd(shifted, _mm256_set1_pd(-kTwoPi), _CMP_NGT_UQ));
-  slow = _mm256_or_pd(slow, _mm256_cmp_pd(shifted, _mm256_set1_pd(2.0 * kTwoPi), _CMP_NLT_UQ));
-  const __m256d below = _mm256_cmp_pd(shifted, _mm256_setzero_pd(), _CMP_LT_OQ);
-  const __m256d above = _mm256_cmp_pd(shifted, _mm256_set1_pd(kTwoPi), _CMP_GE_OQ);
-  const __m256d turn = select(below, _mm256_set1_pd(kTwoPi), _mm256_and_pd(above, _mm256_set1_pd(-kTwoPi)));
-  return _mm256_sub_pd(_mm256_add_pd(shifted, turn), _mm256_set1_pd(kPi));
-}
-
-// std::clamp(v, lo, hi) as libstdc++ computes it: min(max(v, lo), hi).
-__m256d clamp(__m256d v, __m256d lo, __m256d hi) {
-  const __m256d m = select(_mm256_cmp_pd(v, lo, _CMP_LT_OQ), lo, v);
-  return select(_mm256_cmp_pd(hi, m, _CMP_LT_OQ), hi, m);
-}
-
-}  // namespace
+using lanes::clamp;
+using lanes::select;
+using lanes::wrap;
 
 std::size_t turn(const Flight& f, const double* safe, const double* noise,
                  const std::uint8_t* arrived, double* heading, std::size_t n, std::uint32_t* redo,
@@ -65,7 +27,7 @@ std::size_t turn(const Flight& f, const double* safe, const double* noise,
     if (f.limit) h = _mm256_add_pd(previous, clamp(wrap(_mm256_sub_pd(h, previous), slow), lo, hi));
     if (noisy) h = _mm256_add_pd(h, _mm256_mul_pd(noise_std, _mm256_loadu_pd(noise + k)));
     h = wrap(h, slow);
-    const __m256d moving = not_arrived(arrived + k);
+    const __m256d moving = lanes::zero_flags(arrived + k);
     _mm256_storeu_pd(heading + k, select(_mm256_andnot_pd(slow, moving), h, previous));
     for (int bits = _mm256_movemask_pd(_mm256_and_pd(slow, moving)); bits != 0; bits &= bits - 1)
       redo[redo_count++] = static_cast<std::uint32_t>(k) + static_cast<std::uint32_t>(__builtin_ctz(bits));
@@ -83,7 +45,7 @@ std::size_t fly(const Flight& f, const FlyArrays& a, double arrival_at, std::siz
   std::uint8_t* const arrived = a.arrived;
   std::size_t k = 0;
   for (; k + 4 <= n; k += 4) {
-    const __m256d moving = not_arrived(arrived + k);
+    const __m256d moving = lanes::zero_flags(arrived + k);
     const __m256d v = _mm256_loadu_pd(speed + k);
     const __m256d vx1 = _mm256_mul_pd(v, _mm256_loadu_pd(cos_heading + k));
     const __m256d vy1 = _mm256_mul_pd(v, _mm256_loadu_pd(sin_heading + k));
