@@ -46,15 +46,15 @@ target_include_directories(sidestep_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 # TOML_HEADER_ONLY=0 would build a second, header-only copy of the parser (ODR).
 target_link_libraries(sidestep_core PRIVATE sidestep_warnings PkgConfig::BOX2D PkgConfig::SLEEF Eigen3::Eigen
                       PUBLIC PkgConfig::TOMLPP Threads::Threads nlohmann_json::nlohmann_json)
-# Only these files are built for AVX (and AVX2); batch_math.cpp, flight.cpp and
-# normal_batch.cpp call them after checking the CPU.
+# Only these files are built for AVX (and AVX2); batch_math.cpp, flight.cpp,
+# normal_batch.cpp and simulation.cpp call them after checking the CPU.
 if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
   target_sources(sidestep_core PRIVATE batch_math_avx.cpp)
   set_source_files_properties(batch_math_avx.cpp PROPERTIES COMPILE_OPTIONS -mavx)
   # The same for the noise's rectangle test (AVX2: 64-bit integer lanes; no FMA).
   target_sources(sidestep_core PRIVATE normal_batch_avx2.cpp)
   set_source_files_properties(normal_batch_avx2.cpp PROPERTIES COMPILE_OPTIONS -mavx2)
-  # Stage 5's four aircraft at a time (core/flight.h; AVX, no FMA).
-  target_sources(sidestep_core PRIVATE flight_avx.cpp)
-  set_source_files_properties(flight_avx.cpp PROPERTIES COMPILE_OPTIONS -mavx)
+  # Stage 3's geometry four pairs at a time, stage 5's four aircraft (AVX, no FMA).
+  target_sources(sidestep_core PRIVATE pair_geometry_avx.cpp flight_avx.cpp)
+  set_source_files_properties(pair_geometry_avx.cpp flight_avx.cpp PROPERTIES COMPILE_OPTIONS -mavx)
 endif()

@@ -9,6 +9,9 @@
 #include "headroom.h"
 #include "normal_batch.h"
 #include "opinion.h"
+#if defined(__x86_64__)
+#include "pair_geometry_avx.h"
+#endif
 #include "rng.h"
 #include "step_scratch.h"
 
@@ -317,7 +320,25 @@ double pair_block(const Scenario& s, const State& st, StepScratch& w, StepOutput
   }
   batch_atan2(blk.dy, blk.dx, blk.bearing, n);
   bool speeds_differ = false;
-  for (std::size_t q = 0; q < n; ++q)
+  std::size_t done = 0;
+#if defined(__x86_64__)
+  if (__builtin_cpu_supports("avx")) {  // four pairs at a time, the same bits
+    const ModelParams& m = s.model;
+    const avx::PairGeometryInput in{pairs.data(),      Reordered ? blk.flipped : nullptr,
+                                    listed ? blk.pair : nullptr, kb,
+                                    st.vx.data(),      st.vy.data(),
+                                    st.heading.data(), w.speed.data(),
+                                    m.radius * m.radius, m.cbf_alpha,
+                                    m.blocking_rate_eps};
+    std::uint32_t redo[PairBlock::kPairs];
+    std::size_t redo_count = 0;
+    done = avx::pair_geometry(in, blk, out.pair.aircraft.data(), out.pair.command.data(), n,
+                              speeds_differ, redo, redo_count);
+    for (std::size_t r = 0; r < redo_count; ++r)  // a NaN bearing: the scalar code
+      speeds_differ |= pair_geometry<Reordered>(s, st, pair_k(redo[r]), redo[r], blk, w, out.pair);
+  }
+#endif
+  for (std::size_t q = done; q < n; ++q)
     speeds_differ |= pair_geometry<Reordered>(s, st, pair_k(q), q, blk, w, out.pair);
   batch_acos(blk.half_width_i, blk.half_width_i, n);
   if (speeds_differ) batch_acos(blk.half_width_j, blk.half_width_j, n);

@@ -34,6 +34,7 @@ add_executable(sidestep_tests
   test_normal.cpp
   test_opinion_estimate.cpp
   test_opinion.cpp
+  test_pair_geometry.cpp
   test_pair_update.cpp
   test_palette.cpp
   test_param_table.cpp
