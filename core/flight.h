@@ -31,15 +31,15 @@ void turn_block(const Flight& f, const double* safe, const double* noise,
 struct FlyArrays {
   const double* sin_heading;  // of the new heading
   const double* cos_heading;
-  const double* speed;                       // m/s
-  const double* target_x;                    // m
-  const double* target_y;                    // m
-  double* x;                                 // m
-  double* y;                                 // m
-  double* vx;                                // m/s, the velocity flown (E1)
-  double* vy;                                // m/s
-  std::uint8_t* arrived;                     // set to 1 within goal tolerance
-  double* arrival_time;                      // s, written when it arrives
+  const double* speed;        // m/s
+  const double* target_x;     // m
+  const double* target_y;     // m
+  double* x;                  // m
+  double* y;                  // m
+  double* vx;                 // m/s, the velocity flown (E1)
+  double* vy;                 // m/s
+  std::uint8_t* arrived;      // set to 1 within the goal tolerance
+  double* arrival_time;       // s, written when it arrives
 };
 
 // Each aircraft [0, n) not yet arrived flies one step (E1); one that ends within the

@@ -25,8 +25,9 @@ struct PairGeometryInput {
 };
 
 // pair_geometry for the block's first 4 floor(n / 4) pairs, from blk.dx, blk.dy and
-// blk.bearing: writes what it writes (pc's aircraft and command entries k, and the
-// block's barrier_h, half_width_i, half_width_j, heading_gap_cos and rate_ratio_tanh);
+// blk.bearing: writes what the scalar code writes (aircraft[k] and command[k]'s
+// distance, bearing rate and bearings, and the block's barrier_h, half_width_i,
+// half_width_j, heading_gap_cos and rate_ratio_tanh);
 // sets speeds_differ if some pair's two speeds differ. A pair whose bearing falls outside
 // wrap()'s fast range (NaN) is listed in redo[0, redo_count) for the caller to compute
 // with the scalar code; redo holds n. Returns how many pairs it did.

@@ -324,12 +324,17 @@ double pair_block(const Scenario& s, const State& st, StepScratch& w, StepOutput
 #if defined(__x86_64__)
   if (__builtin_cpu_supports("avx")) {  // four pairs at a time, the same bits
     const ModelParams& m = s.model;
-    const avx::PairGeometryInput in{pairs.data(),      Reordered ? blk.flipped : nullptr,
-                                    listed ? blk.pair : nullptr, kb,
-                                    st.vx.data(),      st.vy.data(),
-                                    st.heading.data(), w.speed.data(),
-                                    m.radius * m.radius, m.cbf_alpha,
-                                    m.blocking_rate_eps};
+    const avx::PairGeometryInput in{.ends = pairs.data(),
+                                    .flipped = Reordered ? blk.flipped : nullptr,
+                                    .pair_k = listed ? blk.pair : nullptr,
+                                    .first_k = kb,
+                                    .vx = st.vx.data(),
+                                    .vy = st.vy.data(),
+                                    .heading = st.heading.data(),
+                                    .speed = w.speed.data(),
+                                    .radius2 = m.radius * m.radius,
+                                    .alpha = m.cbf_alpha,
+                                    .eps = m.blocking_rate_eps};
     std::uint32_t redo[PairBlock::kPairs];
     std::size_t redo_count = 0;
     done = avx::pair_geometry(in, blk, out.pair.aircraft.data(), out.pair.command.data(), n,
