@@ -1,6 +1,6 @@
 #pragma once
-// Four-lane helpers for the files compiled with -mavx (core/flight_avx.cpp,
-// core/pair_geometry_avx.cpp), and included by those only: an inline function compiled
+// Four-lane helpers for the files compiled with -mavx (core/batch_math_avx.cpp,
+// core/flight_avx.cpp, core/pair_geometry_avx.cpp), and included by those only: an inline function compiled
 // both with and without AVX could be picked by the linker for the wrong callers. Each
 // gives the bits of the scalar code it names, lane by lane.
 #include <immintrin.h>

@@ -1,8 +1,11 @@
-// Compiled with -mavx. Uses intrinsics and plain loops only: an inline function from a
-// shared header compiled here could be picked by the linker for non-AVX callers.
+// Compiled with -mavx. Uses intrinsics, plain loops and core/avx_lanes.h only: an inline
+// function from a header shared with other files, compiled here, could be picked by the
+// linker for non-AVX callers.
 #include "batch_math_avx.h"
 
 #include <sleef.h>
+
+#include "avx_lanes.h"
 
 namespace sidestep::avx {
 
@@ -53,7 +56,7 @@ std::size_t normalise(double* x, double* y, std::size_t n) {
     const __m256d gx = _mm256_loadu_pd(x + k), gy = _mm256_loadu_pd(y + k);
     const __m256d len = _mm256_sqrt_pd(_mm256_add_pd(_mm256_mul_pd(gx, gx), _mm256_mul_pd(gy, gy)));
     const __m256d some = _mm256_cmp_pd(len, zero, _CMP_GT_OQ);  // all ones where len > 0
-    const __m256d divisor = _mm256_or_pd(_mm256_and_pd(some, len), _mm256_andnot_pd(some, one));
+    const __m256d divisor = lanes::select(some, len, one);
     _mm256_storeu_pd(x + k, _mm256_and_pd(some, _mm256_div_pd(gx, divisor)));  // else +0
     _mm256_storeu_pd(y + k, _mm256_and_pd(some, _mm256_div_pd(gy, divisor)));
   }

@@ -581,10 +581,17 @@ void integrate_block(const Flight& f, State& st, const StepScratch& w, const Com
     batch_standard_normal(w.noise_key.data() + b, static_cast<std::uint64_t>(st.step), blk.noise, n);
   turn_block(f, c.safe.data() + b, blk.noise, st.arrived.data() + b, st.heading.data() + b, n);
   batch_sincos(st.heading.data() + b, blk.sin_heading, blk.cos_heading, n);
-  const FlyArrays a{blk.sin_heading, blk.cos_heading, w.speed.data() + b, w.target_x.data() + b,
-                    w.target_y.data() + b,    st.x.data() + b,   st.y.data() + b,
-                    st.vx.data() + b,         st.vy.data() + b,  st.arrived.data() + b,
-                    st.arrival_time.data() + b};
+  const FlyArrays a{.sin_heading = blk.sin_heading,
+                    .cos_heading = blk.cos_heading,
+                    .speed = w.speed.data() + b,
+                    .target_x = w.target_x.data() + b,
+                    .target_y = w.target_y.data() + b,
+                    .x = st.x.data() + b,
+                    .y = st.y.data() + b,
+                    .vx = st.vx.data() + b,
+                    .vy = st.vy.data() + b,
+                    .arrived = st.arrived.data() + b,
+                    .arrival_time = st.arrival_time.data() + b};
   fly_block(f, a, static_cast<double>(st.step + 1) * f.dt, n);
 }
 
