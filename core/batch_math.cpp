@@ -8,6 +8,7 @@
 #endif
 
 #include "batch_math_avx.h"
+#include "cpu_lanes.h"
 
 namespace sidestep {
 
@@ -39,7 +40,7 @@ void unary_scalar(const double* in, double* out, std::size_t n) {
 // a third faster than it (the step's per-aircraft tanh of E8 and E10 are single calls).
 template <auto Sse2, auto Avx>
 void unary(const double* in, double* out, std::size_t n) {
-  std::size_t k = __builtin_cpu_supports("avx") ? Avx(in, out, n) : 0;
+  std::size_t k = n >= 4 && cpu_runs_avx() ? Avx(in, out, n) : 0;
   for (; k + 2 <= n; k += 2) _mm_storeu_pd(out + k, Sse2(_mm_loadu_pd(in + k)));
   if (k < n) out[k] = _mm_cvtsd_f64(Sse2(_mm_set1_pd(in[k])));
 }
@@ -68,7 +69,7 @@ void sincos_sse2(const double* angle, double* sin_out, double* cos_out, std::siz
 
 void batch_atan2(const double* y, const double* x, double* out, std::size_t n) {
 #if defined(__x86_64__)
-  const std::size_t k = __builtin_cpu_supports("avx") ? avx::atan2(y, x, out, n) : 0;
+  const std::size_t k = n >= 4 && cpu_runs_avx() ? avx::atan2(y, x, out, n) : 0;
   atan2_sse2(y + k, x + k, out + k, n - k);
 #else
   atan2_scalar(y, x, out, n);
@@ -90,7 +91,7 @@ void batch_tanh(const double* x, double* out, std::size_t n) { SIDESTEP_SLEEF_UN
 void batch_normalise(double* x, double* y, std::size_t n) {
   std::size_t k = 0;
 #if defined(__x86_64__)
-  if (__builtin_cpu_supports("avx")) k = avx::normalise(x, y, n);
+  if (cpu_runs_avx()) k = avx::normalise(x, y, n);
   const __m128d zero = _mm_setzero_pd(), one = _mm_set1_pd(1.0);
   for (; k + 2 <= n; k += 2) {
     const __m128d gx = _mm_loadu_pd(x + k), gy = _mm_loadu_pd(y + k);
@@ -113,7 +114,7 @@ double portable_log(double x) { return Sleef_logd1_u10purec(x); }
 
 void batch_sincos(const double* angle, double* sin_out, double* cos_out, std::size_t n) {
 #if defined(__x86_64__)
-  const std::size_t k = __builtin_cpu_supports("avx") ? avx::sincos(angle, sin_out, cos_out, n) : 0;
+  const std::size_t k = n >= 4 && cpu_runs_avx() ? avx::sincos(angle, sin_out, cos_out, n) : 0;
   sincos_sse2(angle + k, sin_out + k, cos_out + k, n - k);
 #else
   sincos_scalar(angle, sin_out, cos_out, n);

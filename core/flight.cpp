@@ -7,6 +7,7 @@
 #include "batch_math.h"
 #include "params.h"
 #if defined(__x86_64__)
+#include "cpu_lanes.h"
 #include "flight_avx.h"
 #endif
 
@@ -61,7 +62,7 @@ void turn_block(const Flight& f, const double* safe, const double* noise,
                 const std::uint8_t* arrived, double* heading, std::size_t n) {
   std::size_t done = 0;
 #if defined(__x86_64__)
-  if (__builtin_cpu_supports("avx")) {
+  if (cpu_runs_avx()) {
     constexpr std::size_t kPiece = 256;  // aircraft per call: its list of lanes to redo
     std::uint32_t redo[kPiece];
     while (n - done >= 4) {
@@ -80,7 +81,7 @@ void turn_block(const Flight& f, const double* safe, const double* noise,
 void fly_block(const Flight& f, const FlyArrays& a, double arrival_at, std::size_t n) {
   std::size_t done = 0;
 #if defined(__x86_64__)
-  if (__builtin_cpu_supports("avx")) done = avx::fly(f, a, arrival_at, n);
+  if (cpu_runs_avx()) done = avx::fly(f, a, arrival_at, n);
 #endif
   fly_scalar(f, a, arrival_at, done, n);
 }

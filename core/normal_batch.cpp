@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "cpu_lanes.h"
 #include "normal_batch_avx2.h"
 #include "rng.h"
 
@@ -11,7 +12,7 @@ void batch_standard_normal(const std::uint64_t* keys, std::uint64_t counter, dou
                            std::size_t n) {
   std::size_t k = 0;
 #if defined(__x86_64__)
-  if (__builtin_cpu_supports("avx2")) {
+  if (cpu_runs_avx2()) {
     k = avx2::standard_normal_rectangles(keys, counter, out, n);
     for (std::size_t q = 0; q < k; ++q)  // the wedges and the tail: a draw is never NaN
       if (std::isnan(out[q])) out[q] = standard_normal(keys[q], counter);

@@ -5,6 +5,7 @@
 
 #include "angles.h"
 #include "batch_math.h"
+#include "cpu_lanes.h"
 #include "flight.h"
 #include "headroom.h"
 #include "normal_batch.h"
@@ -322,7 +323,7 @@ double pair_block(const Scenario& s, const State& st, StepScratch& w, StepOutput
   bool speeds_differ = false;
   std::size_t done = 0;
 #if defined(__x86_64__)
-  if (__builtin_cpu_supports("avx")) {  // four pairs at a time, the same bits
+  if (cpu_runs_avx()) {  // four pairs at a time, the same bits
     const ModelParams& m = s.model;
     const avx::PairGeometryInput in{.ends = pairs.data(),
                                     .flipped = Reordered ? blk.flipped : nullptr,

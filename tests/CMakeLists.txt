@@ -1,6 +1,7 @@
 add_executable(sidestep_tests
   test_aircraft_order.cpp
   test_batch_math.cpp
+  test_cpu_lanes.cpp
   test_bench_cli.cpp
   test_bifurcation.cpp
   test_bounded_recording.cpp
@@ -74,9 +75,10 @@ target_compile_definitions(sidestep_tests PRIVATE
   SIDESTEP_FUZZ_CORPUS="${CMAKE_CURRENT_SOURCE_DIR}/fuzz/corpus")
 # The same bits on every CPU (docs/scaling.md): the golden hashes and the reference step
 # again with glibc's FMA and AVX code paths off, as on a CPU without them (before every
-# function reaching the state came from SLEEF, four golden tests failed this way).
+# function reaching the state came from SLEEF, four golden tests failed this way). Our
+# own AVX lanes ask glibc too (core/cpu_lanes.h), so this runs them on the scalar code.
 add_test(NAME GoldenHashesWithoutFmaOrAvx
-         COMMAND sidestep_tests --gtest_filter=GoldenHashes.*:TwoAircraftEquality.*)
+         COMMAND sidestep_tests --gtest_filter=CpuLanes.*:GoldenHashes.*:TwoAircraftEquality.*)
 set_tests_properties(GoldenHashesWithoutFmaOrAvx PROPERTIES ENVIRONMENT
   "GLIBC_TUNABLES=glibc.cpu.hwcaps=-AVX2,-FMA,-FMA4,-AVX")
 # The end-to-end tests run the executable: build it with the tests.

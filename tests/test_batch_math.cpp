@@ -13,6 +13,7 @@
 #include "core/angles.h"
 #include "core/batch_math.h"
 #include "core/batch_math_avx.h"
+#include "core/cpu_lanes.h"
 #include "core/rng.h"
 
 namespace {
@@ -134,7 +135,7 @@ TEST(BatchMath, NormaliseGivesTheScalarBitsForEveryLengthAndOffset) {
 // The AVX path (when the CPU has it) against the one-element path, which is SLEEF's
 // scalar code: the lanes must give the scalar bits.
 TEST(BatchMath, AvxLanesEqualTheScalarCode) {
-  if (!__builtin_cpu_supports("avx")) GTEST_SKIP() << "no AVX on this CPU";
+  if (!cpu_runs_avx()) GTEST_SKIP() << "no AVX on this CPU";
   const Inputs in = inputs(4'000);
   const std::size_t n = in.y.size();
   std::vector<double> out(n), s(n), c(n);
@@ -227,7 +228,7 @@ TEST(BatchMath, CosAcosTanhSameBitsForEveryLengthOffsetAndPath) {
     }
   }
 #if defined(__x86_64__)
-  if (!__builtin_cpu_supports("avx")) GTEST_SKIP() << "no AVX on this CPU";
+  if (!cpu_runs_avx()) GTEST_SKIP() << "no AVX on this CPU";
   std::size_t (*const lanes[])(const double*, double*, std::size_t) = {avx::cos, avx::acos, avx::tanh};
   const std::vector<Unary> fs = unaries(4'000);
   for (std::size_t f = 0; f < fs.size(); ++f) {

@@ -13,6 +13,7 @@
 
 #include "core/angles.h"
 #include "core/batch_math.h"
+#include "core/cpu_lanes.h"
 #include "core/pair_geometry_avx.h"
 #include "core/rng.h"
 #include "core/safety_filter.h"
@@ -43,7 +44,7 @@ Crowd crowd(std::uint64_t seed) {
 }
 
 TEST(PairGeometry, FourAtATimeGiveTheModelsBits) {
-  if (!__builtin_cpu_supports("avx")) GTEST_SKIP() << "no AVX on this CPU";
+  if (!cpu_runs_avx()) GTEST_SKIP() << "no AVX on this CPU";
   const double radius = 1.0, alpha = 1.3, eps = 0.05;
   for (std::uint64_t seed = 1; seed <= 4; ++seed) {
     const Crowd c = crowd(seed);
@@ -105,7 +106,7 @@ TEST(PairGeometry, FourAtATimeGiveTheModelsBits) {
 
 // Only equal speeds: no pair's two speeds differ.
 TEST(PairGeometry, EqualSpeedsDoNotDiffer) {
-  if (!__builtin_cpu_supports("avx")) GTEST_SKIP() << "no AVX on this CPU";
+  if (!cpu_runs_avx()) GTEST_SKIP() << "no AVX on this CPU";
   Crowd c = crowd(9);
   std::fill(c.speed.begin(), c.speed.end(), 1.0);
   auto blk = std::make_unique<PairBlock>();
