@@ -162,11 +162,16 @@ void BroadPhase::fill_trees(const State& st, ThreadPool* pool) {
   });
 }
 
-// Candidates: every j > i whose proxy lies within radius + skin of i (per axis).
+// Candidates: every j > i within radius + skin of i. The trees give those within it per
+// axis, a square; the circle keeps pi / 4 of them, and the exact test of every step until
+// the next rebuild checks only those (a pair farther apart cannot come within the radius
+// before an aircraft has moved half the skin). A thousandth of the skin more covers the
+// rounding of both distances.
 void BroadPhase::query(const State& st, ThreadPool* pool, int chunks) {
   const std::size_t n = st.x.size();
   chunk_candidates_.resize(static_cast<std::size_t>(chunks));
   const double reach = radius_ + skin_;
+  const double keep = radius_ + 1.001 * skin_, keep2 = keep * keep;
   for_chunks(pool, n, kGrain, [&](int c, std::size_t b, std::size_t e) {
     std::vector<AircraftPair>& out = chunk_candidates_[static_cast<std::size_t>(c)].list;
     out.clear();
@@ -189,7 +194,11 @@ void BroadPhase::query(const State& st, ThreadPool* pool, int chunks) {
           tree.Query(&collect, box);
         }
       std::sort(near.begin(), near.end());
-      for (int j : near) out.emplace_back(static_cast<int>(i), j);
+      for (int j : near) {
+        const double dx = st.x[static_cast<std::size_t>(j)] - st.x[i];
+        const double dy = st.y[static_cast<std::size_t>(j)] - st.y[i];
+        if (dx * dx + dy * dy <= keep2) out.emplace_back(static_cast<int>(i), j);
+      }
     }
   });
 }

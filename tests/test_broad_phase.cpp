@@ -76,5 +76,37 @@ TEST(BroadPhase, PairsAtExactlyTheRadiusCount) {
   EXPECT_EQ(pairs, (std::vector<AircraftPair>{{0, 1}, {1, 2}}));
 }
 
+// The candidates are the pairs within radius + skin (skin = radius / 4) at the last
+// rebuild, and the next comes once an aircraft has moved half the skin: two aircraft
+// flying head-on at each other from just inside radius + skin close by almost the whole
+// skin before it, and must be found as a pair once within the radius. From just outside
+// it they never come within it. Checked against the all-pairs search all the way.
+TEST(BroadPhase, CandidatesReachTheWholeSkin) {
+  const double radius = 4.0, skin = radius / 4.0;  // m
+  for (const double start : {radius + 0.99 * skin, radius + 1.01 * skin}) {
+    Scenario s = default_scenario();
+    s.model.sensing_radius = radius;
+    for (int k = 0; k < 2; ++k) {
+      AircraftDef a;
+      a.start = {k == 0 ? 0.0 : start, 0.0}, a.target = {k == 0 ? 100.0 : -100.0, 0.0};
+      s.aircraft.push_back(a);
+    }
+    State st = initial_state(s);
+    BroadPhase bp;
+    std::vector<AircraftPair> fast, slow;
+    bool met = false;
+    for (int k = 0; k <= 1000; ++k) {
+      const double moved = 0.4995 * skin * k / 1000.0;  // each, under half the skin
+      st.x[0] = moved, st.x[1] = start - moved;
+      bp.find_pairs(st, radius, nullptr, fast);
+      find_pairs(s, st, slow);
+      ASSERT_EQ(fast, slow) << "from " << start << " m, each moved " << moved << " m";
+      met = met || !slow.empty();
+    }
+    EXPECT_EQ(bp.rebuilds(), 1) << "from " << start << " m";  // the first only
+    EXPECT_EQ(met, start < radius + skin) << "from " << start << " m";
+  }
+}
+
 }  // namespace
 }  // namespace sidestep
