@@ -131,11 +131,21 @@ void pairs_before(std::span<const AircraftPair> now, const std::vector<PairState
   std::size_t k = static_cast<std::size_t>(
       std::lower_bound(before.begin(), before.end(), now.front(), earlier) - before.begin());
   const std::size_t end = before.size();
+  auto same = [&](std::size_t at, const AircraftPair& p) {
+    return at < end && before[at].i == p.first && before[at].j == p.second;
+  };
   for (std::size_t q = 0; q < now.size(); ++q) {
     const AircraftPair& p = now[q];
+    // Most pairs stood right after the one matched last: one comparison. Both lists are
+    // sorted without repeats, so a matched pair is passed at once.
+    if (same(k, p)) {
+      out[q] = static_cast<int>(k++);
+      continue;
+    }
     while (k < end && earlier(before[k], p)) ++k;
-    const bool same = k < end && before[k].i == p.first && before[k].j == p.second;
-    out[q] = same ? static_cast<int>(k) : -1;
+    const bool found = same(k, p);
+    out[q] = found ? static_cast<int>(k) : -1;
+    k += found ? 1 : 0;
   }
 }
 
