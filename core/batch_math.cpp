@@ -38,11 +38,16 @@ void unary_scalar(const double* in, double* out, std::size_t n) {
 #if defined(__x86_64__)
 // A last odd element goes through one SSE2 lane: the scalar code's bits (tested), and
 // a third faster than it (the step's per-aircraft tanh of E8 and E10 are single calls).
+template <auto Sse2>
+double one_lane(double x) {
+  return _mm_cvtsd_f64(Sse2(_mm_set1_pd(x)));
+}
+
 template <auto Sse2, auto Avx>
 void unary(const double* in, double* out, std::size_t n) {
   std::size_t k = n >= 4 && cpu_runs_avx() ? Avx(in, out, n) : 0;
   for (; k + 2 <= n; k += 2) _mm_storeu_pd(out + k, Sse2(_mm_loadu_pd(in + k)));
-  if (k < n) out[k] = _mm_cvtsd_f64(Sse2(_mm_set1_pd(in[k])));
+  if (k < n) out[k] = one_lane<Sse2>(in[k]);
 }
 #endif
 
@@ -87,6 +92,24 @@ void batch_atan2(const double* y, const double* x, double* out, std::size_t n) {
 void batch_cos(const double* angle, double* out, std::size_t n) { SIDESTEP_SLEEF_UNARY(cos)(angle, out, n); }
 void batch_acos(const double* x, double* out, std::size_t n) { SIDESTEP_SLEEF_UNARY(acos)(x, out, n); }
 void batch_tanh(const double* x, double* out, std::size_t n) { SIDESTEP_SLEEF_UNARY(tanh)(x, out, n); }
+
+// What a batch of one computes: one SSE2 lane on x86-64, else the portable C code;
+// atan2 and sincos take the portable C code for an odd last element on every CPU.
+#if defined(__x86_64__)
+#define SIDESTEP_SLEEF_ONE(f) one_lane<Sleef_##f##d2_u35sse2>
+#else
+#define SIDESTEP_SLEEF_ONE(f) Sleef_##f##d1_u35purec
+#endif
+
+double batch_cos_one(double angle) { return SIDESTEP_SLEEF_ONE(cos)(angle); }
+double batch_acos_one(double x) { return SIDESTEP_SLEEF_ONE(acos)(x); }
+double batch_tanh_one(double x) { return SIDESTEP_SLEEF_ONE(tanh)(x); }
+double batch_atan2_one(double y, double x) { return Sleef_atan2d1_u35purec(y, x); }
+
+SinCos batch_sincos_one(double angle) {
+  const Sleef_double_2 r = Sleef_sincosd1_u35purec(angle);
+  return {r.x, r.y};
+}
 
 void batch_normalise(double* x, double* y, std::size_t n) {
   std::size_t k = 0;

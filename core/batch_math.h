@@ -27,27 +27,13 @@ void batch_tanh(const double* x, double* out, std::size_t n);
 // exact), four at a time with AVX, else two at a time on x86-64.
 void batch_normalise(double* x, double* y, std::size_t n);
 
-// One element with the same bits as the batches (for one-off and reference uses).
-inline double batch_atan2_one(double y, double x) {
-  double out = 0.0;
-  batch_atan2(&y, &x, &out, 1);
-  return out;
-}
-
-inline double batch_cos_one(double angle) {
-  batch_cos(&angle, &angle, 1);
-  return angle;
-}
-
-inline double batch_acos_one(double x) {
-  batch_acos(&x, &x, 1);
-  return x;
-}
-
-inline double batch_tanh_one(double x) {
-  batch_tanh(&x, &x, 1);
-  return x;
-}
+// One element with the same bits as the batches (for one-off and reference uses, and
+// the step's per-aircraft tanh of E8 and E10): the code a batch runs on its last
+// element, called directly.
+double batch_atan2_one(double y, double x);
+double batch_cos_one(double angle);
+double batch_acos_one(double x);
+double batch_tanh_one(double x);
 
 // exp and log of one value by SLEEF's scalar code (1 ulp): the same bits on every CPU,
 // where glibc's exp and log pick an FMA variant on CPUs that have FMA.
@@ -58,10 +44,6 @@ struct SinCos {
   double sin = 0.0, cos = 0.0;
 };
 
-inline SinCos batch_sincos_one(double angle) {
-  SinCos out;
-  batch_sincos(&angle, &out.sin, &out.cos, 1);
-  return out;
-}
+SinCos batch_sincos_one(double angle);
 
 }  // namespace sidestep
