@@ -43,7 +43,8 @@ __m256d to_double(__m256i u) {
 }  // namespace
 
 std::size_t standard_normal_rectangles(const std::uint64_t* keys, std::uint64_t counter,
-                                       double* out, std::size_t n) {
+                                       double* out, std::size_t n, std::uint32_t* redo,
+                                       std::size_t& redo_count) {
   using namespace normal_tables;
   const __m256i count = _mm256_set1_epi64x(static_cast<long long>(counter));
   const __m256i sign_bit = _mm256_set1_epi64x(0x100);
@@ -62,6 +63,10 @@ std::size_t standard_normal_rectangles(const std::uint64_t* keys, std::uint64_t 
     const __m256d sign = _mm256_blendv_pd(_mm256_set1_pd(1.0), _mm256_set1_pd(-1.0), negative);
     const __m256d inside = _mm256_cmp_pd(x, next_width, _CMP_LT_OQ);
     _mm256_storeu_pd(out + k, _mm256_blendv_pd(_mm256_set1_pd(NAN), _mm256_mul_pd(sign, x), inside));
+    // About one draw in a hundred misses its rectangle: list the lanes, lowest first.
+    for (unsigned missed = ~static_cast<unsigned>(_mm256_movemask_pd(inside)) & 0xfu; missed != 0;
+         missed &= missed - 1)
+      redo[redo_count++] = static_cast<std::uint32_t>(k) + static_cast<std::uint32_t>(__builtin_ctz(missed));
   }
   return k;
 }

@@ -8,9 +8,10 @@
 namespace sidestep::avx2 {
 
 // For the first 4 floor(n / 4) streams: the draw where it ends in its layer's rectangle,
-// NaN where it needs the wedge or the tail (the caller's scalar code). Returns how many
-// were done.
+// NaN where it needs the wedge or the tail (the caller's scalar code), whose indices go to
+// redo[0, redo_count) in increasing order (room for n). Returns how many were done.
 std::size_t standard_normal_rectangles(const std::uint64_t* keys, std::uint64_t counter,
-                                       double* out, std::size_t n);
+                                       double* out, std::size_t n, std::uint32_t* redo,
+                                       std::size_t& redo_count);
 
 }  // namespace sidestep::avx2
