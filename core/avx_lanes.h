@@ -5,6 +5,7 @@
 // gives the bits of the scalar code it names, lane by lane.
 #include <immintrin.h>
 
+#include <cstddef>
 #include <cstdint>
 #include <cstring>
 
@@ -39,6 +40,13 @@ inline __m256d wrap(__m256d a, __m256d& slow) {
   const __m256d above = _mm256_cmp_pd(shifted, _mm256_set1_pd(kTwoPi), _CMP_GE_OQ);
   const __m256d turn = select(below, _mm256_set1_pd(kTwoPi), _mm256_and_pd(above, _mm256_set1_pd(-kTwoPi)));
   return _mm256_sub_pd(_mm256_add_pd(shifted, turn), _mm256_set1_pd(kPi));
+}
+
+// Appends base + l to list[count, ...) for every lane l set in mask, lowest first: the
+// lanes the scalar code redoes (rare, so a short loop over the set bits).
+inline void list_lanes(__m256d mask, std::size_t base, std::uint32_t* list, std::size_t& count) {
+  for (int bits = _mm256_movemask_pd(mask); bits != 0; bits &= bits - 1)
+    list[count++] = static_cast<std::uint32_t>(base) + static_cast<std::uint32_t>(__builtin_ctz(bits));
 }
 
 // std::clamp(v, lo, hi) as libstdc++ computes it: min(max(v, lo), hi).

@@ -29,8 +29,7 @@ std::size_t turn(const Flight& f, const double* safe, const double* noise,
     h = wrap(h, slow);
     const __m256d moving = lanes::zero_flags(arrived + k);
     _mm256_storeu_pd(heading + k, select(_mm256_andnot_pd(slow, moving), h, previous));
-    for (int bits = _mm256_movemask_pd(_mm256_and_pd(slow, moving)); bits != 0; bits &= bits - 1)
-      redo[redo_count++] = static_cast<std::uint32_t>(k) + static_cast<std::uint32_t>(__builtin_ctz(bits));
+    lanes::list_lanes(_mm256_and_pd(slow, moving), k, redo, redo_count);
   }
   return k;
 }

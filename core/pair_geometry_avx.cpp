@@ -77,8 +77,7 @@ std::size_t pair_geometry(const PairGeometryInput& in, PairBlock& blk, AircraftP
       cmd.arc[0].bearing = flip[l] ? opposite_l[l] : bearing_l[l];
       cmd.arc[1].bearing = flip[l] ? bearing_l[l] : opposite_l[l];
     }
-    for (int bits = _mm256_movemask_pd(slow); bits != 0; bits &= bits - 1)
-      redo[redo_count++] = static_cast<std::uint32_t>(q) + static_cast<std::uint32_t>(__builtin_ctz(bits));
+    lanes::list_lanes(slow, q, redo, redo_count);
   }
   speeds_differ = speeds_differ || differ != 0;
   return q;
