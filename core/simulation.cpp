@@ -224,7 +224,7 @@ constexpr PairState kNewPair{};
 // Attention (E9, on E5 at the desired headings) and the next estimates (E11) of pair
 // k, q-th of its block, from pair_geometry's results after their batches; zero without
 // opinions. Its next opinions (E8) are zero here without opinions or with network
-// coupling; otherwise stage 4 steps them (step_pair_opinions).
+// coupling; otherwise stage 4 steps them (decide_aircraft).
 template <bool Reordered>
 [[gnu::always_inline]] inline void pair_opinions(const Scenario& s, const State& st, std::size_t k,
                                                  std::size_t q, const PairBlock& blk, StepScratch& w,
@@ -416,146 +416,198 @@ double chunk_pairs(const Scenario& s, const State& st, StepScratch& w, StepOutpu
 // Stage 4, per aircraft: the nominal heading (opinion-guided, E10), the safe heading
 // (the filter over the union of its unsafe arcs) and the mode (Def. 1).
 
+// Stage 4's arrays as plain addresses, taken once per chunk (as fly_block's FlyArrays):
+// the byte stores of the mode and the infeasible flag may alias anything, so through the
+// vectors the compiler would load each array's address again after every one of them.
+struct DecideArrays {
+  const int* pair_offsets;     // the per-aircraft index (CSR), entries 2 k + side
+  int* pair_index;             // rows re-sorted by file index in another aircraft order
+  const int* file_index;       // nullptr: the aircraft are stepped in file order
+  PairState* pairs_next;       // (i, j) and the opinions before the step (stage 3)
+  const PairState* pairs;      // the state before the step (st.pairs)
+  const int* pair_before;      // where pair k stood in it, or -1
+  const PairCommand* command;  // stage 3's per-pair results
+  const double* margin_i;      // network coupling: E5 on each side's desired heading
+  const double* margin_j;
+  const double* opinion;       // network coupling: z_i before the step, else nullptr
+  double* opinion_next;        // network coupling: z_i after it, else nullptr
+  const std::uint8_t* arrived;
+  const std::uint8_t* guided;
+  const double* bias;
+  const double* desired;  // Commands' arrays, desired written by stage 2
+  double* nominal;
+  double* safe;
+  double* opinion_out;
+  double* attention;
+  Mode* mode;
+  std::uint8_t* infeasible;
+};
+
+DecideArrays decide_arrays(const State& st, StepScratch& w, StepOutput& out) {
+  Commands& c = out.commands;
+  return {.pair_offsets = w.pair_offsets.data(),
+          .pair_index = w.pair_index.data(),
+          .file_index = w.file_index.empty() ? nullptr : w.file_index.data(),
+          .pairs_next = w.pairs_next.data(),
+          .pairs = st.pairs.data(),
+          .pair_before = w.pair_before.data(),
+          .command = out.pair.command.data(),
+          .margin_i = w.margin_i.data(),
+          .margin_j = w.margin_j.data(),
+          .opinion = st.opinion.empty() ? nullptr : st.opinion.data(),
+          .opinion_next = st.opinion.empty() ? nullptr : w.opinion_next.data(),
+          .arrived = st.arrived.data(),
+          .guided = w.guided.data(),
+          .bias = w.bias.data(),
+          .desired = c.desired.data(),
+          .nominal = c.nominal.data(),
+          .safe = c.safe.data(),
+          .opinion_out = c.opinion.data(),
+          .attention = c.attention.data(),
+          .mode = c.mode.data(),
+          .infeasible = c.infeasible.data()};
+}
+
 // Network coupling: aircraft i's one opinion z_i (E8 with the other's opinion the mean
 // estimate over its neighbours, or their mean opinion with opinion.communication; the
 // largest attention of its pairs) and the bearing of
 // its most urgent threat, the least E5 margin on its desired heading (E10 steers from
 // it). With one neighbour this is the pair's E8 bit for bit (the sum of one estimate
-// is that estimate). Writes w.opinion_next[i]; returns z_i before the step, the bearing
+// is that estimate). Writes d.opinion_next[i]; returns z_i before the step, the bearing
 // that steers E10 and the attention.
 struct NetworkOpinion {
   double z = 0.0, bearing = 0.0, attention = 0.0;
 };
-NetworkOpinion network_opinion(const Scenario& s, const State& st, std::size_t i,
-                               std::size_t threats, StepScratch& w, const PairCommands& pc) {
-  const int begin = w.pair_offsets[i], end = w.pair_offsets[i + 1];
+NetworkOpinion network_opinion(const OpinionParams& op, double dt, const DecideArrays& d,
+                               std::size_t i, std::size_t threats) {
+  const int begin = d.pair_offsets[i], end = d.pair_offsets[i + 1];
   NetworkOpinion n;
-  n.z = st.opinion[i];
+  n.z = d.opinion[i];
   double sum = 0.0, least_margin = kInf;
   for (int q = begin; q < end; ++q) {
-    const std::size_t k = index_pair(w.pair_index[q]);
-    const PairState& ps = w.pairs_next[k];  // (i, j) from stage 3
-    const bool first = index_side(w.pair_index[q]) == 0;
-    const double zhat = s.opinion.communication ? st.opinion[static_cast<std::size_t>(first ? ps.j : ps.i)]
-                        : w.pairs_next[k].zhat[first ? 0 : 1];
-    const double margin = first ? w.margin_i[k] : w.margin_j[k];
+    const std::size_t k = index_pair(d.pair_index[q]);
+    const PairState& ps = d.pairs_next[k];  // (i, j) from stage 3
+    const bool first = index_side(d.pair_index[q]) == 0;
+    const double zhat = op.communication ? d.opinion[static_cast<std::size_t>(first ? ps.j : ps.i)]
+                        : ps.zhat[first ? 0 : 1];
+    const double margin = first ? d.margin_i[k] : d.margin_j[k];
     sum = q == begin ? zhat : sum + zhat;
-    const PairCommand& cmd = pc.command[k];
+    const PairCommand& cmd = d.command[k];
     n.attention = std::max(n.attention, cmd.attention[first ? 0 : 1]);
     if (margin < least_margin || q == begin)
       least_margin = margin, n.bearing = cmd.arc[first ? 0 : 1].bearing;
   }
   const double other = sum / static_cast<double>(end - begin);
-  const double a = self_weight_for(s.opinion, threats);
-  w.opinion_next[i] =
-      n.z + s.sim.dt * opinion_rate(s.opinion, a, n.z, other, n.attention, w.bias[i]);
+  const double a = self_weight_for(op, threats);
+  d.opinion_next[i] = n.z + dt * opinion_rate(op, a, n.z, other, n.attention, d.bias[i]);
   return n;
 }
 
 // The opinion of pair k's other side before the step (0 for a pair new this step).
-double other_opinion_before(const State& st, const StepScratch& w, std::size_t k, int side) {
-  const int before = w.pair_before[k];
-  return before >= 0 ? st.pairs[static_cast<std::size_t>(before)].z[1 - side] : 0.0;
-}
-
-// Pair coupling: aircraft i's opinion about each of its encounters after the step (E8,
-// its a from self_weight_for with `threats` unsafe arcs); zero if it flies the filter
-// alone. Each side of a pair is written by its own aircraft only, so chunks of aircraft
-// on different threads never write the same element.
-void step_pair_opinions(const Scenario& s, const State& st, std::size_t i, std::size_t threats,
-                        StepScratch& w, const PairCommands& pc) {
-  const OpinionParams& op = s.opinion;
-  const double a = self_weight_for(op, threats), dt = s.sim.dt;
-  const bool guided = w.guided[i] != 0;
-  const double bias = w.bias[i];
-  for (int q = w.pair_offsets[i]; q < w.pair_offsets[i + 1]; ++q) {
-    const std::size_t k = index_pair(w.pair_index[q]);
-    const int side = index_side(w.pair_index[q]);
-    PairState& next = w.pairs_next[k];
-    const double z = next.z[side];  // before the step: stage 3 copied it (pair_opinions)
-    // The other side's opinion (communication) from the state before the step (0 for a
-    // new pair): its aircraft may have stepped it in pairs_next already.
-    const double other = !op.communication ? next.zhat[side] : other_opinion_before(st, w, k, side);
-    next.z[side] =
-        guided ? z + dt * opinion_rate(op, a, z, other, pc.command[k].attention[side], bias) : 0.0;
-  }
+double other_opinion_before(const DecideArrays& d, std::size_t k, int side) {
+  const int before = d.pair_before[k];
+  return before >= 0 ? d.pairs[static_cast<std::size_t>(before)].z[1 - side] : 0.0;
 }
 
 // Aircraft a's row of pairs in the order of its partners' file indices, the order a
 // step in file order lists them in (its pairs are sorted by file index), when the
 // aircraft are stepped in another order. Rows stay sorted until the index is rebuilt,
 // so insertion sort mostly compares; decide_aircraft reads these pairs next anyway.
-void sort_row_by_file_index(std::size_t a, StepScratch& w) {
-  int* const row = w.pair_index.data() + w.pair_offsets[a];
-  const int length = w.pair_offsets[a + 1] - w.pair_offsets[a];
+void sort_row_by_file_index(const DecideArrays& d, std::size_t a) {
+  int* const row = d.pair_index + d.pair_offsets[a];
+  const int length = d.pair_offsets[a + 1] - d.pair_offsets[a];
   auto partner = [&](int entry) {
-    const PairState& ps = w.pairs_next[index_pair(entry)];  // (i, j) as in st.pairs
-    return w.file_index[static_cast<std::size_t>(index_side(entry) == 0 ? ps.j : ps.i)];
+    const PairState& ps = d.pairs_next[index_pair(entry)];  // (i, j) as in st.pairs
+    return d.file_index[static_cast<std::size_t>(index_side(entry) == 0 ? ps.j : ps.i)];
   };
   for (int q = 1; q < length; ++q)
     for (int r = q; r > 0 && partner(row[r]) < partner(row[r - 1]); --r)
       std::swap(row[r], row[r - 1]);
 }
 
+// What decide_aircraft reads of the scenario, copied into the chunk's frame (which no
+// store through the arrays can reach).
+struct DecideParams {
+  OpinionParams opinion;
+  double dt = 0.0;                 // s
+  double blocking_rate_eps = 0.0;  // rad/s, Def. 1's still line of sight
+};
+
 // With pair coupling and several pairs, the pair with the strongest opinion
 // |tanh(kz z)| (the largest |z|, the first pair on a tie) steers the nominal heading;
 // with network coupling the aircraft's own opinion does, from its most urgent threat.
-void decide_aircraft(const Scenario& s, const State& st, std::size_t i,
-                     std::vector<UnsafeArc>& arcs, StepScratch& w, StepOutput& out) {
-  Commands& c = out.commands;
-  const PairCommands& pc = out.pair;
-  const OpinionParams& op = s.opinion;
-  if (!st.opinion.empty()) w.opinion_next[i] = 0.0;  // network coupling: no neighbours, no opinion
-  if (st.arrived[i]) {  // arrived aircraft are in no pair: no opinion of theirs to step
-    c.nominal[i] = c.safe[i] = c.desired[i];
-    c.opinion[i] = c.attention[i] = 0.0;
-    c.mode[i] = Mode::arrived, c.infeasible[i] = 0;
+void decide_aircraft(const DecideParams& p, const DecideArrays& d, std::size_t i,
+                     std::vector<UnsafeArc>& arcs) {
+  const OpinionParams& op = p.opinion;
+  if (d.opinion_next != nullptr) d.opinion_next[i] = 0.0;  // network coupling: no neighbours, no opinion
+  if (d.arrived[i]) {  // arrived aircraft are in no pair: no opinion of theirs to step
+    d.nominal[i] = d.safe[i] = d.desired[i];
+    d.opinion_out[i] = d.attention[i] = 0.0;
+    d.mode[i] = Mode::arrived, d.infeasible[i] = 0;
     return;
   }
-  const double desired = c.desired[i];
-  const int begin = w.pair_offsets[i], end = w.pair_offsets[i + 1];
+  const double desired = d.desired[i];
+  const int begin = d.pair_offsets[i], end = d.pair_offsets[i + 1];
   if (begin == end) {  // alone (most of a sparse crowd): the desired heading is safe
-    c.nominal[i] = c.safe[i] = desired;
-    c.opinion[i] = c.attention[i] = 0.0;
-    c.mode[i] = Mode::cruising, c.infeasible[i] = 0;
+    d.nominal[i] = d.safe[i] = desired;
+    d.opinion_out[i] = d.attention[i] = 0.0;
+    d.mode[i] = Mode::cruising, d.infeasible[i] = 0;
     return;
   }
-  if (!w.file_index.empty() && end - begin > 1) sort_row_by_file_index(i, w);
+  if (d.file_index != nullptr && end - begin > 1) sort_row_by_file_index(d, i);
   double opinion = 0.0, strength = -1.0, att = 0.0;
   double steering_bearing = 0.0;  // rad, to the other aircraft of the strongest-opinion pair
   bool desired_unsafe = false, blocking = false;
   const std::size_t count = static_cast<std::size_t>(end - begin);
   if (arcs.size() < count) arcs.resize(count);  // grows to the most arcs an aircraft had
-  const bool guided = op.enabled && w.guided[i] != 0;
+  UnsafeArc* const arc_list = arcs.data();
+  const bool guided = op.enabled && d.guided[i] != 0;
   const bool network = guided && op.coupling == Coupling::network;
+  // Pair coupling: E8 for aircraft i's side of each pair, its a from self_weight_for with
+  // the count of unsafe arcs, counted first so that one pass over the pairs does the rest.
+  // Each side of a pair is written by its own aircraft only, so chunks of aircraft on
+  // different threads never write the same element.
+  const bool per_pair = op.enabled && op.coupling == Coupling::pair;
+  std::size_t threats = 0;
+  static_assert(kCrowdThreats >= 2, "one pair side alone never makes a crowd's a");
+  if (per_pair && count > 1)
+    for (int q = begin; q < end; ++q)
+      threats += d.command[index_pair(d.pair_index[q])].arc[index_side(d.pair_index[q])].half_width > 0.0;
+  const double a = self_weight_for(op, threats), bias = d.bias[i];
   // Which side of pair k aircraft i is picks its arc and attention by index, and the
   // loop selects instead of branching: both sides and both outcomes are coin tosses.
-  std::size_t unsafe = 0;  // arcs[0, unsafe): the non-empty arcs, in pair order
+  std::size_t unsafe = 0;  // arc_list[0, unsafe): the non-empty arcs, in pair order
   for (int q = begin; q < end; ++q) {
-    const std::size_t k = index_pair(w.pair_index[q]);
-    const int side = index_side(w.pair_index[q]);  // from the entry: no wait for the pair's i
-    const PairCommand& cmd = pc.command[k];
+    const std::size_t k = index_pair(d.pair_index[q]);
+    const int side = index_side(d.pair_index[q]);  // from the entry: no wait for the pair's i
+    const PairCommand& cmd = d.command[k];
     const UnsafeArc arc = cmd.arc[side];
-    arcs[unsafe] = arc;  // kept only when not empty: an empty arc constrains nothing
+    arc_list[unsafe] = arc;  // kept only when not empty: an empty arc constrains nothing
     unsafe += arc.half_width > 0.0 ? 1 : 0;
+    PairState& next = d.pairs_next[k];
+    const double z = next.z[side];  // before the step (pair_opinions copied it)
     if (guided && !network) {
       // |tanh(kz z)| grows with |z|: compare |z| and take tanh once, for the winner.
-      const double z = w.pairs_next[k].z[side];  // before the step (pair_opinions copied it)
       const bool stronger = std::abs(z) > strength;
       strength = stronger ? std::abs(z) : strength;
       opinion = stronger ? z : opinion;
       steering_bearing = stronger ? arc.bearing : steering_bearing;
       att = std::max(att, cmd.attention[side]);
     }
+    if (per_pair) {  // E8 (opinions are on, so guided is the aircraft's own flag)
+      // The other side's opinion (communication) from the state before the step (0 for a
+      // new pair): its aircraft may have stepped it in pairs_next already.
+      const double other = !op.communication ? next.zhat[side] : other_opinion_before(d, k, side);
+      next.z[side] =
+          guided ? z + p.dt * opinion_rate(op, a, z, other, cmd.attention[side], bias) : 0.0;
+    }
     if (inside(arc, desired)) {
       desired_unsafe = true;
-      if (std::abs(cmd.bearing_rate) < s.model.blocking_rate_eps) blocking = true;
+      if (std::abs(cmd.bearing_rate) < p.blocking_rate_eps) blocking = true;
     }
   }
-  // E8 needs the count of unsafe arcs (a crowd's a), so the opinions step after the loop.
-  if (op.enabled && op.coupling == Coupling::pair) step_pair_opinions(s, st, i, unsafe, w, pc);
   if (network && count > 0) {
-    const NetworkOpinion n = network_opinion(s, st, i, unsafe, w, pc);
+    const NetworkOpinion n = network_opinion(op, p.dt, d, i, unsafe);
     opinion = n.z, strength = std::abs(n.z), att = n.attention, steering_bearing = n.bearing;
   }
   // The mode above is judged on the desired heading; the guidance steers from the goal.
@@ -565,10 +617,10 @@ void decide_aircraft(const Scenario& s, const State& st, std::size_t i,
     const double t = opinion == 0.0 ? opinion : batch_tanh_one(op.kz * opinion);  // tanh(+-0) = +-0
     nominal = guided_heading(goal, steering_bearing, t);
   }
-  const FilterResult f = filter_many(std::span<const UnsafeArc>(arcs.data(), unsafe), nominal);
-  c.nominal[i] = nominal, c.opinion[i] = opinion, c.attention[i] = att;
-  c.safe[i] = f.heading, c.infeasible[i] = f.feasible ? 0 : 1;
-  c.mode[i] = !desired_unsafe ? Mode::cruising : blocking ? Mode::blocking : Mode::avoiding;
+  const FilterResult f = filter_many(std::span<const UnsafeArc>(arc_list, unsafe), nominal);
+  d.nominal[i] = nominal, d.opinion_out[i] = opinion, d.attention[i] = att;
+  d.safe[i] = f.heading, d.infeasible[i] = f.feasible ? 0 : 1;
+  d.mode[i] = !desired_unsafe ? Mode::cruising : blocking ? Mode::blocking : Mode::avoiding;
 }
 
 // ---------------------------------------------------------------------------------
@@ -644,14 +696,19 @@ void pairs_decide_fly(const Scenario& s, State& st, StepScratch& w, StepOutput& 
     const std::size_t cc = static_cast<std::size_t>(c);
     double closest = w.chunk_min[cc];
     int infeasible = 0;
+    const DecideArrays d = decide_arrays(st, w, out);  // stage 3 resizes nothing
+    const DecideParams params{.opinion = s.opinion,
+                              .dt = s.sim.dt,
+                              .blocking_rate_eps = s.model.blocking_rate_eps};
+    std::vector<UnsafeArc>& arcs = w.chunk_arcs[cc].arcs;
     std::size_t kb = first_pair_of(0, b);
     for_blocks(b, e, kFusedBlock, [&](std::size_t sb, std::size_t se) {
       const std::size_t ke = first_pair_of(kb, se);  // the block's pairs: [kb, ke)
       closest = std::min(closest, chunk_pairs(s, st, w, out, w.pair_blocks[cc], kb, ke, e, n));
       kb = ke;
       for (std::size_t i = sb; i < se; ++i) {
-        decide_aircraft(s, st, i, w.chunk_arcs[cc].arcs, w, out);
-        infeasible += out.commands.infeasible[i];
+        decide_aircraft(params, d, i, arcs);
+        infeasible += d.infeasible[i];
       }
       for_blocks(sb, se, FlightBlock::kAircraft, [&](std::size_t fb, std::size_t fe) {
         integrate_block(f, st, w, out.commands, w.flight_blocks[cc], fb, fe);
