@@ -9,6 +9,7 @@
 #if defined(__x86_64__)
 #include "cpu_lanes.h"
 #include "flight_avx.h"
+#include "lanes_with_redo.h"
 #endif
 
 namespace sidestep {
@@ -62,18 +63,14 @@ void turn_block(const Flight& f, const double* safe, const double* noise,
                 const std::uint8_t* arrived, double* heading, std::size_t n) {
   std::size_t done = 0;
 #if defined(__x86_64__)
-  if (cpu_runs_avx()) {
-    constexpr std::size_t kPiece = 256;  // aircraft per call: its list of lanes to redo
-    std::uint32_t redo[kPiece];
-    while (n - done >= 4) {
-      std::size_t redo_count = 0;
-      const std::size_t did = avx::turn(f, safe + done, noise + done, arrived + done, heading + done,
-                                        std::min(kPiece, n - done), redo, redo_count);
-      for (std::size_t r = 0; r < redo_count; ++r)  // they kept their heading: the scalar code
-        turn_scalar(f, safe + done, noise + done, arrived + done, heading + done, redo[r], redo[r] + 1);
-      done += did;
-    }
-  }
+  if (cpu_runs_avx())
+    done = lanes_with_redo(
+        n,
+        [&](std::size_t b, std::size_t count, std::uint32_t* redo, std::size_t& redo_count) {
+          return avx::turn(f, safe + b, noise + b, arrived + b, heading + b, count, redo, redo_count);
+        },
+        // the lanes it left kept their heading: the scalar code
+        [&](std::size_t q) { turn_scalar(f, safe, noise, arrived, heading, q, q + 1); });
 #endif
   turn_scalar(f, safe, noise, arrived, heading, done, n);
 }
