@@ -22,11 +22,14 @@ constexpr const char* kHelp = R"(usage: sidestep bench [--aircraft N] [--steps S
 Time S steps (after one warm-up step) of N aircraft in a dense random crowd (one
 aircraft per 100 m^2, starts and targets 3 m apart, the default sensing radius),
 or of the given scenario file, and print:
-  RATE aircraft-steps/s, ns per aircraft-step, and peak memory (getrusage).
+  RATE aircraft-steps/s, ns per aircraft-step, the broad phase's rebuilds among
+  the timed steps, and peak memory (getrusage).
 
 options:
   --aircraft N   crowd size (default 10000; ignored with a SCENARIO)
-  --steps S      steps to time (default 200)
+  --steps S      steps to time (default 480: the crowd rebuilds its broad phase
+                 about every 240 steps, and a run that times none of them
+                 understates the cost; docs/scaling.md, "Verlet skin")
   --threads T    threads to step on (default 1)
   --seed N       crowd layout seed (default 1)
   --shuffle      list the aircraft in a fixed random order first, as a file may;
@@ -56,7 +59,7 @@ int bench_command(const Args& args) {
     if (opt.positionals().size() > 1)
       throw UsageError{"expected at most one scenario file (sidestep bench --help)"};
     const long long count = opt.integer("--aircraft", 2).value_or(10000);
-    const long long steps = opt.integer("--steps", 1).value_or(200);
+    const long long steps = opt.integer("--steps", 1).value_or(480);
     const long long threads = opt.integer("--threads", 1).value_or(1);
     const long long seed = opt.integer("--seed", 0).value_or(1);
     if (count > 10'000'000) throw UsageError{"--aircraft: at most 10000000"};
@@ -81,8 +84,12 @@ int bench_command(const Args& args) {
     StepWork work(static_cast<int>(threads), order.file);
     fix_aircraft(s, work);
     step(s, st, work);  // warm-up: builds the broad phase and sizes the scratch
+    long long rebuilds = 0;
     const auto t0 = std::chrono::steady_clock::now();
-    for (long long k = 0; k < steps; ++k) step(s, st, work);
+    for (long long k = 0; k < steps; ++k) {
+      step(s, st, work);
+      rebuilds += work.output.rebuilt ? 1 : 0;
+    }
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
     const double n = static_cast<double>(st.x.size());
@@ -95,6 +102,7 @@ int bench_command(const Args& args) {
     std::printf("%.1f ns per aircraft-step\n", 1e9 * seconds / aircraft_steps);
     std::printf("%zu pairs at the end (%.2f per aircraft), %d infeasible\n", st.pairs.size(),
                 static_cast<double>(st.pairs.size()) / n, work.output.infeasible_count);
+    std::printf("%lld broad-phase rebuilds in the timed steps\n", rebuilds);
     std::printf("peak memory %.1f MB (getrusage), %.0f bytes per aircraft above the %.1f MB "
                 "at start\n", peak, (peak - base_mb) * 1024.0 * 1024.0 / n, base_mb);
     return 0;

@@ -51,7 +51,7 @@ BroadPhase& BroadPhase::operator=(BroadPhase&&) noexcept = default;
 void BroadPhase::reset(double radius) {
   trees_ = std::make_unique<Trees>();
   radius_ = radius;
-  skin_ = 0.25 * radius;  // rebuild after an aircraft moved radius / 8 (measured, docs/scaling.md)
+  skin_ = kSkinPerRadius * radius;
   tile_ = 4.0 * (radius_ + skin_);
   tile_keys_.clear(), tile_start_.assign(1, 0), tile_slot_.clear(), free_slots_.clear();
   members_.clear(), member_proxy_.clear();

@@ -40,6 +40,10 @@ class BroadPhase {
   // How many times the candidates were rebuilt from the tree (for tests and tuning).
   long rebuilds() const { return rebuilds_; }
 
+  // The Verlet skin, m per m of radius: candidates within radius + skin, rebuilt once an
+  // aircraft has moved half the skin (measured, docs/scaling.md, "Verlet skin").
+  static constexpr double kSkinPerRadius = 0.25;
+
  private:
   struct Trees;  // the tiles' b2DynamicTrees (Box2D types stay in the .cpp)
   void reset(double radius);

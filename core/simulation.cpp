@@ -83,28 +83,32 @@ bool all_finite(const std::vector<double>& v) {
   return zero == 0.0;
 }
 
-// Fills w.found. With an infinite sensing radius the pairs of aircraft at finite
-// positions depend only on who has arrived, so they are found again only when that
-// changes.
-void find_interacting(const Scenario& s, const State& st, StepScratch& w) {
+// Fills w.found; returns whether the broad phase rebuilt its candidates. With an
+// infinite sensing radius the pairs of aircraft at finite positions depend only on who
+// has arrived, so they are found again only when that changes.
+bool find_interacting(const Scenario& s, const State& st, StepScratch& w) {
   if (!std::isinf(s.model.sensing_radius)) {
+    const long rebuilds = w.broad_phase.rebuilds();
     w.broad_phase.find_chunks(st, s.model.sensing_radius, w.pool.get(), w.found);
-    return;
+    return w.broad_phase.rebuilds() != rebuilds;
   }
   const bool finite = all_finite(st.x) && all_finite(st.y);
   const std::size_t n = st.x.size();
   if (finite && w.pairs_arrived == st.arrived && !w.found.begin.empty() &&
       w.found.begin.back() == n)
-    return;
+    return false;
   find_pairs(s, st, w.pairs);
   if (finite) w.pairs_arrived = st.arrived;
   else w.pairs_arrived.clear();
   split_pairs(w.pairs, n, chunk_count(w.pool.get(), n, kAircraftGrain), w.found);
+  return false;
 }
 
-void pair_up(const Scenario& s, const State& st, StepScratch& w) {
-  find_interacting(s, st, w);
+// Returns whether the broad phase rebuilt its candidates.
+bool pair_up(const Scenario& s, const State& st, StepScratch& w) {
+  const bool rebuilt = find_interacting(s, st, w);
   index_pairs(w.found, w.pair_offsets, w.pair_index, w.pair_update, w.pool.get());
+  return rebuilt;
 }
 
 // The per-aircraft opinions exist with network coupling only (it may change between
@@ -748,7 +752,7 @@ void fix_aircraft(const Scenario& s, StepWork& work) {
 void step(const Scenario& s, State& st, StepWork& work) {
   StepScratch& w = *work.scratch;
   StepOutput& out = work.output;
-  pair_up(s, st, w);                // 1. this step's pairs, and their index
+  out.rebuilt = pair_up(s, st, w);  // 1. this step's pairs, and their index
   size_opinions(s, st);
   size_arrays(s, st, w, out);
   desired_headings(s, st, w, out);  // 2. per aircraft: theta*

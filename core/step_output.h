@@ -55,6 +55,7 @@ struct StepOutput {
   PairCommands pair;
   double min_distance = kInf;  // m, the closest pair at the start of the step
   int infeasible_count = 0;    // aircraft whose arcs covered the circle this step
+  bool rebuilt = false;        // the broad phase rebuilt its candidates (core/broad_phase.h)
 };
 
 }  // namespace sidestep

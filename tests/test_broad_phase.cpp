@@ -1,6 +1,8 @@
 // The Box2D broad phase finds exactly the all-pairs search's pairs, step after step.
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "core/broad_phase.h"
 #include "core/encounters.h"
 #include "core/generators.h"
@@ -76,13 +78,13 @@ TEST(BroadPhase, PairsAtExactlyTheRadiusCount) {
   EXPECT_EQ(pairs, (std::vector<AircraftPair>{{0, 1}, {1, 2}}));
 }
 
-// The candidates are the pairs within radius + skin (skin = radius / 4) at the last
+// The candidates are the pairs within radius + skin (BroadPhase::kSkinPerRadius) at the last
 // rebuild, and the next comes once an aircraft has moved half the skin: two aircraft
 // flying head-on at each other from just inside radius + skin close by almost the whole
 // skin before it, and must be found as a pair once within the radius. From just outside
 // it they never come within it. Checked against the all-pairs search all the way.
 TEST(BroadPhase, CandidatesReachTheWholeSkin) {
-  const double radius = 4.0, skin = radius / 4.0;  // m
+  const double radius = 4.0, skin = BroadPhase::kSkinPerRadius * radius;  // m
   for (const double start : {radius + 0.99 * skin, radius + 1.01 * skin}) {
     Scenario s = default_scenario();
     s.model.sensing_radius = radius;
@@ -105,6 +107,36 @@ TEST(BroadPhase, CandidatesReachTheWholeSkin) {
     }
     EXPECT_EQ(bp.rebuilds(), 1) << "from " << start << " m";  // the first only
     EXPECT_EQ(met, start < radius + skin) << "from " << start << " m";
+  }
+}
+
+// The step reports its broad phase's rebuilds: the first step builds the candidates, and
+// the next rebuild comes once some aircraft has moved half the skin, no sooner (at most
+// speed dt per step), and at the latest a step after the fastest one could have. With an
+// infinite sensing radius there is no broad phase to rebuild.
+TEST(BroadPhase, StepReportsRebuildsAtTheSkinsPace) {
+  Scenario s = benchmark_crowd(500, 4);
+  const double speed = aircraft_speed(s, 0), dt = s.sim.dt;  // m/s, s: all fly at one speed
+  const double half_skin = 0.5 * BroadPhase::kSkinPerRadius * s.model.sensing_radius;  // m
+  const long fewest = static_cast<long>(std::floor(half_skin / (speed * dt)));  // steps apart
+  State st = initial_state(s);
+  StepWork work;
+  std::vector<long> rebuilt_at;
+  for (long k = 0; k < 3 * fewest; ++k) {
+    step(s, st, work);
+    if (work.output.rebuilt) rebuilt_at.push_back(k);
+  }
+  ASSERT_GE(rebuilt_at.size(), 3u);
+  EXPECT_EQ(rebuilt_at.front(), 0);
+  for (std::size_t r = 1; r < rebuilt_at.size(); ++r) {
+    EXPECT_GE(rebuilt_at[r] - rebuilt_at[r - 1], fewest) << "rebuild " << r;
+    EXPECT_LE(rebuilt_at[r] - rebuilt_at[r - 1], fewest + 2) << "rebuild " << r;
+  }
+  s.model.sensing_radius = kInf;
+  StepWork all_pairs;
+  for (int k = 0; k < 3; ++k) {
+    step(s, st, all_pairs);
+    EXPECT_FALSE(all_pairs.output.rebuilt);
   }
 }
 

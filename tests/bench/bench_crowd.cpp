@@ -30,8 +30,10 @@ void BM_CrowdStep(benchmark::State& bench) {
   sidestep::StepWork work(threads, order.file);
   sidestep::fix_aircraft(s, work);
   for (int k = 0; k < 5; ++k) sidestep::step(s, st, work);  // build the tree, size the scratch
+  std::int64_t rebuilds = 0;
   for (auto _ : bench) {
     sidestep::step(s, st, work);
+    rebuilds += work.output.rebuilt ? 1 : 0;
     benchmark::DoNotOptimize(st.x.data());
   }
   const double aircraft_steps = static_cast<double>(bench.iterations()) * count;
@@ -40,12 +42,15 @@ void BM_CrowdStep(benchmark::State& bench) {
       benchmark::Counter(aircraft_steps, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
   bench.counters["pairs_per_aircraft"] = static_cast<double>(st.pairs.size()) / count;
   bench.counters["threads"] = threads;
+  bench.counters["rebuilds"] = static_cast<double>(rebuilds);  // of the broad phase, timed
 }
 // A fixed number of steps per size, the same on one and two threads: the crowd's pairs grow
 // as it flies (100k: 0.51 per aircraft at step 200, 0.55 at step 600), so a count chosen by
 // time would time later, dearer steps on two threads and understate their speed-up.
-// 2 million aircraft-steps, at least 200 steps (as `sidestep bench`).
-std::int64_t crowd_steps(int aircraft) { return std::max<std::int64_t>(200, 2'000'000 / aircraft); }
+// 2 million aircraft-steps, at least 480 steps (as `sidestep bench`): the broad phase
+// rebuilds about every 240 steps, so that the steps timed hold two rebuilds, as many as
+// their share (the counter `rebuilds` says how many).
+std::int64_t crowd_steps(int aircraft) { return std::max<std::int64_t>(480, 2'000'000 / aircraft); }
 
 void register_crowd_steps(int aircraft, int random_order) {
   benchmark::RegisterBenchmark("BM_CrowdStep", BM_CrowdStep)
@@ -92,10 +97,11 @@ void BM_ConflictStep(benchmark::State& bench) {
   sidestep::StepWork work(1);
   sidestep::fix_aircraft(s, work);  // as SteppedRun steps it
   while (st.time < c.dense_at) sidestep::step(s, st, work);
-  std::int64_t infeasible = 0;
+  std::int64_t infeasible = 0, rebuilds = 0;
   for (auto _ : bench) {
     sidestep::step(s, st, work);
     infeasible += work.output.infeasible_count;
+    rebuilds += work.output.rebuilt ? 1 : 0;
     benchmark::DoNotOptimize(st.x.data());
   }
   const double n = static_cast<double>(s.aircraft.size());
@@ -105,6 +111,7 @@ void BM_ConflictStep(benchmark::State& bench) {
       benchmark::Counter(aircraft_steps, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
   bench.counters["pairs_per_aircraft"] = static_cast<double>(st.pairs.size()) / n;
   bench.counters["infeasible_share"] = static_cast<double>(infeasible) / aircraft_steps;
+  bench.counters["rebuilds"] = static_cast<double>(rebuilds);  // of the broad phase, timed
 }
 BENCHMARK(BM_ConflictStep)
     ->DenseRange(0, 1)
