@@ -41,8 +41,8 @@ class BroadPhase {
   long rebuilds() const { return rebuilds_; }
 
   // The Verlet skin, m per m of radius: candidates within radius + skin, rebuilt once an
-  // aircraft has moved half the skin (measured, docs/scaling.md, "Verlet skin").
-  static constexpr double kSkinPerRadius = 0.25;
+  // aircraft has moved half the skin (docs/scaling.md, "The Verlet skin retuned").
+  static constexpr double kSkinPerRadius = 0.75;
 
  private:
   struct Trees;  // the tiles' b2DynamicTrees (Box2D types stay in the .cpp)
