@@ -11,7 +11,10 @@ difference by N S aircraft-steps, so the setup (generating the crowd, the first 
 phase) drops out. Printed per aircraft-step: instructions, data reads and writes, and
 the misses of a simulated first-level data cache (48 KiB, 12-way) and last-level cache
 (--ll-mib MiB, 16-way; 32 MiB is the L3 of docs/scaling.md's machine). A last-level
-miss is a 64-byte line from memory. Needs valgrind (Debian package `valgrind`); one run
+miss is a 64-byte line from memory. The benchmark crowd's broad phase rebuilds about
+every 240 steps (`sidestep bench` prints how many fell in), so with the default S = 40 the
+figures are those of the steps between rebuilds; S = 240 takes their share in too, at six
+times the run time. Needs valgrind (Debian package `valgrind`); one run
 of 10,000 aircraft for 40 and 80 steps takes about a minute, a million for 5 and 10
 about three.
 """
