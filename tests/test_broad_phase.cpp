@@ -111,9 +111,10 @@ TEST(BroadPhase, CandidatesReachTheWholeSkin) {
 }
 
 // The step reports its broad phase's rebuilds: the first step builds the candidates, and
-// the next rebuild comes once some aircraft has moved half the skin, no sooner (at most
-// speed dt per step), and at the latest a step after the fastest one could have. With an
-// infinite sensing radius there is no broad phase to rebuild.
+// the next rebuild comes once some aircraft has moved half the skin: no sooner than the
+// fastest could have (at most speed dt per step), and at most two steps later (most of
+// the crowd flies straight). With an infinite sensing radius there is no broad phase to
+// rebuild.
 TEST(BroadPhase, StepReportsRebuildsAtTheSkinsPace) {
   Scenario s = benchmark_crowd(500, 4);
   const double speed = aircraft_speed(s, 0), dt = s.sim.dt;  // m/s, s: all fly at one speed
