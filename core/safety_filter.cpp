@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
+#include <vector>
 
 namespace sidestep {
 
@@ -28,34 +30,60 @@ static bool inside_any(std::span<const UnsafeArc> arcs, double theta) {
                      [theta](const UnsafeArc& a) { return inside(a, theta); });
 }
 
-// Least normalised CBF margin over all arcs: cos(Delta_k) - cos(theta - beta_k).
-static double least_margin(std::span<const UnsafeArc> arcs, double theta) {
-  double m = 2.0;
-  for (const UnsafeArc& a : arcs)
-    m = std::min(m, batch_cos_one(a.half_width) - batch_cos_one(theta - a.bearing));
+// A threat's barrier a step ahead as a function of the heading, h - amplitude
+// cos(theta - bearing) in m^2, read off its arc: the least-violating heading's terms.
+struct BarrierAhead {
+  double bearing = 0.0;    // rad
+  double h = 0.0;          // m^2, E4 now
+  double amplitude = 0.0;  // m^2, 2 tau v d
+};
+
+// E6 solved for d: alpha d^2 - 4 v cos(Delta) d - alpha r^2 = 0, its positive root. An
+// arc that E6's clamp made the whole circle (the threat nearer than the root at
+// cos(Delta) = -1) reads as that root: its h a little less negative than the truth.
+static BarrierAhead barrier_ahead(const UnsafeArc& arc, const Lookahead& ahead) {
+  const double c = batch_cos_one(arc.half_width), v = ahead.speed, a = ahead.alpha;
+  const double r = ahead.radius;
+  const double d = (2.0 * v * c + std::sqrt(4.0 * v * v * c * c + a * a * r * r)) / a;
+  return {arc.bearing, d * d - r * r, 2.0 * ahead.horizon * v * d};
+}
+
+// The least barrier a step ahead over the threats, heading theta (m^2).
+static double least_ahead(std::span<const BarrierAhead> threats, double theta) {
+  double m = std::numeric_limits<double>::infinity();
+  for (const BarrierAhead& t : threats)
+    m = std::min(m, t.h - t.amplitude * batch_cos_one(theta - t.bearing));
   return m;
 }
 
-// The maximum of the least margin (a minimum of sinusoids, 1-D) lies where one
-// margin peaks (theta = bearing + pi, straight away from that threat) or where two
-// margins cross: cos(theta - b_a) - cos(theta - b_b) = cos(D_a) - cos(D_b), which is
-// R cos(theta - psi) = C with (R cos psi, R sin psi) = (cos b_a - cos b_b, sin b_a - sin b_b).
-// Checking those O(k^2) candidates is exact (up to rounding) and needs no grid.
-static double least_violating(std::span<const UnsafeArc> arcs, double theta_nom) {
-  double best = theta_nom, best_m = least_margin(arcs, theta_nom);
+// The maximum of the least barrier (a minimum of sinusoids, 1-D) lies where one of
+// them peaks (theta = bearing + pi, straight away from that threat) or where two
+// cross: A_a cos(theta - b_a) - A_b cos(theta - b_b) = h_a - h_b, which is
+// R cos(theta - psi) = h_a - h_b with (R cos psi, R sin psi) = (A_a cos b_a - A_b cos b_b,
+// A_a sin b_a - A_b sin b_b). Checking those O(k^2) candidates is exact (up to
+// rounding) and needs no grid.
+static double least_violating(std::span<const UnsafeArc> arcs, double theta_nom,
+                              const Lookahead& ahead) {
+  constexpr std::size_t kOnStack = 16;  // a covered circle rarely has more threats
+  BarrierAhead on_stack[kOnStack];
+  std::vector<BarrierAhead> on_heap(arcs.size() > kOnStack ? arcs.size() : 0);
+  const std::span<BarrierAhead> threats(arcs.size() > kOnStack ? on_heap.data() : on_stack,
+                                        arcs.size());
+  for (std::size_t k = 0; k < arcs.size(); ++k) threats[k] = barrier_ahead(arcs[k], ahead);
+  double best = theta_nom, best_m = least_ahead(threats, theta_nom);
   auto consider = [&](double th) {
-    const double m = least_margin(arcs, th);
+    const double m = least_ahead(threats, th);
     if (m > best_m) best_m = m, best = th;
   };
-  for (std::size_t a = 0; a < arcs.size(); ++a) {
-    consider(arcs[a].bearing + kPi);
-    const SinCos ua = batch_sincos_one(arcs[a].bearing);
-    const double cos_half_a = batch_cos_one(arcs[a].half_width);
-    for (std::size_t b = a + 1; b < arcs.size(); ++b) {
-      const SinCos ub = batch_sincos_one(arcs[b].bearing);
-      const double px = ua.cos - ub.cos, py = ua.sin - ub.sin;
+  for (std::size_t a = 0; a < threats.size(); ++a) {
+    consider(threats[a].bearing + kPi);
+    const SinCos ua = batch_sincos_one(threats[a].bearing);
+    for (std::size_t b = a + 1; b < threats.size(); ++b) {
+      const SinCos ub = batch_sincos_one(threats[b].bearing);
+      const double aa = threats[a].amplitude, ab = threats[b].amplitude;
+      const double px = aa * ua.cos - ab * ub.cos, py = aa * ua.sin - ab * ub.sin;
       const double r = std::hypot(px, py);
-      const double c = cos_half_a - batch_cos_one(arcs[b].half_width);
+      const double c = threats[a].h - threats[b].h;
       if (r <= 0.0 || std::abs(c) > r) continue;
       const double psi = batch_atan2_one(py, px), off = batch_acos_one(c / r);
       consider(psi + off), consider(psi - off);
@@ -64,7 +92,8 @@ static double least_violating(std::span<const UnsafeArc> arcs, double theta_nom)
   return wrap(best);
 }
 
-FilterResult filter_union(std::span<const UnsafeArc> arcs, double theta_nom) {
+FilterResult filter_union(std::span<const UnsafeArc> arcs, double theta_nom,
+                          const Lookahead& ahead) {
   if (!inside_any(arcs, theta_nom)) return {theta_nom, false, true};
   // The nearest safe heading is an arc end that no other arc covers. An end is not
   // tested against its own arc: rounding in wrap() can put it a hair inside. Whether
@@ -86,7 +115,7 @@ FilterResult filter_union(std::span<const UnsafeArc> arcs, double theta_nom) {
       if (!covered) found = true, best = c, best_dist = dist, best_signed = signed_dist;
     }
   }
-  if (!found) return {least_violating(arcs, theta_nom), true, false};
+  if (!found) return {least_violating(arcs, theta_nom, ahead), true, false};
   return {best, true, true};
 }
 

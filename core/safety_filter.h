@@ -57,6 +57,16 @@ inline double filter_one(const UnsafeArc& arc, double theta_nom) {
   return e >= 0.0 ? wrap(arc.bearing + arc.half_width) : wrap(arc.bearing - arc.half_width);
 }
 
+// What the least-violating heading needs to read each threat's barrier off its arc: E6's
+// cos(Delta) = alpha h / (4 v d) with h = d^2 - r^2 gives the distance d back, so the arcs
+// alone carry it. horizon: how far ahead the barriers are judged, the step.
+struct Lookahead {
+  double alpha = 1.0;     // 1/s, the CBF gain the arcs were made with (model.cbf_alpha)
+  double speed = 1.0;     // m/s, the aircraft's own, the v of its arcs
+  double radius = 1.0;    // m, r of E4
+  double horizon = 0.01;  // s, tau (sim.dt)
+};
+
 struct FilterResult {
   double heading = 0.0;   // rad, the safe heading
   bool active = false;    // the nominal heading was unsafe and was changed
@@ -65,13 +75,17 @@ struct FilterResult {
 
 // The nearest heading to theta_nom outside the union of the open arcs: theta_nom
 // without arcs, filter_one with one. Ties between two equally near candidates go to
-// the counter-clockwise one. If the arcs cover the circle, returns the heading that
-// maximises the least normalised margin min_k cos(Delta_k) - cos(theta - bearing_k)
-// (the least-violating heading). Inline for none and one arc (most aircraft of a
-// step); two or more go to filter_union.
-FilterResult filter_union(std::span<const UnsafeArc> arcs, double theta_nom);
-inline FilterResult filter_many(std::span<const UnsafeArc> arcs, double theta_nom) {
-  if (arcs.size() > 1) return filter_union(arcs, theta_nom);
+// the counter-clockwise one. If the arcs cover the circle, returns the least-violating
+// heading: the one whose least barrier a step ahead, min_k h_k - 2 tau v d_k
+// cos(theta - bearing_k) (E4 moved on by the aircraft's own velocity for tau), is
+// largest, so the nearest threats, to which separation is lost, come first. That is E5's
+// margin at the gain 2 / tau instead of alpha, times tau. Inline for none and one arc
+// (most aircraft of a step); two or more go to filter_union.
+FilterResult filter_union(std::span<const UnsafeArc> arcs, double theta_nom,
+                          const Lookahead& ahead);
+inline FilterResult filter_many(std::span<const UnsafeArc> arcs, double theta_nom,
+                                const Lookahead& ahead) {
+  if (arcs.size() > 1) return filter_union(arcs, theta_nom, ahead);
   const double th = arcs.empty() ? theta_nom : filter_one(arcs[0], theta_nom);
   return {th, th != theta_nom, true};
 }

@@ -438,6 +438,7 @@ struct DecideArrays {
   const std::uint8_t* arrived;
   const std::uint8_t* guided;
   const double* bias;
+  const double* speed;    // m/s, each aircraft's
   const double* desired;  // Commands' arrays, desired written by stage 2
   double* nominal;
   double* safe;
@@ -463,6 +464,7 @@ DecideArrays decide_arrays(const State& st, StepScratch& w, StepOutput& out) {
           .arrived = st.arrived.data(),
           .guided = w.guided.data(),
           .bias = w.bias.data(),
+          .speed = w.speed.data(),
           .desired = c.desired.data(),
           .nominal = c.nominal.data(),
           .safe = c.safe.data(),
@@ -535,6 +537,8 @@ struct DecideParams {
   OpinionParams opinion;
   double dt = 0.0;                 // s
   double blocking_rate_eps = 0.0;  // rad/s, Def. 1's still line of sight
+  double cbf_alpha = 0.0;          // 1/s
+  double radius = 0.0;             // m
 };
 
 // With pair coupling and several pairs, the pair with the strongest opinion
@@ -621,7 +625,8 @@ void decide_aircraft(const DecideParams& p, const DecideArrays& d, std::size_t i
     const double t = opinion == 0.0 ? opinion : batch_tanh_one(op.kz * opinion);  // tanh(+-0) = +-0
     nominal = guided_heading(goal, steering_bearing, t);
   }
-  const FilterResult f = filter_many(std::span<const UnsafeArc>(arc_list, unsafe), nominal);
+  const Lookahead ahead{.alpha = p.cbf_alpha, .speed = d.speed[i], .radius = p.radius, .horizon = p.dt};
+  const FilterResult f = filter_many(std::span<const UnsafeArc>(arc_list, unsafe), nominal, ahead);
   d.nominal[i] = nominal, d.opinion_out[i] = opinion, d.attention[i] = att;
   d.safe[i] = f.heading, d.infeasible[i] = f.feasible ? 0 : 1;
   d.mode[i] = !desired_unsafe ? Mode::cruising : blocking ? Mode::blocking : Mode::avoiding;
@@ -703,7 +708,9 @@ void pairs_decide_fly(const Scenario& s, State& st, StepScratch& w, StepOutput& 
     const DecideArrays d = decide_arrays(st, w, out);  // stage 3 resizes nothing
     const DecideParams params{.opinion = s.opinion,
                               .dt = s.sim.dt,
-                              .blocking_rate_eps = s.model.blocking_rate_eps};
+                              .blocking_rate_eps = s.model.blocking_rate_eps,
+                              .cbf_alpha = s.model.cbf_alpha,
+                              .radius = s.model.radius};
     std::vector<UnsafeArc>& arcs = w.chunk_arcs[cc].arcs;
     std::size_t kb = first_pair_of(0, b);
     for_blocks(b, e, kFusedBlock, [&](std::size_t sb, std::size_t se) {
