@@ -30,66 +30,94 @@ static bool inside_any(std::span<const UnsafeArc> arcs, double theta) {
                      [theta](const UnsafeArc& a) { return inside(a, theta); });
 }
 
-// A threat's barrier a step ahead as a function of the heading, h - amplitude
-// cos(theta - bearing) in m^2, read off its arc: the least-violating heading's terms.
-struct BarrierAhead {
-  double bearing = 0.0;    // rad
-  double h = 0.0;          // m^2, E4 now
-  double amplitude = 0.0;  // m^2, 2 tau v d
+// A threat's margin as a function of the heading, offset - amplitude cos(theta - bearing):
+// the least-violating heading's terms.
+struct Sinusoid {
+  double bearing = 0.0;  // rad
+  double offset = 0.0;
+  double amplitude = 0.0;
 };
 
+// The barrier a step ahead, in m^2: offset h = d^2 - r^2 (E4 now), amplitude 2 tau v d.
 // E6 solved for d: alpha d^2 - 4 v cos(Delta) d - alpha r^2 = 0, its positive root. An
 // arc that E6's clamp made the whole circle (the threat nearer than the root at
 // cos(Delta) = -1) reads as that root: its h a little less negative than the truth.
-static BarrierAhead barrier_ahead(const UnsafeArc& arc, const Lookahead& ahead) {
+static Sinusoid barrier_ahead(const UnsafeArc& arc, const Lookahead& ahead) {
   const double c = batch_cos_one(arc.half_width), v = ahead.speed, a = ahead.alpha;
   const double r = ahead.radius;
   const double d = (2.0 * v * c + std::sqrt(4.0 * v * v * c * c + a * a * r * r)) / a;
   return {arc.bearing, d * d - r * r, 2.0 * ahead.horizon * v * d};
 }
 
-// The least barrier a step ahead over the threats, heading theta (m^2).
-static double least_ahead(std::span<const BarrierAhead> threats, double theta) {
+// The normalised CBF margin of E5, g / (2 v d) = cos(Delta) - cos(theta - bearing).
+static Sinusoid normalised_margin(const UnsafeArc& arc) {
+  return {arc.bearing, batch_cos_one(arc.half_width), 1.0};
+}
+
+static double least_of(std::span<const Sinusoid> terms, double theta) {
   double m = std::numeric_limits<double>::infinity();
-  for (const BarrierAhead& t : threats)
-    m = std::min(m, t.h - t.amplitude * batch_cos_one(theta - t.bearing));
+  for (const Sinusoid& t : terms) m = std::min(m, t.offset - t.amplitude * batch_cos_one(theta - t.bearing));
   return m;
 }
 
-// The maximum of the least barrier (a minimum of sinusoids, 1-D) lies where one of
-// them peaks (theta = bearing + pi, straight away from that threat) or where two
-// cross: A_a cos(theta - b_a) - A_b cos(theta - b_b) = h_a - h_b, which is
-// R cos(theta - psi) = h_a - h_b with (R cos psi, R sin psi) = (A_a cos b_a - A_b cos b_b,
-// A_a sin b_a - A_b sin b_b). Checking those O(k^2) candidates is exact (up to
-// rounding) and needs no grid.
-static double least_violating(std::span<const UnsafeArc> arcs, double theta_nom,
-                              const Lookahead& ahead) {
-  constexpr std::size_t kOnStack = 16;  // a covered circle rarely has more threats
-  BarrierAhead on_stack[kOnStack];
-  std::vector<BarrierAhead> on_heap(arcs.size() > kOnStack ? arcs.size() : 0);
-  const std::span<BarrierAhead> threats(arcs.size() > kOnStack ? on_heap.data() : on_stack,
-                                        arcs.size());
-  for (std::size_t k = 0; k < arcs.size(); ++k) threats[k] = barrier_ahead(arcs[k], ahead);
-  double best = theta_nom, best_m = least_ahead(threats, theta_nom);
+// The heading with the largest least term among those `allowed` accepts: theta_nom, the
+// `edges` (accepted as they are) and the headings where the maximum of a minimum of
+// sinusoids lies, where one peaks (theta = bearing + pi, straight away from that threat)
+// or two cross: A_a cos(theta - b_a) - A_b cos(theta - b_b) = o_a - o_b, which is
+// R cos(theta - psi) = o_a - o_b with (R cos psi, R sin psi) = (A_a cos b_a - A_b cos b_b,
+// A_a sin b_a - A_b sin b_b). Exact (up to rounding) over the allowed headings when they
+// are closed intervals whose ends are the edges; no grid.
+template <class Allowed>
+static double max_of_least(std::span<const Sinusoid> terms, double theta_nom,
+                           std::span<const double> edges, const Allowed& allowed) {
+  double best = theta_nom, best_m = allowed(theta_nom) ? least_of(terms, theta_nom) : -kInf;
   auto consider = [&](double th) {
-    const double m = least_ahead(threats, th);
+    const double m = least_of(terms, th);
     if (m > best_m) best_m = m, best = th;
   };
-  for (std::size_t a = 0; a < threats.size(); ++a) {
-    consider(threats[a].bearing + kPi);
-    const SinCos ua = batch_sincos_one(threats[a].bearing);
-    for (std::size_t b = a + 1; b < threats.size(); ++b) {
-      const SinCos ub = batch_sincos_one(threats[b].bearing);
-      const double aa = threats[a].amplitude, ab = threats[b].amplitude;
+  for (double th : edges) consider(th);
+  for (std::size_t a = 0; a < terms.size(); ++a) {
+    if (allowed(terms[a].bearing + kPi)) consider(terms[a].bearing + kPi);
+    const SinCos ua = batch_sincos_one(terms[a].bearing);
+    for (std::size_t b = a + 1; b < terms.size(); ++b) {
+      const SinCos ub = batch_sincos_one(terms[b].bearing);
+      const double aa = terms[a].amplitude, ab = terms[b].amplitude;
       const double px = aa * ua.cos - ab * ub.cos, py = aa * ua.sin - ab * ub.sin;
       const double r = std::hypot(px, py);
-      const double c = threats[a].h - threats[b].h;
+      const double c = terms[a].offset - terms[b].offset;
       if (r <= 0.0 || std::abs(c) > r) continue;
       const double psi = batch_atan2_one(py, px), off = batch_acos_one(c / r);
-      consider(psi + off), consider(psi - off);
+      if (allowed(psi + off)) consider(psi + off);
+      if (allowed(psi - off)) consider(psi - off);
     }
   }
   return wrap(best);
+}
+
+// Where the arcs cover the circle: among the headings that keep every barrier a step
+// ahead at 0 or more (no separation lost at the next step by the aircraft's own motion),
+// the one with the largest least normalised margin; if there are none, the one with the
+// largest least barrier a step ahead, the nearest threats first.
+static double least_violating(std::span<const UnsafeArc> arcs, double theta_nom,
+                              const Lookahead& ahead) {
+  std::vector<Sinusoid> barriers(arcs.size()), margins(arcs.size());
+  std::vector<UnsafeArc> losing;  // per threat, the headings that lose it a step ahead
+  bool lost_anyway = false;       // some threat is lost a step ahead on every heading
+  for (std::size_t k = 0; k < arcs.size(); ++k) {
+    const Sinusoid& b = barriers[k] = barrier_ahead(arcs[k], ahead);
+    margins[k] = normalised_margin(arcs[k]);
+    if (b.offset >= b.amplitude) continue;  // kept on every heading
+    if (b.offset <= -b.amplitude) lost_anyway = true;
+    else losing.push_back({b.bearing, batch_acos_one(b.offset / b.amplitude)});
+  }
+  auto any = [](double) { return true; };
+  if (!lost_anyway && losing.empty()) return max_of_least(margins, theta_nom, {}, any);
+  const std::vector<HeadingInterval> keep = lost_anyway ? std::vector<HeadingInterval>{} : free_headings(losing);
+  if (keep.empty()) return max_of_least(barriers, theta_nom, {}, any);
+  std::vector<double> edges;
+  for (const HeadingInterval& h : keep) edges.push_back(h.from), edges.push_back(h.to);
+  auto kept = [&](double th) { return least_of(barriers, th) >= 0.0; };
+  return max_of_least(margins, theta_nom, edges, kept);
 }
 
 FilterResult filter_union(std::span<const UnsafeArc> arcs, double theta_nom,

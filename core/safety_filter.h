@@ -76,11 +76,13 @@ struct FilterResult {
 // The nearest heading to theta_nom outside the union of the open arcs: theta_nom
 // without arcs, filter_one with one. Ties between two equally near candidates go to
 // the counter-clockwise one. If the arcs cover the circle, returns the least-violating
-// heading: the one whose least barrier a step ahead, min_k h_k - 2 tau v d_k
-// cos(theta - bearing_k) (E4 moved on by the aircraft's own velocity for tau), is
-// largest, so the nearest threats, to which separation is lost, come first. That is E5's
-// margin at the gain 2 / tau instead of alpha, times tau. Inline for none and one arc
-// (most aircraft of a step); two or more go to filter_union.
+// heading. Among the headings that keep every barrier a step ahead, h_k - 2 tau v d_k
+// cos(theta - bearing_k) (E4 moved on by the aircraft's own velocity for tau; E5's
+// margin at the gain 2 / tau, times tau), at 0 or more, it is the one that maximises the
+// least normalised margin min_k cos(Delta_k) - cos(theta - bearing_k); if no heading
+// keeps them all, the one that maximises the least barrier a step ahead, so the threat
+// about to be lost comes first. Inline for none and one arc (most aircraft of a step);
+// two or more go to filter_union.
 FilterResult filter_union(std::span<const UnsafeArc> arcs, double theta_nom,
                           const Lookahead& ahead);
 inline FilterResult filter_many(std::span<const UnsafeArc> arcs, double theta_nom,

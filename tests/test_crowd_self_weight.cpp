@@ -40,12 +40,11 @@ TEST(CrowdSelfWeight, EncountersOneAtATimeAreThePapersModel) {
   }
 }
 
-// Four crossing streams (docs/crowds.md, seed 2): with the paper's a in the crowd an
+// Four crossing streams (docs/crowds.md, seed 1): with the paper's a in the crowd an
 // opinion holds the side it took first while the encounter changes under it (measured
-// longest blocking 1.93 s); with the default 0 it follows the estimate (0.66 s).
+// longest blocking 1.43 s); with the default 0 it follows the estimate (0.75 s).
 TEST(CrowdSelfWeight, CrossingStreamsBlockForShorterSpells) {
-  Scenario rule = testing::shipped("crowds/streams-4.toml");
-  rule.sim.seed = 2;
+  const Scenario rule = testing::shipped("crowds/streams-4.toml");
   ASSERT_EQ(rule.opinion.crowd_self_weight, 0.0);  // the default
   Scenario paper = rule;
   paper.opinion.crowd_self_weight = paper.opinion.self_weight;

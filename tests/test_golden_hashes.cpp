@@ -99,13 +99,10 @@ void expect_pinned(const Case& c) {
 constexpr std::int64_t kWholeRun = INT64_MAX;
 
 // Filter-only pins, shared by every test of the scenario: the estimate, the coupling
-// and the detour act only with opinions on. Every run whose arcs ever cover the circle
-// (the eight and the ring alone, the ring with opinions but without the keep-right rule)
-// was re-pinned 2026-12-25, when the least-violating heading came to judge the barriers a
-// step ahead (docs/model.md, "The least-violating heading, a step ahead").
-constexpr Hashes kEightFilterOnly{0xe7fab78cf4893648ULL, 0x33c91ee4a0d082d2ULL};
+// and the detour act only with opinions on.
+constexpr Hashes kEightFilterOnly{0xf4a1a73fb1014eecULL, 0x09be145760a0895aULL};
 constexpr Hashes kCrowd2000FilterOnly{0x20a55d695813202cULL, 0xe31a2272e5d36ae7ULL};
-constexpr Hashes kRingFilterOnly{0xae43b152e3725150ULL, 0x4c62fb8aaf79601fULL};
+constexpr Hashes kRingFilterOnly{0x3d6c45c186e4e280ULL, 0xd2c278ebd1256af7ULL};
 
 // Whole runs of the shipped two-aircraft encounters and of the eight-aircraft swap
 // (pairs found within a finite sensing radius, several pairs per aircraft).
@@ -146,12 +143,12 @@ Scenario ring_of_16() {
 TEST(GoldenHashes, RingCrowd) {
   Scenario ring = ring_of_16();
   expect_pinned({"ring of 16, sensing radius", ring, 1200,
-                 {0x570ef674aa198794ULL, 0x75e5dcb29866b332ULL},
+                 {0xe45329cfe93c20b6ULL, 0xbecfeda825f0ab49ULL},
                  kRingFilterOnly});
   ring.model.sensing_radius = kInf;
   expect_pinned({"ring of 16, all pairs", ring, 1200,
-                 {0x4dba641f0fad870eULL, 0x555e0e6a953be250ULL},
-                 {0x12aefe2074bc913fULL, 0x7f2b4a7d4d3831d4ULL}});
+                 {0x34d5e2f11fffda82ULL, 0xb7a0dbfb866435a6ULL},
+                 {0x167db751dd615f98ULL, 0x193c73acb8faeaf1ULL}});
 }
 
 // The rotation estimate (docs/model.md, "The estimate") and network coupling,
@@ -162,9 +159,9 @@ TEST(GoldenHashes, RotationEstimateAndNetworkCoupling) {
                  {0xe1f437f7ebe0fb47ULL, 0xe856e31791c8653cULL}, kEightFilterOnly, Estimate::rotation, Coupling::pair});
   expect_pinned({"eight.toml, rotation, network", testing::shipped("eight.toml"), kWholeRun,
                  {0xce09cc9e5818aa2fULL, 0xe856e31791c8653cULL}, kEightFilterOnly, Estimate::rotation, Coupling::network});
-  expect_pinned({"ring of 16, rotation", ring, 1200, {0x2c6a5e7056bec20fULL, 0xe6e9352c9d2501e1ULL},
+  expect_pinned({"ring of 16, rotation", ring, 1200, {0xf891f3984506dca9ULL, 0x019ebc3630da7d0dULL},
                  kRingFilterOnly, Estimate::rotation, Coupling::pair});
-  expect_pinned({"ring of 16, rotation, network", ring, 1200, {0x7ef619cfb2ce03d9ULL, 0xa53784702d5586b2ULL},
+  expect_pinned({"ring of 16, rotation, network", ring, 1200, {0x25bdf1566b7f73b6ULL, 0x8e7ba73f61a8f4f0ULL},
                  kRingFilterOnly, Estimate::rotation, Coupling::network});
 }
 

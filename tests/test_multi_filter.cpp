@@ -1,5 +1,7 @@
 // The exact filter for several threats against brute force over a fine heading grid:
-// the nearest free heading, and where the arcs cover the circle the least-violating one.
+// the nearest free heading, and where the arcs cover the circle the least-violating one
+// (keep every barrier a step ahead if some heading can, with the best normalised margin
+// among those; else the best least barrier a step ahead).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -39,6 +41,13 @@ double least_barrier_ahead(const std::vector<UnsafeArc>& arcs, const std::vector
   return m;
 }
 
+// The least normalised CBF margin, min_k cos(Delta_k) - cos(theta - bearing_k).
+double least_margin(const std::vector<UnsafeArc>& arcs, double th) {
+  double m = INFINITY;
+  for (const UnsafeArc& a : arcs) m = std::min(m, std::cos(a.half_width) - std::cos(th - a.bearing));
+  return m;
+}
+
 // Inside some arc by more than rounding (the filter returns arc ends, which are safe).
 bool covered(const std::vector<UnsafeArc>& arcs, double th) {
   for (const UnsafeArc& a : arcs)
@@ -64,10 +73,13 @@ Lookahead lookahead_for(Random& r, int trial) {
           .horizon = trial % 2 == 0 ? 0.01 : 0.5 + r.uniform()};
 }
 
-// The filter's least-violating heading reaches the grid's best least barrier a step
-// ahead, and is no better than the grid allows (the barrier changes by at most
-// max_k 2 tau v d_k per radian).
-void expect_least_violating(const std::vector<UnsafeArc>& arcs, const Lookahead& ahead,
+// The filter's least-violating heading against the grid: where some grid heading keeps
+// every barrier a step ahead at 0 or more, the heading keeps them too and reaches the
+// best least normalised margin among those grid headings (and no better than the grid
+// allows: the margin changes by at most 1 per radian); where none does, it reaches the
+// grid's best least barrier a step ahead (which changes by at most max_k 2 tau v d_k per
+// radian). Returns which: 0 every grid heading keeps every barrier, 1 some do, 2 none.
+int expect_least_violating(const std::vector<UnsafeArc>& arcs, const Lookahead& ahead,
                             double heading, int trial) {
   std::vector<double> dist;
   double slope = 0.0;  // m^2 per rad
@@ -75,18 +87,30 @@ void expect_least_violating(const std::vector<UnsafeArc>& arcs, const Lookahead&
     dist.push_back(distance_of(a.half_width, ahead));
     slope = std::max(slope, 2.0 * ahead.horizon * ahead.speed * dist.back());
   }
-  double best = -INFINITY;
-  for (int g = 0; g < kGrid; ++g)
-    best = std::max(best, least_barrier_ahead(arcs, dist, ahead, -kPi + g * kStep));
-  const double got = least_barrier_ahead(arcs, dist, ahead, heading);
-  const double rounding = 1e-9 * (1.0 + std::abs(best));
-  EXPECT_GE(got, best - rounding) << "trial " << trial;
-  EXPECT_LE(got, best + slope * kStep + rounding) << "trial " << trial;
+  double best_margin = -INFINITY, best_ahead = -INFINITY, worst_ahead = INFINITY;
+  for (int g = 0; g < kGrid; ++g) {
+    const double th = -kPi + g * kStep, a = least_barrier_ahead(arcs, dist, ahead, th);
+    best_ahead = std::max(best_ahead, a), worst_ahead = std::min(worst_ahead, a);
+    if (a >= 0.0) best_margin = std::max(best_margin, least_margin(arcs, th));
+  }
+  const double ahead_got = least_barrier_ahead(arcs, dist, ahead, heading);
+  const double rounding = 1e-9 * (1.0 + std::abs(best_ahead));
+  if (best_margin > -INFINITY) {
+    EXPECT_GE(ahead_got, -rounding) << "trial " << trial;
+    EXPECT_GE(least_margin(arcs, heading), best_margin - 1e-9) << "trial " << trial;
+    EXPECT_LE(least_margin(arcs, heading), best_margin + kStep + 1e-9) << "trial " << trial;
+    return worst_ahead >= 0.0 ? 0 : 1;
+  }
+  EXPECT_GE(ahead_got, best_ahead - rounding) << "trial " << trial;
+  if (ahead_got < 0.0) {
+    EXPECT_LE(ahead_got, best_ahead + slope * kStep + rounding) << "trial " << trial;
+  }
+  return 2;
 }
 
 TEST(MultiArcFilter, NearestSafeHeadingAgreesWithBruteForce) {
   Random r{stream_key(7, 1)};
-  int feasible = 0, covering = 0;
+  int feasible = 0, covering = 0, tier[3] = {0, 0, 0};
   for (int trial = 0; trial < 2000; ++trial) {
     const int count = 2 + static_cast<int>(r.uniform() * 5);
     const std::vector<UnsafeArc> arcs = random_arcs(r, count, trial % 3 == 0 ? 2.5 : 1.2);
@@ -110,15 +134,17 @@ TEST(MultiArcFilter, NearestSafeHeadingAgreesWithBruteForce) {
       EXPECT_EQ(f.active, f.heading != nominal) << "trial " << trial;
     } else {
       ++covering;  // covered circle (or gaps narrower than the grid)
-      if (!f.feasible) expect_least_violating(arcs, ahead, f.heading, trial);
+      if (!f.feasible) ++tier[expect_least_violating(arcs, ahead, f.heading, trial)];
     }
   }
   EXPECT_GT(feasible, 1000);
   EXPECT_GT(covering, 100);
+  EXPECT_GT(tier[2], 100);  // mostly covered by threats inside the radius
 }
 
 TEST(MultiArcFilter, CoveringSetsTakeTheLeastViolatingHeading) {
   Random r{stream_key(8, 1)};
+  int tier[3] = {0, 0, 0};
   for (int trial = 0; trial < 500; ++trial) {
     // Arcs wider than the gaps between evenly spread bearings always cover the circle.
     const int count = 2 + static_cast<int>(r.uniform() * 4);
@@ -133,27 +159,62 @@ TEST(MultiArcFilter, CoveringSetsTakeTheLeastViolatingHeading) {
     const FilterResult f = filter_many(arcs, nominal, ahead);
     ASSERT_FALSE(f.feasible) << "trial " << trial;
     EXPECT_TRUE(f.active);
-    expect_least_violating(arcs, ahead, f.heading, trial);
+    ++tier[expect_least_violating(arcs, ahead, f.heading, trial)];
   }
+  EXPECT_GT(tier[2], 100);
+}
+
+// Covered circles of threats at real distances, the nearest at the separation's edge
+// and the rest within 1.3 radii: all three cases of the rule, each many times.
+TEST(MultiArcFilter, CoveredCirclesOfThreatsNearTheRadius) {
+  Random r{stream_key(10, 1)};
+  int covered_circles = 0, tier[3] = {0, 0, 0};
+  for (int trial = 0; trial < 600; ++trial) {
+    const Lookahead ahead = lookahead_for(r, trial);
+    const int count = 3 + static_cast<int>(r.uniform() * 4);
+    const double spread = 2.0 * kPi / count, offset = 2.0 * kPi * r.uniform();
+    std::vector<UnsafeArc> arcs;
+    for (int k = 0; k < count; ++k) {
+      const double d = ahead.radius * (k == 0 ? 0.99 + 0.03 * r.uniform() : 1.0 + 0.3 * r.uniform());
+      arcs.push_back(unsafe_arc_from(wrap(offset + k * spread + 0.3 * spread * (r.uniform() - 0.5)), d,
+                                     d * d - ahead.radius * ahead.radius, ahead.speed, ahead.alpha));
+    }
+    const FilterResult f = filter_many(arcs, wrap(2.0 * kPi * r.uniform()), ahead);
+    if (f.feasible) continue;
+    ++covered_circles;
+    ++tier[expect_least_violating(arcs, ahead, f.heading, trial)];
+  }
+  EXPECT_GT(covered_circles, 500);
+  for (int t = 0; t < 3; ++t) EXPECT_GT(tier[t], 30) << "case " << t;
 }
 
 // One threat at the separation's edge and two farther off behind it, whose arcs close
-// the circle: the heading turns straight away from the near one, whose barrier is the
-// one about to be lost, and flies into the far ones' arcs, which have metres to spare.
-// (Judged by the angles alone, as the filter did before 2026-12-25, it flew 1.63 rad
-// from straight away, nearly abeam of the near threat.)
-TEST(MultiArcFilter, CoveredCircleTurnsAwayFromTheNearestThreat) {
+// the circle. 1.0004 m off, the near one is kept a step ahead only by headings at least
+// acos(h / (2 tau v d)) = 1.5308 rad from it: the heading takes that edge, where the
+// normalised margin alone (the rule before 2026-12-25) flew 1.515 rad from it and lost
+// separation. At 0.985 m every heading loses it a step ahead: the heading turns straight
+// away from it, and flies into the far ones' arcs, which have metres to spare.
+TEST(MultiArcFilter, CoveredCircleKeepsTheNearestThreatWhereItCan) {
   const Lookahead ahead{};  // alpha 1 /s, 1 m/s, r 1 m, the step of 0.01 s
   auto arc_at = [&](double bearing, double distance) {
     return unsafe_arc_from(bearing, distance, distance * distance - 1.0, ahead.speed, ahead.alpha);
   };
   for (const double near_bearing : {0.0, 1.0, -2.5}) {
-    const std::vector<UnsafeArc> arcs = {arc_at(near_bearing, 1.005),
-                                         arc_at(wrap(near_bearing + kPi - 0.5), 2.0),
-                                         arc_at(wrap(near_bearing + kPi + 0.5), 2.0)};
-    const FilterResult f = filter_many(arcs, near_bearing, ahead);
-    ASSERT_FALSE(f.feasible);
-    EXPECT_LT(std::abs(wrap(f.heading - (near_bearing + kPi))), 1e-6) << near_bearing;
+    for (const double near : {1.0004, 0.985}) {  // m
+      const std::vector<UnsafeArc> arcs = {arc_at(near_bearing, near),
+                                           arc_at(wrap(near_bearing + kPi - 0.5), 2.0),
+                                           arc_at(wrap(near_bearing + kPi + 0.5), 2.0)};
+      const FilterResult f = filter_many(arcs, near_bearing, ahead);
+      ASSERT_FALSE(f.feasible);
+      const double h = near * near - 1.0, amplitude = 2.0 * ahead.horizon * ahead.speed * near;
+      const double away = std::abs(wrap(f.heading - near_bearing));
+      if (near > 1.0) {
+        EXPECT_NEAR(away, std::acos(h / amplitude), 1e-9) << near_bearing;
+        EXPECT_GE(h - amplitude * std::cos(away), -1e-15) << near_bearing;
+      } else {
+        EXPECT_NEAR(away, kPi, 1e-9) << near_bearing;
+      }
+    }
   }
 }
 
