@@ -42,8 +42,8 @@ struct Sinusoid {
 // E6 solved for d: alpha d^2 - 4 v cos(Delta) d - alpha r^2 = 0, its positive root. An
 // arc that E6's clamp made the whole circle (the threat nearer than the root at
 // cos(Delta) = -1) reads as that root: its h a little less negative than the truth.
-static Sinusoid barrier_ahead(const UnsafeArc& arc, const Lookahead& ahead) {
-  const double c = batch_cos_one(arc.half_width), v = ahead.speed, a = ahead.alpha;
+static Sinusoid barrier_ahead(const UnsafeArc& arc, const Lookahead& ahead, double v) {
+  const double c = batch_cos_one(arc.half_width), a = ahead.alpha;
   const double r = ahead.radius;
   const double d = (2.0 * v * c + std::sqrt(4.0 * v * v * c * c + a * a * r * r)) / a;
   return {arc.bearing, d * d - r * r, 2.0 * ahead.horizon * v * d};
@@ -99,12 +99,12 @@ static double max_of_least(std::span<const Sinusoid> terms, double theta_nom,
 // the one with the largest least normalised margin; if there are none, the one with the
 // largest least barrier a step ahead, the nearest threats first.
 static double least_violating(std::span<const UnsafeArc> arcs, double theta_nom,
-                              const Lookahead& ahead) {
+                              const Lookahead& ahead, double speed) {
   std::vector<Sinusoid> barriers(arcs.size()), margins(arcs.size());
   std::vector<UnsafeArc> losing;  // per threat, the headings that lose it a step ahead
   bool lost_anyway = false;       // some threat is lost a step ahead on every heading
   for (std::size_t k = 0; k < arcs.size(); ++k) {
-    const Sinusoid& b = barriers[k] = barrier_ahead(arcs[k], ahead);
+    const Sinusoid& b = barriers[k] = barrier_ahead(arcs[k], ahead, speed);
     margins[k] = normalised_margin(arcs[k]);
     if (b.offset >= b.amplitude) continue;  // kept on every heading
     if (b.offset <= -b.amplitude) lost_anyway = true;
@@ -121,7 +121,7 @@ static double least_violating(std::span<const UnsafeArc> arcs, double theta_nom,
 }
 
 FilterResult filter_union(std::span<const UnsafeArc> arcs, double theta_nom,
-                          const Lookahead& ahead) {
+                          const Lookahead& ahead, double speed) {
   if (!inside_any(arcs, theta_nom)) return {theta_nom, false, true};
   // The nearest safe heading is an arc end that no other arc covers. An end is not
   // tested against its own arc: rounding in wrap() can put it a hair inside. Whether
@@ -143,7 +143,7 @@ FilterResult filter_union(std::span<const UnsafeArc> arcs, double theta_nom,
       if (!covered) found = true, best = c, best_dist = dist, best_signed = signed_dist;
     }
   }
-  if (!found) return {least_violating(arcs, theta_nom, ahead), true, false};
+  if (!found) return {least_violating(arcs, theta_nom, ahead, speed), true, false};
   return {best, true, true};
 }
 

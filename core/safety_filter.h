@@ -57,12 +57,12 @@ inline double filter_one(const UnsafeArc& arc, double theta_nom) {
   return e >= 0.0 ? wrap(arc.bearing + arc.half_width) : wrap(arc.bearing - arc.half_width);
 }
 
-// What the least-violating heading needs to read each threat's barrier off its arc: E6's
-// cos(Delta) = alpha h / (4 v d) with h = d^2 - r^2 gives the distance d back, so the arcs
-// alone carry it. horizon: how far ahead the barriers are judged, the step.
+// What the least-violating heading needs, besides the aircraft's speed, to read each
+// threat's barrier off its arc: E6's cos(Delta) = alpha h / (4 v d) with h = d^2 - r^2
+// gives the distance d back, so the arcs alone carry it. horizon: how far ahead the
+// barriers are judged, the step.
 struct Lookahead {
   double alpha = 1.0;     // 1/s, the CBF gain the arcs were made with (model.cbf_alpha)
-  double speed = 1.0;     // m/s, the aircraft's own, the v of its arcs
   double radius = 1.0;    // m, r of E4
   double horizon = 0.01;  // s, tau (sim.dt)
 };
@@ -81,15 +81,18 @@ struct FilterResult {
 // margin at the gain 2 / tau, times tau), at 0 or more, it is the one that maximises the
 // least normalised margin min_k cos(Delta_k) - cos(theta - bearing_k); if no heading
 // keeps them all, the one that maximises the least barrier a step ahead, so the threat
-// about to be lost comes first. Inline for none and one arc (most aircraft of a step);
-// two or more go to filter_union.
+// about to be lost comes first. None and one arc (most aircraft of a step) go to the
+// inline filter_few, two or more to filter_union. speed: the aircraft's (m/s), the v its
+// arcs were made with.
 FilterResult filter_union(std::span<const UnsafeArc> arcs, double theta_nom,
-                          const Lookahead& ahead);
-inline FilterResult filter_many(std::span<const UnsafeArc> arcs, double theta_nom,
-                                const Lookahead& ahead) {
-  if (arcs.size() > 1) return filter_union(arcs, theta_nom, ahead);
+                          const Lookahead& ahead, double speed);
+inline FilterResult filter_few(std::span<const UnsafeArc> arcs, double theta_nom) {
   const double th = arcs.empty() ? theta_nom : filter_one(arcs[0], theta_nom);
   return {th, th != theta_nom, true};
+}
+inline FilterResult filter_many(std::span<const UnsafeArc> arcs, double theta_nom,
+                                const Lookahead& ahead, double speed) {
+  return arcs.size() > 1 ? filter_union(arcs, theta_nom, ahead, speed) : filter_few(arcs, theta_nom);
 }
 
 // The headings outside every arc, as closed intervals running counter-clockwise from

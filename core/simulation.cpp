@@ -537,8 +537,7 @@ struct DecideParams {
   OpinionParams opinion;
   double dt = 0.0;                 // s
   double blocking_rate_eps = 0.0;  // rad/s, Def. 1's still line of sight
-  double cbf_alpha = 0.0;          // 1/s
-  double radius = 0.0;             // m
+  Lookahead ahead;                 // the least-violating heading's constants
 };
 
 // With pair coupling and several pairs, the pair with the strongest opinion
@@ -625,8 +624,10 @@ void decide_aircraft(const DecideParams& p, const DecideArrays& d, std::size_t i
     const double t = opinion == 0.0 ? opinion : batch_tanh_one(op.kz * opinion);  // tanh(+-0) = +-0
     nominal = guided_heading(goal, steering_bearing, t);
   }
-  const Lookahead ahead{.alpha = p.cbf_alpha, .speed = d.speed[i], .radius = p.radius, .horizon = p.dt};
-  const FilterResult f = filter_many(std::span<const UnsafeArc>(arc_list, unsafe), nominal, ahead);
+  // filter_many spelled out: the speed is loaded only where two or more arcs may need it.
+  const std::span<const UnsafeArc> unsafe_arcs(arc_list, unsafe);
+  const FilterResult f = unsafe > 1 ? filter_union(unsafe_arcs, nominal, p.ahead, d.speed[i])
+                                    : filter_few(unsafe_arcs, nominal);
   d.nominal[i] = nominal, d.opinion_out[i] = opinion, d.attention[i] = att;
   d.safe[i] = f.heading, d.infeasible[i] = f.feasible ? 0 : 1;
   d.mode[i] = !desired_unsafe ? Mode::cruising : blocking ? Mode::blocking : Mode::avoiding;
@@ -709,8 +710,9 @@ void pairs_decide_fly(const Scenario& s, State& st, StepScratch& w, StepOutput& 
     const DecideParams params{.opinion = s.opinion,
                               .dt = s.sim.dt,
                               .blocking_rate_eps = s.model.blocking_rate_eps,
-                              .cbf_alpha = s.model.cbf_alpha,
-                              .radius = s.model.radius};
+                              .ahead = {.alpha = s.model.cbf_alpha,
+                                        .radius = s.model.radius,
+                                        .horizon = s.sim.dt}};
     std::vector<UnsafeArc>& arcs = w.chunk_arcs[cc].arcs;
     std::size_t kb = first_pair_of(0, b);
     for_blocks(b, e, kFusedBlock, [&](std::size_t sb, std::size_t se) {

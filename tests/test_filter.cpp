@@ -137,7 +137,7 @@ TEST(SafetyFilter, FilterManyWithOneArcIsTheClosedForm) {
   for (int n = 0; n < 1000; ++n) {
     const Case c = random_case(rng, n % 5 == 0);
     const UnsafeArc arc = unsafe_arc(c.pi, c.pj, c.speed, c.radius, c.alpha);
-    const FilterResult f = filter_many(std::span<const UnsafeArc>(&arc, 1), c.theta_nom, Lookahead{});
+    const FilterResult f = filter_many(std::span<const UnsafeArc>(&arc, 1), c.theta_nom, Lookahead{}, c.speed);
     EXPECT_EQ(f.heading, filter_one(arc, c.theta_nom));
     EXPECT_EQ(f.active, inside(arc, c.theta_nom));
   }
@@ -145,7 +145,7 @@ TEST(SafetyFilter, FilterManyWithOneArcIsTheClosedForm) {
 
 TEST(SafetyFilter, FilterManyWithoutArcsKeepsTheNominalHeading) {
   for (double th : {-kPi, -1.0, 0.0, 2.5}) {
-    const FilterResult f = filter_many({}, th, Lookahead{});
+    const FilterResult f = filter_many({}, th, Lookahead{}, 1.0);
     EXPECT_EQ(f.heading, th);
     EXPECT_FALSE(f.active);
     EXPECT_TRUE(f.feasible);

@@ -17,9 +17,18 @@ namespace {
 constexpr int kGrid = 20000;  // headings on the circle, 3.1e-4 rad apart
 constexpr double kStep = 2.0 * kPi / kGrid;
 
+// The filter's constants and the aircraft's speed, as the arcs were made.
+struct FilterSetting {
+  double alpha = 1.0;     // 1/s
+  double speed = 1.0;     // m/s
+  double radius = 1.0;    // m
+  double horizon = 0.01;  // s
+  Lookahead lookahead() const { return {.alpha = alpha, .radius = radius, .horizon = horizon}; }
+};
+
 // The distance (m) at which E6 gives an arc this wide, by bisection on E6 itself
 // (the half-width falls as the distance grows): independent of barrier_ahead's root.
-double distance_of(double half_width, const Lookahead& ahead) {
+double distance_of(double half_width, const FilterSetting& ahead) {
   double near = 1e-9, far = 1e3;  // m
   for (int k = 0; k < 200; ++k) {
     const double d = 0.5 * (near + far);
@@ -32,7 +41,7 @@ double distance_of(double half_width, const Lookahead& ahead) {
 // The least barrier a step ahead, min_k h_k - 2 tau v d_k cos(theta - bearing_k) (m^2),
 // from the threats' distances.
 double least_barrier_ahead(const std::vector<UnsafeArc>& arcs, const std::vector<double>& dist,
-                           const Lookahead& ahead, double th) {
+                           const FilterSetting& ahead, double th) {
   double m = INFINITY;
   for (std::size_t k = 0; k < arcs.size(); ++k) {
     const double h = dist[k] * dist[k] - ahead.radius * ahead.radius;
@@ -68,7 +77,7 @@ std::vector<UnsafeArc> random_arcs(Random& r, int count, double widest) {
 
 // A CBF gain, speed, radius and horizon for trial `trial`: the step's own horizon and a
 // long one, under which the threats' sinusoids cross more often.
-Lookahead lookahead_for(Random& r, int trial) {
+FilterSetting lookahead_for(Random& r, int trial) {
   return {.alpha = 0.5 + 2.0 * r.uniform(), .speed = 0.5 + r.uniform(), .radius = 0.5 + r.uniform(),
           .horizon = trial % 2 == 0 ? 0.01 : 0.5 + r.uniform()};
 }
@@ -79,7 +88,7 @@ Lookahead lookahead_for(Random& r, int trial) {
 // allows: the margin changes by at most 1 per radian); where none does, it reaches the
 // grid's best least barrier a step ahead (which changes by at most max_k 2 tau v d_k per
 // radian). Returns which: 0 every grid heading keeps every barrier, 1 some do, 2 none.
-int expect_least_violating(const std::vector<UnsafeArc>& arcs, const Lookahead& ahead,
+int expect_least_violating(const std::vector<UnsafeArc>& arcs, const FilterSetting& ahead,
                             double heading, int trial) {
   std::vector<double> dist;
   double slope = 0.0;  // m^2 per rad
@@ -115,7 +124,7 @@ TEST(MultiArcFilter, NearestSafeHeadingAgreesWithBruteForce) {
     const int count = 2 + static_cast<int>(r.uniform() * 5);
     const std::vector<UnsafeArc> arcs = random_arcs(r, count, trial % 3 == 0 ? 2.5 : 1.2);
     const double nominal = wrap(2.0 * kPi * r.uniform());
-    const Lookahead ahead = lookahead_for(r, trial);
+    const FilterSetting ahead = lookahead_for(r, trial);
     // Brute force: the nearest grid heading outside every arc.
     double best = -1.0;
     for (int g = 0; g < kGrid; ++g) {
@@ -124,7 +133,7 @@ TEST(MultiArcFilter, NearestSafeHeadingAgreesWithBruteForce) {
       const double d = std::abs(wrap(th - nominal));
       if (best < 0.0 || d < best) best = d;
     }
-    const FilterResult f = filter_many(arcs, nominal, ahead);
+    const FilterResult f = filter_many(arcs, nominal, ahead.lookahead(), ahead.speed);
     if (best >= 0.0) {
       ++feasible;
       ASSERT_TRUE(f.feasible) << "trial " << trial;
@@ -155,8 +164,8 @@ TEST(MultiArcFilter, CoveringSetsTakeTheLeastViolatingHeading) {
       arcs[static_cast<std::size_t>(k)].half_width = std::min(kPi - 1e-6, 0.7 * spread + r.uniform());
     }
     const double nominal = wrap(2.0 * kPi * r.uniform());
-    const Lookahead ahead = lookahead_for(r, trial);
-    const FilterResult f = filter_many(arcs, nominal, ahead);
+    const FilterSetting ahead = lookahead_for(r, trial);
+    const FilterResult f = filter_many(arcs, nominal, ahead.lookahead(), ahead.speed);
     ASSERT_FALSE(f.feasible) << "trial " << trial;
     EXPECT_TRUE(f.active);
     ++tier[expect_least_violating(arcs, ahead, f.heading, trial)];
@@ -170,7 +179,7 @@ TEST(MultiArcFilter, CoveredCirclesOfThreatsNearTheRadius) {
   Random r{stream_key(10, 1)};
   int covered_circles = 0, tier[3] = {0, 0, 0};
   for (int trial = 0; trial < 600; ++trial) {
-    const Lookahead ahead = lookahead_for(r, trial);
+    const FilterSetting ahead = lookahead_for(r, trial);
     const int count = 3 + static_cast<int>(r.uniform() * 4);
     const double spread = 2.0 * kPi / count, offset = 2.0 * kPi * r.uniform();
     std::vector<UnsafeArc> arcs;
@@ -179,7 +188,7 @@ TEST(MultiArcFilter, CoveredCirclesOfThreatsNearTheRadius) {
       arcs.push_back(unsafe_arc_from(wrap(offset + k * spread + 0.3 * spread * (r.uniform() - 0.5)), d,
                                      d * d - ahead.radius * ahead.radius, ahead.speed, ahead.alpha));
     }
-    const FilterResult f = filter_many(arcs, wrap(2.0 * kPi * r.uniform()), ahead);
+    const FilterResult f = filter_many(arcs, wrap(2.0 * kPi * r.uniform()), ahead.lookahead(), ahead.speed);
     if (f.feasible) continue;
     ++covered_circles;
     ++tier[expect_least_violating(arcs, ahead, f.heading, trial)];
@@ -195,7 +204,7 @@ TEST(MultiArcFilter, CoveredCirclesOfThreatsNearTheRadius) {
 // separation. At 0.985 m every heading loses it a step ahead: the heading turns straight
 // away from it, and flies into the far ones' arcs, which have metres to spare.
 TEST(MultiArcFilter, CoveredCircleKeepsTheNearestThreatWhereItCan) {
-  const Lookahead ahead{};  // alpha 1 /s, 1 m/s, r 1 m, the step of 0.01 s
+  const FilterSetting ahead{};  // alpha 1 /s, 1 m/s, r 1 m, the step of 0.01 s
   auto arc_at = [&](double bearing, double distance) {
     return unsafe_arc_from(bearing, distance, distance * distance - 1.0, ahead.speed, ahead.alpha);
   };
@@ -204,7 +213,7 @@ TEST(MultiArcFilter, CoveredCircleKeepsTheNearestThreatWhereItCan) {
       const std::vector<UnsafeArc> arcs = {arc_at(near_bearing, near),
                                            arc_at(wrap(near_bearing + kPi - 0.5), 2.0),
                                            arc_at(wrap(near_bearing + kPi + 0.5), 2.0)};
-      const FilterResult f = filter_many(arcs, near_bearing, ahead);
+      const FilterResult f = filter_many(arcs, near_bearing, ahead.lookahead(), ahead.speed);
       ASSERT_FALSE(f.feasible);
       const double h = near * near - 1.0, amplitude = 2.0 * ahead.horizon * ahead.speed * near;
       const double away = std::abs(wrap(f.heading - near_bearing));
@@ -223,7 +232,7 @@ TEST(MultiArcFilter, OneArcIsTheClosedForm) {
   for (int trial = 0; trial < 1000; ++trial) {
     const std::vector<UnsafeArc> arcs = random_arcs(r, 1, kPi);
     const double nominal = wrap(2.0 * kPi * r.uniform());
-    EXPECT_EQ(filter_many(arcs, nominal, Lookahead{}).heading, filter_one(arcs[0], nominal));
+    EXPECT_EQ(filter_many(arcs, nominal, Lookahead{}, 1.0).heading, filter_one(arcs[0], nominal));
   }
 }
 
