@@ -36,29 +36,70 @@ struct Sinusoid {
   double bearing = 0.0;  // rad
   double offset = 0.0;
   double amplitude = 0.0;
+  SinCos unit;  // of the bearing
 };
 
 // The barrier a step ahead, in m^2: offset h = d^2 - r^2 (E4 now), amplitude 2 tau v d.
 // E6 solved for d: alpha d^2 - 4 v cos(Delta) d - alpha r^2 = 0, its positive root. An
 // arc that E6's clamp made the whole circle (the threat nearer than the root at
 // cos(Delta) = -1) reads as that root: its h a little less negative than the truth.
-static Sinusoid barrier_ahead(const UnsafeArc& arc, const Lookahead& ahead, double v) {
+static Sinusoid barrier_ahead(const UnsafeArc& arc, SinCos unit, const Lookahead& ahead,
+                              double v) {
   const double c = batch_cos_one(arc.half_width), a = ahead.alpha;
   const double r = ahead.radius;
   const double d = (2.0 * v * c + std::sqrt(4.0 * v * v * c * c + a * a * r * r)) / a;
-  return {arc.bearing, d * d - r * r, 2.0 * ahead.horizon * v * d};
+  return {arc.bearing, d * d - r * r, 2.0 * ahead.horizon * v * d, unit};
 }
 
 // The normalised CBF margin of E5, g / (2 v d) = cos(Delta) - cos(theta - bearing).
-static Sinusoid normalised_margin(const UnsafeArc& arc) {
-  return {arc.bearing, batch_cos_one(arc.half_width), 1.0};
+static Sinusoid normalised_margin(const UnsafeArc& arc, SinCos unit) {
+  return {arc.bearing, batch_cos_one(arc.half_width), 1.0, unit};
 }
 
+// The least term at theta: the value every choice is made by.
 static double least_of(std::span<const Sinusoid> terms, double theta) {
   double m = std::numeric_limits<double>::infinity();
   for (const Sinusoid& t : terms) m = std::min(m, t.offset - t.amplitude * batch_cos_one(theta - t.bearing));
   return m;
 }
+
+// least_of without a cos per term: cos(theta - b) as cos theta cos b + sin theta sin b,
+// within `slack` of least_of. It only rules out headings; least_of decides, so the
+// choices keep least_of's bits.
+struct QuickLeast {
+  std::span<const Sinusoid> terms;
+  double slack = 0.0;  // a bound on |quick - least_of|, with a margin of 1e5
+
+  explicit QuickLeast(std::span<const Sinusoid> t) : terms(t) {
+    double scale = 0.0;
+    for (const Sinusoid& s : t) scale = std::max(scale, std::abs(s.offset) + s.amplitude);
+    // Both ways to the cosine err by a few ulp: a term differs by ~1e-14 scale at most.
+    slack = 1e-9 * scale + 1e-300;
+  }
+  double operator()(SinCos u) const {
+    double m = std::numeric_limits<double>::infinity();
+    for (const Sinusoid& t : terms)
+      m = std::min(m, t.offset - t.amplitude * (u.cos * t.unit.cos + u.sin * t.unit.sin));
+    return m;
+  }
+};
+
+// Whether every barrier a step ahead is 0 or more at theta, least_of's answer.
+struct KeepsEvery {
+  QuickLeast quick;
+  bool operator()(double theta, SinCos u) const {
+    const double q = quick(u);
+    if (q > quick.slack) return true;
+    if (q < -quick.slack) return false;
+    return least_of(quick.terms, theta) >= 0.0;
+  }
+};
+
+// The unit vectors of the two headings where two terms cross, psi + off and psi - off.
+struct Crossings {
+  SinCos plus, minus;
+  double sine_off = 0.0;  // sin(off): near 0 the two headings meet (a tangency)
+};
 
 // The heading with the largest least term among those `allowed` accepts: theta_nom, the
 // `edges` (accepted as they are) and the headings where the maximum of a minimum of
@@ -67,28 +108,54 @@ static double least_of(std::span<const Sinusoid> terms, double theta) {
 // R cos(theta - psi) = o_a - o_b with (R cos psi, R sin psi) = (A_a cos b_a - A_b cos b_b,
 // A_a sin b_a - A_b sin b_b). Exact (up to rounding) over the allowed headings when they
 // are closed intervals whose ends are the edges; no grid.
+// A heading that QuickLeast shows cannot beat the best so far is neither asked `allowed`
+// nor evaluated by least_of (nor, for a crossing, found by atan2 and acos): the same
+// choice, without k cosines per heading.
 template <class Allowed>
 static double max_of_least(std::span<const Sinusoid> terms, double theta_nom,
                            std::span<const double> edges, const Allowed& allowed) {
-  double best = theta_nom, best_m = allowed(theta_nom) ? least_of(terms, theta_nom) : -kInf;
-  auto consider = [&](double th) {
+  const QuickLeast quick(terms);
+  const SinCos u_nom = batch_sincos_one(theta_nom);
+  double best = theta_nom, best_m = allowed(theta_nom, u_nom) ? least_of(terms, theta_nom) : -kInf;
+  // u: theta's unit vector, to ~1e-15 (QuickLeast's slack allows 1e-9).
+  auto may_beat = [&](SinCos u) { return quick(u) + quick.slack > best_m; };  // else least_of <= best_m
+  auto decide = [&](double th, SinCos u, bool must_be_allowed) {
+    if (must_be_allowed && !allowed(th, u)) return;
     const double m = least_of(terms, th);
     if (m > best_m) best_m = m, best = th;
   };
-  for (double th : edges) consider(th);
+  for (double th : edges)
+    if (const SinCos u = batch_sincos_one(th); may_beat(u)) decide(th, u, false);
   for (std::size_t a = 0; a < terms.size(); ++a) {
-    if (allowed(terms[a].bearing + kPi)) consider(terms[a].bearing + kPi);
-    const SinCos ua = batch_sincos_one(terms[a].bearing);
+    const SinCos ua = terms[a].unit;
+    if (const SinCos u = {-ua.sin, -ua.cos}; may_beat(u)) decide(terms[a].bearing + kPi, u, true);
     for (std::size_t b = a + 1; b < terms.size(); ++b) {
-      const SinCos ub = batch_sincos_one(terms[b].bearing);
+      const SinCos ub = terms[b].unit;
       const double aa = terms[a].amplitude, ab = terms[b].amplitude;
       const double px = aa * ua.cos - ab * ub.cos, py = aa * ua.sin - ab * ub.sin;
-      const double r = std::hypot(px, py);
       const double c = terms[a].offset - terms[b].offset;
+      // The crossings' unit vectors need no trig: psi's is (px, py) / r, and off's cosine is
+      // x = c / r, its sine sqrt((1 - x)(1 + x)) (one factor is exact where the other is
+      // small). Screened first with sqrt for hypot, so that atan2 and acos are spent only on
+      // a crossing that may win; not near a tangency (sine < 1e-4), where the headings move
+      // by more than QuickLeast's slack per ulp of x.
+      const auto crossings = [&](double r) {
+        const double x = std::clamp(c / r, -1.0, 1.0), cp = px / r, sp = py / r;
+        const double so = std::sqrt((1.0 - x) * (1.0 + x));
+        return Crossings{{sp * x + cp * so, cp * x - sp * so}, {sp * x - cp * so, cp * x + sp * so}, so};
+      };
+      const double r_quick = std::sqrt(px * px + py * py);
+      if (r_quick > 1e-100) {
+        if (std::abs(c) > r_quick * (1.0 + 1e-12)) continue;  // then |c| > r too: no crossing
+        const Crossings q = crossings(r_quick);
+        if (q.sine_off >= 1e-4 && !may_beat(q.plus) && !may_beat(q.minus)) continue;
+      }
+      const double r = std::hypot(px, py);
       if (r <= 0.0 || std::abs(c) > r) continue;
+      const Crossings u = crossings(r);
       const double psi = batch_atan2_one(py, px), off = batch_acos_one(c / r);
-      if (allowed(psi + off)) consider(psi + off);
-      if (allowed(psi - off)) consider(psi - off);
+      if (may_beat(u.plus)) decide(psi + off, u.plus, true);
+      if (may_beat(u.minus)) decide(psi - off, u.minus, true);
     }
   }
   return wrap(best);
@@ -104,20 +171,20 @@ static double least_violating(std::span<const UnsafeArc> arcs, double theta_nom,
   std::vector<UnsafeArc> losing;  // per threat, the headings that lose it a step ahead
   bool lost_anyway = false;       // some threat is lost a step ahead on every heading
   for (std::size_t k = 0; k < arcs.size(); ++k) {
-    const Sinusoid& b = barriers[k] = barrier_ahead(arcs[k], ahead, speed);
-    margins[k] = normalised_margin(arcs[k]);
+    const SinCos unit = batch_sincos_one(arcs[k].bearing);
+    const Sinusoid& b = barriers[k] = barrier_ahead(arcs[k], unit, ahead, speed);
+    margins[k] = normalised_margin(arcs[k], unit);
     if (b.offset >= b.amplitude) continue;  // kept on every heading
     if (b.offset <= -b.amplitude) lost_anyway = true;
     else losing.push_back({b.bearing, batch_acos_one(b.offset / b.amplitude)});
   }
-  auto any = [](double) { return true; };
+  auto any = [](double, SinCos) { return true; };
   if (!lost_anyway && losing.empty()) return max_of_least(margins, theta_nom, {}, any);
   const std::vector<HeadingInterval> keep = lost_anyway ? std::vector<HeadingInterval>{} : free_headings(losing);
   if (keep.empty()) return max_of_least(barriers, theta_nom, {}, any);
   std::vector<double> edges;
   for (const HeadingInterval& h : keep) edges.push_back(h.from), edges.push_back(h.to);
-  auto kept = [&](double th) { return least_of(barriers, th) >= 0.0; };
-  return max_of_least(margins, theta_nom, edges, kept);
+  return max_of_least(margins, theta_nom, edges, KeepsEvery{QuickLeast(barriers)});
 }
 
 FilterResult filter_union(std::span<const UnsafeArc> arcs, double theta_nom,
@@ -128,6 +195,7 @@ FilterResult filter_union(std::span<const UnsafeArc> arcs, double theta_nom,
   // an end is covered (O(k) each) is asked only of an end nearer than the best so far.
   bool found = false;
   double best = 0.0, best_dist = 0.0, best_signed = 0.0;
+  std::size_t last_cover = 0;  // the arc that covered the last end: asked first, often again
   for (std::size_t k = 0; k < arcs.size(); ++k) {
     const UnsafeArc& a = arcs[k];
     if (a.half_width <= 0.0) continue;
@@ -137,9 +205,9 @@ FilterResult filter_union(std::span<const UnsafeArc> arcs, double theta_nom,
       const double dist = std::abs(signed_dist);
       if (found && !(dist < best_dist || (dist == best_dist && signed_dist > best_signed)))
         continue;
-      bool covered = false;
+      bool covered = last_cover != k && inside(arcs[last_cover], c);
       for (std::size_t other = 0; other < arcs.size() && !covered; ++other)
-        covered = other != k && inside(arcs[other], c);
+        if (other != k && inside(arcs[other], c)) covered = true, last_cover = other;
       if (!covered) found = true, best = c, best_dist = dist, best_signed = signed_dist;
     }
   }

@@ -32,6 +32,7 @@ add_executable(sidestep_tests
   test_lemma1.cpp
   test_map_grid.cpp
   test_multi_filter.cpp
+  test_least_violating_screen.cpp
   test_normal.cpp
   test_opinion_estimate.cpp
   test_opinion.cpp
