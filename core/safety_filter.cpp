@@ -195,7 +195,6 @@ FilterResult filter_union(std::span<const UnsafeArc> arcs, double theta_nom,
   // an end is covered (O(k) each) is asked only of an end nearer than the best so far.
   bool found = false;
   double best = 0.0, best_dist = 0.0, best_signed = 0.0;
-  std::size_t last_cover = 0;  // the arc that covered the last end: asked first, often again
   for (std::size_t k = 0; k < arcs.size(); ++k) {
     const UnsafeArc& a = arcs[k];
     if (a.half_width <= 0.0) continue;
@@ -205,9 +204,9 @@ FilterResult filter_union(std::span<const UnsafeArc> arcs, double theta_nom,
       const double dist = std::abs(signed_dist);
       if (found && !(dist < best_dist || (dist == best_dist && signed_dist > best_signed)))
         continue;
-      bool covered = last_cover != k && inside(arcs[last_cover], c);
+      bool covered = false;
       for (std::size_t other = 0; other < arcs.size() && !covered; ++other)
-        if (other != k && inside(arcs[other], c)) covered = true, last_cover = other;
+        covered = other != k && inside(arcs[other], c);
       if (!covered) found = true, best = c, best_dist = dist, best_signed = signed_dist;
     }
   }

@@ -74,14 +74,19 @@ namespace {
 
 // The step inside a conflict: a case of the crowd set (docs/crowds.md) flown to the
 // moment it is densest, then timed for a fixed number of steps (the conflict lasts
-// far longer than that). Arguments: the case and the time it is advanced to (s).
+// far longer than that). Arguments: the case and the time it is advanced to (s). Cases 2
+// and 3 are the same with the filter alone, where most aircraft at the centre have their
+// circle covered and take the least-violating heading.
 struct ConflictCase {
   const char* file;
   double dense_at;  // s
+  bool opinions = true;
 };
 constexpr ConflictCase kConflicts[] = {
     {"crowds/ring-1000.toml", 290.0},  // radius 300 m at 1 m/s: the centre at ~300 s
     {"crowds/dense-high.toml", 30.0},  // 400 in 120 m, most infeasible steps early
+    {"crowds/ring-1000.toml", 290.0, false},
+    {"crowds/dense-high.toml", 30.0, false},
 };
 
 void BM_ConflictStep(benchmark::State& bench) {
@@ -92,7 +97,8 @@ void BM_ConflictStep(benchmark::State& bench) {
     bench.SkipWithError(load.error.c_str());
     return;
   }
-  const sidestep::Scenario& s = load.scenario;
+  sidestep::Scenario s = load.scenario;
+  s.opinion.enabled = c.opinions;
   sidestep::State st = sidestep::initial_state(s);
   sidestep::StepWork work(1);
   sidestep::fix_aircraft(s, work);  // as SteppedRun steps it
@@ -106,7 +112,7 @@ void BM_ConflictStep(benchmark::State& bench) {
   }
   const double n = static_cast<double>(s.aircraft.size());
   const double aircraft_steps = static_cast<double>(bench.iterations()) * n;
-  bench.SetLabel(c.file);
+  bench.SetLabel(std::string(c.file) + (c.opinions ? "" : ", filter alone"));
   bench.counters["ns_per_aircraft_step"] =
       benchmark::Counter(aircraft_steps, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
   bench.counters["pairs_per_aircraft"] = static_cast<double>(st.pairs.size()) / n;
@@ -114,7 +120,7 @@ void BM_ConflictStep(benchmark::State& bench) {
   bench.counters["rebuilds"] = static_cast<double>(rebuilds);  // of the broad phase, timed
 }
 BENCHMARK(BM_ConflictStep)
-    ->DenseRange(0, 1)
+    ->DenseRange(0, 3)
     ->ArgName("case")
     ->Iterations(500)
     ->UseRealTime()
