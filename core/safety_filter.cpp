@@ -43,17 +43,17 @@ struct Sinusoid {
 // E6 solved for d: alpha d^2 - 4 v cos(Delta) d - alpha r^2 = 0, its positive root. An
 // arc that E6's clamp made the whole circle (the threat nearer than the root at
 // cos(Delta) = -1) reads as that root: its h a little less negative than the truth.
-static Sinusoid barrier_ahead(const UnsafeArc& arc, SinCos unit, const Lookahead& ahead,
+// c: cos(Delta), unit: the bearing's.
+static Sinusoid barrier_ahead(const UnsafeArc& arc, double c, SinCos unit, const Lookahead& ahead,
                               double v) {
-  const double c = batch_cos_one(arc.half_width), a = ahead.alpha;
-  const double r = ahead.radius;
+  const double a = ahead.alpha, r = ahead.radius;
   const double d = (2.0 * v * c + std::sqrt(4.0 * v * v * c * c + a * a * r * r)) / a;
   return {arc.bearing, d * d - r * r, 2.0 * ahead.horizon * v * d, unit};
 }
 
 // The normalised CBF margin of E5, g / (2 v d) = cos(Delta) - cos(theta - bearing).
-static Sinusoid normalised_margin(const UnsafeArc& arc, SinCos unit) {
-  return {arc.bearing, batch_cos_one(arc.half_width), 1.0, unit};
+static Sinusoid normalised_margin(const UnsafeArc& arc, double c, SinCos unit) {
+  return {arc.bearing, c, 1.0, unit};
 }
 
 // The least term at theta: the value every choice is made by.
@@ -171,9 +171,10 @@ static double least_violating(std::span<const UnsafeArc> arcs, double theta_nom,
   std::vector<UnsafeArc> losing;  // per threat, the headings that lose it a step ahead
   bool lost_anyway = false;       // some threat is lost a step ahead on every heading
   for (std::size_t k = 0; k < arcs.size(); ++k) {
+    const double c = batch_cos_one(arcs[k].half_width);
     const SinCos unit = batch_sincos_one(arcs[k].bearing);
-    const Sinusoid& b = barriers[k] = barrier_ahead(arcs[k], unit, ahead, speed);
-    margins[k] = normalised_margin(arcs[k], unit);
+    const Sinusoid& b = barriers[k] = barrier_ahead(arcs[k], c, unit, ahead, speed);
+    margins[k] = normalised_margin(arcs[k], c, unit);
     if (b.offset >= b.amplitude) continue;  // kept on every heading
     if (b.offset <= -b.amplitude) lost_anyway = true;
     else losing.push_back({b.bearing, batch_acos_one(b.offset / b.amplitude)});
