@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdlib>
 
+#include "core/printed.h"
 #include "core/work_limits.h"
 
 namespace sidestep::app {
@@ -76,7 +77,7 @@ std::optional<double> Options::number(const std::string& name, double min) const
   const double out = std::strtod(v->c_str(), &end);
   if (v->empty() || *end != '\0' || !std::isfinite(out))
     throw UsageError{name + ": expected a number, got '" + *v + "'"};
-  if (out < min) throw UsageError{name + ": must be at least " + std::to_string(min)};
+  if (out < min) throw UsageError{name + ": must be at least " + shortest(min)};
   return out;
 }
 

@@ -1,7 +1,6 @@
 #include "param_doc.h"
 
 #include <algorithm>
-#include <charconv>
 #include <initializer_list>
 #include <sstream>
 #include <type_traits>
@@ -9,6 +8,7 @@
 #include <vector>
 
 #include "param_table.h"
+#include "printed.h"
 
 namespace sidestep {
 
@@ -19,12 +19,6 @@ std::string cat(std::initializer_list<std::string_view> parts) {
   std::string out;
   for (std::string_view part : parts) out.append(part);
   return out;
-}
-
-std::string shortest(double v) {
-  char buf[64];
-  const auto res = std::to_chars(buf, buf + sizeof buf, v);
-  return std::string(buf, res.ptr);
 }
 
 std::string quoted_names(const Param& p, std::string_view separator) {

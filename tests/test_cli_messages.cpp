@@ -40,6 +40,16 @@ TEST_F(CliMessages, HelpCommandIsTheCommandsOwnHelp) {
   EXPECT_THAT(unknown.err, HasSubstr("unknown command 'fly'"));
 }
 
+TEST_F(CliMessages, ANumberBelowItsBoundNamesTheBoundAsWritten) {
+  // The bound reads as a number a user would write, not as printf's 0.000000.
+  const CliOutput gap = sidestep("crowds --merge-gap -1");
+  EXPECT_EQ(gap.code, 2);
+  EXPECT_THAT(gap.err, HasSubstr("--merge-gap: must be at least 0\n"));
+  const CliOutput time = sidestep("inspect " + scenarios + "/symmetric.toml --aircraft 0 --time -0.5");
+  EXPECT_EQ(time.code, 2);
+  EXPECT_THAT(time.err, HasSubstr("--time: must be at least 0\n"));
+}
+
 TEST_F(CliMessages, RenderTimePastTheEndIsAnErrorGivingTheLength) {
   const std::string png = path("late.png");
   const CliOutput late = sidestep("render " + scenarios + "/symmetric.toml --time 100 --out " + png);
