@@ -183,14 +183,14 @@ nlohmann::json crowd_rows_json(const std::vector<CrowdRow>& rows) {
   auto number = [](double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); };
   nlohmann::json list = nlohmann::json::array();
   for (const CrowdRow& r : rows)
-    list.push_back({{"case", r.case_name},
+    list.push_back({{"name", r.case_name},
                     {"opinion", r.opinion},
                     {"seed", r.seed},
                     {"aircraft", r.aircraft},
                     {"arrived", r.arrived},
                     {"makespan_ratio", number(r.makespan_ratio)},
                     {"mean_flight_ratio", number(r.mean_flight_ratio)},
-                    {"separation_loss_steps", r.loss_steps},
+                    {"separation_losses", r.loss_steps},
                     {"separation_loss_pairs", r.loss_pairs},
                     {"min_separation", number(r.closest)},
                     {"longest_blocking", r.longest_blocking},
@@ -207,7 +207,7 @@ nlohmann::json crowd_rows_json(const std::vector<CrowdRow>& rows) {
                     {"infeasible_steps", r.infeasible},
                     {"time", r.time},
                     {"ns_per_aircraft_step", number(r.ns_per_aircraft_step)},
-                    {"wall", r.wall}});
+                    {"wall_seconds", r.wall}});
   return {{"rows", list}};
 }
 

@@ -26,17 +26,17 @@ def main():
     print("| " + " | ".join(header) + " |")
     print("|" + " --- |" * len(header))
     for r in rows:
-        cells = [r["case"], "opinions" if r["opinion"] else "filter only"]
+        cells = [r["name"], "opinions" if r["opinion"] else "filter only"]
         cells += [r["seed"]] if seeds else []
         cells += [f"{r['arrived']}/{r['aircraft']}", cell(r["makespan_ratio"], "{:.3f}"),
-                  cell(r["mean_flight_ratio"], "{:.3f}"), r["separation_loss_steps"],
+                  cell(r["mean_flight_ratio"], "{:.3f}"), r["separation_losses"],
                   r["separation_loss_pairs"], cell(r["min_separation"], "{:.3f}"),
                   cell(r["longest_blocking"], "{:.2f}"), r["aircraft_blocking_1s"]]
         if bridged:
             cells += [cell(r.get("longest_blocking_bridged"), "{:.2f}"),
                       cell(r.get("aircraft_blocking_1s_bridged"), "{}")]
         cells += [r["infeasible_steps"], cell(r["ns_per_aircraft_step"], "{:.0f}"),
-                  cell(r["wall"], "{:.1f}")]
+                  cell(r["wall_seconds"], "{:.1f}")]
         print("| " + " | ".join(map(str, cells)) + " |")
 
 if __name__ == "__main__":

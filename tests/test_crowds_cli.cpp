@@ -18,7 +18,7 @@ TEST_F(CrowdsCli, OneCaseBothModesIntoTheTableAndTheJson) {
   EXPECT_THAT(o.out, HasSubstr("8/8"));
   const nlohmann::json rows = nlohmann::json::parse(slurp(path("rows.json")))["rows"];
   ASSERT_EQ(rows.size(), 2u);
-  EXPECT_EQ(rows[0]["case"], "ring-8");
+  EXPECT_EQ(rows[0]["name"], "ring-8");
   EXPECT_TRUE(rows[0]["opinion"].get<bool>());
   EXPECT_FALSE(rows[1]["opinion"].get<bool>());
   for (const auto& r : rows) {
@@ -27,7 +27,12 @@ TEST_F(CrowdsCli, OneCaseBothModesIntoTheTableAndTheJson) {
     EXPECT_GE(r["makespan_ratio"].get<double>(), 1.0);  // nobody beats the straight line
     EXPECT_GE(r["makespan_ratio"].get<double>(), r["mean_flight_ratio"].get<double>() - 0.5);
   }
-  EXPECT_EQ(rows[0]["separation_loss_steps"], 0);
+  EXPECT_EQ(rows[0]["separation_losses"], 0);
+  // The keys the command-line contract names for every row.
+  for (const char* key : {"name", "aircraft", "arrived", "makespan_ratio", "mean_flight_ratio",
+                          "separation_losses", "min_separation", "longest_blocking",
+                          "infeasible_steps", "ns_per_aircraft_step", "wall_seconds"})
+    for (const auto& r : rows) EXPECT_TRUE(r.contains(key)) << key;
   // Where the longest spell with opinions is, in the JSON and under the table.
   ASSERT_TRUE(rows[0]["longest_blocking_aircraft"].is_number());
   const int who = rows[0]["longest_blocking_aircraft"];
@@ -50,7 +55,7 @@ TEST_F(CrowdsCli, SetReachesEveryCaseAndOpinionsOnlySkipsTheFilter) {
   ASSERT_EQ(b.code, 0) << b.err;
   const auto ra = nlohmann::json::parse(a.out)["rows"], rb = nlohmann::json::parse(b.out)["rows"];
   ASSERT_EQ(ra.size(), 2u);
-  EXPECT_EQ(ra[1]["case"], "eight");
+  EXPECT_EQ(ra[1]["name"], "eight");
   EXPECT_NE(ra[0]["mean_flight_ratio"], rb[0]["mean_flight_ratio"]);  // the override flew
 }
 
@@ -80,7 +85,7 @@ TEST_F(CrowdsCli, SeedsFlyEachCaseOncePerSeedAsSetWouldAndSummariseThem) {
                                    std::to_string(k + 1));
     ASSERT_EQ(one.code, 0) << one.err;
     nlohmann::json alone = nlohmann::json::parse(one.out)["rows"][0], got = rows[k];
-    for (auto* r : {&alone, &got}) r->erase("wall"), r->erase("ns_per_aircraft_step");
+    for (auto* r : {&alone, &got}) r->erase("wall_seconds"), r->erase("ns_per_aircraft_step");
     EXPECT_EQ(got, alone) << "seed " << k + 1;
     if (got["longest_blocking"].get<double>() > longest)
       longest = got["longest_blocking"], longest_seed = k + 1;
