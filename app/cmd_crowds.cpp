@@ -1,9 +1,12 @@
 // sidestep crowds: the conflict benchmark set of scenarios/crowds/, flown with opinions
 // and with the filter alone, one table (docs/crowds.md).
 #include <algorithm>
+#include <atomic>
 #include <chrono>
-#include <optional>
 #include <cstdio>
+#include <mutex>
+#include <numeric>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -14,6 +17,7 @@
 #include "core/scenario_io.h"
 #include "options.h"
 #include "run_progress.h"
+#include "runs_at_once.h"
 #include "seed_list.h"
 
 namespace sidestep::app {
@@ -42,6 +46,9 @@ options:
                            columns, the longest bridged spell and the aircraft with one of
                            1 s or more (docs/crowds.md)
   --threads T              step on T threads (default 1; the result is identical)
+  --jobs J                 fly up to J runs at once, each on --threads threads (default
+                           1; the results are identical, the wall times are then those
+                           of J runs sharing the machine): for --seeds on many cores
   --json FILE              the rows as JSON ('-' for stdout)
   --scenarios DIR          the scenario folder (default: the source tree's scenarios/)
   --quiet                  no table on stdout, no progress on stderr
@@ -80,14 +87,22 @@ std::vector<CrowdCase> chosen_cases(const std::optional<std::string>& only) {
   return out;
 }
 
-// name_seed: the progress line names the seed too (crowds --seeds with several).
+// A case as read for one seed, and the rows it gives: one with opinions, one with the filter
+// alone (a copy each only while it flies: --seeds 1-1000 keeps a thousand scenarios).
+struct Flight {
+  const CrowdCase* c;
+  Scenario s;
+};
+struct Job {
+  const Flight* flight;
+  bool opinion;
+};
+
 // merge_gap: s, the breaks to bridge in a second count of the spells (none when empty).
-CrowdRow fly(const CrowdCase& c, const Scenario& s, int threads, bool quiet, bool name_seed,
+CrowdRow fly(const Job& job, int threads, const StepCounter& counter,
              std::optional<double> merge_gap) {
-  const std::int64_t steps = max_steps(s);
-  const std::string seed = name_seed ? " seed " + std::to_string(s.sim.seed) : "";
-  ProgressBar bar(std::string(c.name) + seed + (s.opinion.enabled ? " opinions" : " filter"),
-                  static_cast<long>(steps), progress_style(quiet));
+  Scenario s = job.flight->s;
+  s.opinion.enabled = job.opinion;
   const auto t0 = std::chrono::steady_clock::now();
   std::optional<BridgedSpells> spells;
   StepObserver observer;  // an observer costs a copy of the state per step: only when asked
@@ -97,9 +112,9 @@ CrowdRow fly(const CrowdCase& c, const Scenario& s, int threads, bool quiet, boo
       add_step(*spells, out.commands.mode, s.sim.dt);
     };
   }
-  const RunResult r = run(s, observer, threads, progress_of(bar));
+  const RunResult r = run(s, observer, threads, counter);
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  CrowdRow row = crowd_row(c.name, s, r.summary, wall);
+  CrowdRow row = crowd_row(job.flight->c->name, s, r.summary, wall);
   if (spells) add_bridged(row, *spells, s.sim.dt);
   return row;
 }
@@ -127,6 +142,63 @@ void print_longest_spells(std::FILE* to, const std::vector<CrowdCase>& cases,
   }
 }
 
+// One after the other, each with its own progress bar (name_seed: the bar names the seed).
+std::vector<CrowdRow> fly_in_turn(const std::vector<Job>& jobs, int threads, ProgressStyle style,
+                                  bool name_seed, std::optional<double> merge_gap) {
+  std::vector<CrowdRow> rows;
+  for (const Job& j : jobs) {
+    const Scenario& s = j.flight->s;
+    const std::string seed = name_seed ? " seed " + std::to_string(s.sim.seed) : "";
+    ProgressBar bar(std::string(j.flight->c->name) + seed + (j.opinion ? " opinions" : " filter"),
+                    static_cast<long>(max_steps(s)), style);
+    rows.push_back(fly(j, threads, progress_of(bar), merge_gap));
+  }
+  return rows;
+}
+
+// Up to at_once runs at a time, the most aircraft-steps first (so that ring-1000 does not
+// start last), under one progress bar over all their aircraft-steps.
+std::vector<CrowdRow> fly_at_once(const std::vector<Job>& jobs, int threads, int at_once,
+                                  ProgressStyle style, std::optional<double> merge_gap) {
+  auto aircraft = [&](std::size_t k) { return static_cast<long>(jobs[k].flight->s.aircraft.size()); };
+  auto work = [&](std::size_t k) {  // aircraft-steps at most
+    return aircraft(k) * static_cast<long>(max_steps(jobs[k].flight->s));
+  };
+  std::vector<std::size_t> order(jobs.size());
+  std::iota(order.begin(), order.end(), std::size_t{0});
+  std::stable_sort(order.begin(), order.end(),
+                   [&](std::size_t a, std::size_t b) { return work(a) > work(b); });
+  long total = 0;
+  for (std::size_t k = 0; k < jobs.size(); ++k) total += work(k);
+  ProgressBar bar("crowds: " + std::to_string(jobs.size()) + " runs, " + std::to_string(at_once) +
+                      " at once, aircraft-steps",
+                  total, style);
+  std::mutex bar_mutex;
+  std::atomic<long> done{0};
+  auto advance = [&](long by) {
+    const long now = done.fetch_add(by) + by;
+    if (bar_mutex.try_lock()) {  // a busy bar skips this update, not the count
+      bar.update(now);
+      bar_mutex.unlock();
+    }
+  };
+  std::vector<CrowdRow> rows(jobs.size());
+  run_at_once(order, at_once, [&](std::size_t k) {
+    long counted = 0;  // of this run's aircraft-steps
+    const StepCounter counter = [&](std::int64_t steps) {
+      if (steps % 100 != 0) return;
+      const long now = aircraft(k) * static_cast<long>(steps);
+      advance(now - counted);
+      counted = now;
+    };
+    rows[k] = fly(jobs[k], threads, counter, merge_gap);
+    rows[k].runs_at_once = at_once;
+    advance(work(k) - counted);  // a run that ended early: the steps it did not need
+  });
+  bar.update(total);
+  return rows;
+}
+
 // --seeds, checked against a seed given by --set as well.
 std::vector<std::optional<unsigned long long>> chosen_seeds(const Options& opt) {
   const std::optional<std::string> list = opt.value("--seeds");
@@ -143,7 +215,8 @@ std::vector<std::optional<unsigned long long>> chosen_seeds(const Options& opt) 
 int crowds_command(const Args& args) {
   try {
     const Options opt(args, {"--opinions-only", "--quiet", "--help"},
-                      {"--only", "--threads", "--json", "--scenarios", "--seeds", "--merge-gap"},
+                      {"--only", "--threads", "--jobs", "--json", "--scenarios", "--seeds",
+                       "--merge-gap"},
                       {"--set"});
     if (opt.has("--help")) {
       std::fputs(kHelp, stdout);
@@ -153,6 +226,8 @@ int crowds_command(const Args& args) {
       throw UsageError{"unexpected argument '" + opt.positionals()[0] + "' (sidestep crowds --help)"};
     const long long threads = opt.integer("--threads", 1).value_or(1);
     if (threads > 256) throw UsageError{"--threads: at most 256"};
+    const long long at_once = opt.integer("--jobs", 1).value_or(1);
+    if (at_once > 256) throw UsageError{"--jobs: at most 256"};
     const std::optional<std::string> json_path = opt.value("--json");
     if (json_path && json_path->empty()) throw UsageError{"--json: an empty path"};
     const std::string dir = opt.value("--scenarios").value_or(SIDESTEP_SCENARIOS);
@@ -163,10 +238,6 @@ int crowds_command(const Args& args) {
 
     // Every file is read and checked before anything flies, once per seed (a generated
     // crowd may depend on it).
-    struct Flight {
-      const CrowdCase* c;
-      Scenario s;
-    };
     std::vector<Flight> flights;
     for (const CrowdCase& c : cases) {
       for (const auto& seed : seeds) {
@@ -180,14 +251,15 @@ int crowds_command(const Args& args) {
         flights.push_back({&c, load.scenario});
       }
     }
-    std::vector<CrowdRow> rows;
-    for (Flight& f : flights) {
-      f.s.opinion.enabled = true;
-      rows.push_back(fly(*f.c, f.s, static_cast<int>(threads), quiet, seeds.size() > 1, merge_gap));
-      if (opt.has("--opinions-only")) continue;
-      f.s.opinion.enabled = false;
-      rows.push_back(fly(*f.c, f.s, static_cast<int>(threads), quiet, seeds.size() > 1, merge_gap));
+    std::vector<Job> jobs;  // in the order of the table
+    for (const Flight& f : flights) {
+      jobs.push_back({&f, true});
+      if (!opt.has("--opinions-only")) jobs.push_back({&f, false});
     }
+    const ProgressStyle style = progress_style(quiet);
+    const std::vector<CrowdRow> rows =
+        at_once > 1 ? fly_at_once(jobs, static_cast<int>(threads), static_cast<int>(at_once), style, merge_gap)
+                    : fly_in_turn(jobs, static_cast<int>(threads), style, seeds.size() > 1, merge_gap);
     if (!quiet) {
       std::fputs(crowd_table_text(rows).c_str(), stdout);
       std::fputs(crowd_seed_summary_text(rows).c_str(), stdout);

@@ -107,6 +107,12 @@ std::string crowd_table_text(const std::vector<CrowdRow>& rows) {
                   printed("%.1f", r.wall).c_str());
     out += line;
   }
+  const auto shared = std::max_element(rows.begin(), rows.end(), [](const CrowdRow& a, const CrowdRow& b) {
+    return a.runs_at_once < b.runs_at_once;
+  });
+  if (shared != rows.end() && shared->runs_at_once > 1)
+    out += "(ns/ac-st and wall s measured with up to " + std::to_string(shared->runs_at_once) +
+           " runs at once)\n";
   return out;
 }
 
@@ -207,7 +213,8 @@ nlohmann::json crowd_rows_json(const std::vector<CrowdRow>& rows) {
                     {"infeasible_steps", r.infeasible},
                     {"time", r.time},
                     {"ns_per_aircraft_step", number(r.ns_per_aircraft_step)},
-                    {"wall_seconds", r.wall}});
+                    {"wall_seconds", r.wall},
+                    {"runs_at_once", r.runs_at_once}});
   return {{"rows", list}};
 }
 

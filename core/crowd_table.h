@@ -41,6 +41,7 @@ struct CrowdRow {
   double time = 0.0;                // s, simulated time when the run stopped
   double ns_per_aircraft_step = 0.0;  // wall time over aircraft x steps
   double wall = 0.0;                // s
+  int runs_at_once = 1;             // runs sharing the machine while it flew (crowds --jobs)
 };
 
 // wall: the run's wall-clock time (s).
@@ -52,7 +53,7 @@ void add_bridged(CrowdRow& row, const BridgedSpells& spells, double dt);
 
 // The rows as the plain-text table `sidestep crowds` prints (a header line, then one
 // line per row; a seed column when the rows have more than one seed, and two columns of
-// bridged spells when they were counted).
+// bridged spells when they were counted; a last line when runs shared the machine).
 std::string crowd_table_text(const std::vector<CrowdRow>& rows);
 
 // Each case and model over its seeds, one line each, in the order of the rows: runs that

@@ -45,6 +45,7 @@ add_executable(sidestep_tests
   test_render_frame.cpp
   test_report_text.cpp
   test_reproduce_experiments.cpp
+  test_runs_at_once.cpp
   test_scenario_errors.cpp
   test_separation_property.cpp
   test_shards.cpp

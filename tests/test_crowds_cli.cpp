@@ -96,6 +96,31 @@ TEST_F(CrowdsCli, SeedsFlyEachCaseOncePerSeedAsSetWouldAndSummariseThem) {
   EXPECT_THAT(o.out, HasSubstr(", seed " + std::to_string(longest_seed) + "  ("));
 }
 
+TEST_F(CrowdsCli, JobsFlyRunsAtOnceWithTheSameRowsInTheSameOrder) {
+  const std::string cases = "crowds --only ring-8,merge,eight,ring-32 --seeds 1-2 --quiet --json - ";
+  const CliOutput in_turn = sidestep(cases);
+  const CliOutput at_once = sidestep(cases + "--jobs 3");
+  ASSERT_EQ(in_turn.code, 0) << in_turn.err;
+  ASSERT_EQ(at_once.code, 0) << at_once.err;
+  nlohmann::json a = nlohmann::json::parse(in_turn.out)["rows"], b = nlohmann::json::parse(at_once.out)["rows"];
+  ASSERT_EQ(a.size(), 16u);  // 4 cases x 2 seeds x 2 models
+  ASSERT_EQ(b.size(), a.size());
+  for (std::size_t k = 0; k < a.size(); ++k) {
+    EXPECT_EQ(a[k]["runs_at_once"], 1);
+    EXPECT_EQ(b[k]["runs_at_once"], 3);
+    for (auto* r : {&a[k], &b[k]})
+      r->erase("wall_seconds"), r->erase("ns_per_aircraft_step"), r->erase("runs_at_once");
+    EXPECT_EQ(a[k], b[k]) << "row " << k;
+  }
+  const CliOutput table = sidestep("crowds --only ring-8 --jobs 2");
+  ASSERT_EQ(table.code, 0) << table.err;
+  EXPECT_THAT(table.out, HasSubstr("measured with up to 2 runs at once"));
+  EXPECT_THAT(sidestep("crowds --only ring-8").out, ::testing::Not(HasSubstr("runs at once")));
+  const CliOutput bad = sidestep("crowds --only ring-8 --jobs 0");
+  EXPECT_EQ(bad.code, 2);
+  EXPECT_THAT(bad.err, HasSubstr("--jobs: must be at least 1"));
+}
+
 TEST_F(CrowdsCli, MergeGapAddsTheBridgedSpellsToTheTableAndTheJson) {
   const CliOutput o = sidestep("crowds --only ring-8 --merge-gap 0.05 --json " + path("rows.json"));
   ASSERT_EQ(o.code, 0) << o.err;
