@@ -1,6 +1,6 @@
 #pragma once
-// Def. 1's blocking spells with short breaks bridged (docs/model.md, "Slowing down while
-// blocked, and spells that flicker"): an aircraft that flickers out of blocking for a
+// Def. 1's blocking spells with short breaks bridged (docs/crowd-rules.md, "Slowing down
+// while blocked, and spells that flicker"): an aircraft that flickers out of blocking for a
 // step or two is as stuck as one that never leaves it, so a spell survives up to
 // gap_steps steps out of blocking and runs from its first blocked step to its last,
 // breaks included. With gap_steps = 0 these are Def. 1's unbroken spells, the summary's.

@@ -1,6 +1,6 @@
 #!/usr/bin/python3
 """Def. 1's blocking on a sidestep flight, judged with the unsafe arcs of a CBF of another
-gain than the one the aircraft flew (docs/model.md, "The CBF gain alpha in crowds").
+gain than the one the aircraft flew (docs/crowd-rules.md, "The CBF gain alpha in crowds").
 
     PYTHONPATH=build/python /usr/bin/python3 scripts/blocking_yardstick.py \\
         scenarios/crowds/dense-high.toml --alpha 1 --set model.cbf_alpha=2.5 \\
@@ -15,7 +15,7 @@ unbroken spell and how many aircraft had one of 1 s or more; with --alpha equal 
 flight's own model.cbf_alpha these are the summary's. --merge-gap S also prints them with
 breaks of at most S seconds bridged: a rule that makes a stuck aircraft flicker out of
 Def. 1's blocking for a step or two shortens the unbroken spells, not the bridged ones
-(docs/model.md, "Slowing down while blocked"). Needs sidestep's Python module
+(docs/crowd-rules.md, "Slowing down while blocked"). Needs sidestep's Python module
 (docs/python.md) and Debian's python3-numpy and python3-scipy. Exit 2 on bad input.
 """
 import argparse

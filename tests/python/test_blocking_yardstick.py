@@ -1,5 +1,5 @@
 """scripts/blocking_yardstick.py: Def. 1 judged with another CBF gain's arcs. With the
-flight's own gain it must give the summary's longest spell (docs/model.md, "The CBF gain
+flight's own gain it must give the summary's longest spell (docs/crowd-rules.md, "The CBF gain
 alpha in crowds")."""
 import importlib.util
 from pathlib import Path
