@@ -57,9 +57,21 @@ static Sinusoid normalised_margin(const UnsafeArc& arc, double c, SinCos unit) {
 }
 
 // The least term at theta: the value every choice is made by.
+// The cosines go through batch_cos, up to 16 at a time: four to a call on AVX, with the
+// bits of one at a time (tests/test_batch_math.cpp).
 static double least_of(std::span<const Sinusoid> terms, double theta) {
+  constexpr std::size_t kBatch = 16;
+  double angle[kBatch], cosine[kBatch];
   double m = std::numeric_limits<double>::infinity();
-  for (const Sinusoid& t : terms) m = std::min(m, t.offset - t.amplitude * batch_cos_one(theta - t.bearing));
+  for (std::size_t from = 0; from < terms.size(); from += kBatch) {
+    const std::size_t n = std::min(kBatch, terms.size() - from);
+    for (std::size_t k = 0; k < n; ++k) angle[k] = theta - terms[from + k].bearing;
+    batch_cos(angle, cosine, n);
+    for (std::size_t k = 0; k < n; ++k) {
+      const Sinusoid& t = terms[from + k];
+      m = std::min(m, t.offset - t.amplitude * cosine[k]);
+    }
+  }
   return m;
 }
 
@@ -167,12 +179,20 @@ static double max_of_least(std::span<const Sinusoid> terms, double theta_nom,
 // largest least barrier a step ahead, the nearest threats first.
 static double least_violating(std::span<const UnsafeArc> arcs, double theta_nom,
                               const Lookahead& ahead, double speed) {
-  std::vector<Sinusoid> barriers(arcs.size()), margins(arcs.size());
+  const std::size_t n = arcs.size();
+  std::vector<Sinusoid> barriers(n), margins(n);
   std::vector<UnsafeArc> losing;  // per threat, the headings that lose it a step ahead
   bool lost_anyway = false;       // some threat is lost a step ahead on every heading
-  for (std::size_t k = 0; k < arcs.size(); ++k) {
-    const double c = batch_cos_one(arcs[k].half_width);
-    const SinCos unit = batch_sincos_one(arcs[k].bearing);
+  // Each threat's cos(Delta) and bearing unit vector, in batches (the bits of one at a time).
+  std::vector<double> trig(5 * n);
+  double *const half = trig.data(), *const cos_half = half + n, *const bearing = cos_half + n;
+  double *const sin_b = bearing + n, *const cos_b = sin_b + n;
+  for (std::size_t k = 0; k < n; ++k) half[k] = arcs[k].half_width, bearing[k] = arcs[k].bearing;
+  batch_cos(half, cos_half, n);
+  batch_sincos(bearing, sin_b, cos_b, n);
+  for (std::size_t k = 0; k < n; ++k) {
+    const double c = cos_half[k];
+    const SinCos unit{sin_b[k], cos_b[k]};
     const Sinusoid& b = barriers[k] = barrier_ahead(arcs[k], c, unit, ahead, speed);
     margins[k] = normalised_margin(arcs[k], c, unit);
     if (b.offset >= b.amplitude) continue;  // kept on every heading
