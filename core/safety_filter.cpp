@@ -2,8 +2,13 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <vector>
+
+#if defined(__x86_64__)
+#include <emmintrin.h>
+#endif
 
 namespace sidestep {
 
@@ -208,12 +213,74 @@ static double least_violating(std::span<const UnsafeArc> arcs, double theta_nom,
   return max_of_least(margins, theta_nom, edges, KeepsEvery{QuickLeast(barriers)});
 }
 
-FilterResult filter_union(std::span<const UnsafeArc> arcs, double theta_nom,
-                          const Lookahead& ahead, double speed) {
-  if (!inside_any(arcs, theta_nom)) return {theta_nom, false, true};
-  // The nearest safe heading is an arc end that no other arc covers. An end is not
-  // tested against its own arc: rounding in wrap() can put it a hair inside. Whether
-  // an end is covered (O(k) each) is asked only of an end nearer than the best so far.
+// Which arcs contain a heading, as inside() answers, one arc at a time.
+struct ArcTests {
+  std::span<const UnsafeArc> arcs;
+  bool any(double theta) const { return inside_any(arcs, theta); }
+  bool other(std::size_t self, double theta) const {  // some arc but arcs[self]
+    for (std::size_t k = 0; k < arcs.size(); ++k)
+      if (k != self && inside(arcs[k], theta)) return true;
+    return false;
+  }
+};
+
+#if defined(__x86_64__)
+// The same answers two arcs at a time on SSE2: inside()'s operations lane by lane (wrap's
+// turn as a select), for up to 64 arcs whose bearings and headings lie in [-pi, pi], where
+// wrap() never needs fmod. Where they do not, ArcTests.
+class ArcLanes {
+ public:
+  static constexpr std::size_t kMost = 64;
+  // False (and unusable) for more than kMost arcs or a bearing outside [-pi, pi].
+  bool load(std::span<const UnsafeArc> arcs) {
+    if (arcs.size() > kMost) return false;
+    count_ = arcs.size();
+    for (std::size_t k = 0; k < count_; ++k) {
+      bearing_[k] = arcs[k].bearing, half_[k] = arcs[k].half_width;
+      if (!(std::abs(bearing_[k]) <= kPi)) return false;
+    }
+    if (count_ % 2 != 0) bearing_[count_] = 0.0, half_[count_] = 0.0;  // an empty arc
+    return true;
+  }
+  // Bit k: arcs[k] contains theta (theta in [-pi, pi]).
+  std::uint64_t containing(double theta) const {
+    const __m128d pi = _mm_set1_pd(kPi), two_pi = _mm_set1_pd(2.0 * kPi), zero = _mm_setzero_pd();
+    const __m128d minus_two_pi = _mm_set1_pd(-2.0 * kPi), sign = _mm_set1_pd(-0.0);
+    const __m128d t = _mm_set1_pd(theta);
+    std::uint64_t mask = 0;
+    for (std::size_t k = 0; k < count_; k += 2) {
+      const __m128d h = _mm_loadu_pd(half_ + k);
+      const __m128d shifted = _mm_add_pd(_mm_sub_pd(t, _mm_loadu_pd(bearing_ + k)), pi);
+      const __m128d turn = _mm_or_pd(_mm_and_pd(_mm_cmplt_pd(shifted, zero), two_pi),
+                                     _mm_and_pd(_mm_cmpge_pd(shifted, two_pi), minus_two_pi));
+      const __m128d off = _mm_andnot_pd(sign, _mm_sub_pd(_mm_add_pd(shifted, turn), pi));
+      const __m128d in = _mm_and_pd(_mm_cmpgt_pd(h, zero), _mm_cmplt_pd(off, h));
+      mask |= static_cast<std::uint64_t>(_mm_movemask_pd(in)) << k;
+    }
+    return mask;
+  }
+
+ private:
+  double bearing_[kMost], half_[kMost];  // rad
+  std::size_t count_ = 0;
+};
+
+struct LaneTests {
+  const ArcLanes& lanes;
+  bool any(double theta) const { return lanes.containing(theta) != 0; }
+  bool other(std::size_t self, double theta) const {
+    return (lanes.containing(theta) & ~(std::uint64_t{1} << self)) != 0;
+  }
+};
+#endif
+
+// The nearest safe heading is an arc end that no other arc covers. An end is not tested
+// against its own arc: rounding in wrap() can put it a hair inside. Whether an end is
+// covered is asked only of an end nearer than the best so far.
+template <class Tests>
+static FilterResult nearest_free_end(std::span<const UnsafeArc> arcs, double theta_nom,
+                                     const Tests& tests, const Lookahead& ahead, double speed) {
+  if (!tests.any(theta_nom)) return {theta_nom, false, true};
   bool found = false;
   double best = 0.0, best_dist = 0.0, best_signed = 0.0;
   for (std::size_t k = 0; k < arcs.size(); ++k) {
@@ -225,14 +292,21 @@ FilterResult filter_union(std::span<const UnsafeArc> arcs, double theta_nom,
       const double dist = std::abs(signed_dist);
       if (found && !(dist < best_dist || (dist == best_dist && signed_dist > best_signed)))
         continue;
-      bool covered = false;
-      for (std::size_t other = 0; other < arcs.size() && !covered; ++other)
-        covered = other != k && inside(arcs[other], c);
-      if (!covered) found = true, best = c, best_dist = dist, best_signed = signed_dist;
+      if (!tests.other(k, c)) found = true, best = c, best_dist = dist, best_signed = signed_dist;
     }
   }
   if (!found) return {least_violating(arcs, theta_nom, ahead, speed), true, false};
   return {best, true, true};
+}
+
+FilterResult filter_union(std::span<const UnsafeArc> arcs, double theta_nom,
+                          const Lookahead& ahead, double speed) {
+#if defined(__x86_64__)
+  ArcLanes lanes;
+  if (std::abs(theta_nom) <= kPi && lanes.load(arcs))
+    return nearest_free_end(arcs, theta_nom, LaneTests{lanes}, ahead, speed);
+#endif
+  return nearest_free_end(arcs, theta_nom, ArcTests{arcs}, ahead, speed);
 }
 
 std::vector<HeadingInterval> free_headings(std::span<const UnsafeArc> arcs) {

@@ -12,6 +12,7 @@ add_executable(sidestep_tests
   test_cli_outputs.cpp
   test_cli_messages.cpp
   test_crowds_cli.cpp
+  test_free_end_lanes.cpp
   test_free_headings.cpp
   test_inspect_cli.cpp
   test_commands_repro.cpp

@@ -14,6 +14,7 @@
 #include "core/batch_math.h"
 #include "core/rng.h"
 #include "core/safety_filter.h"
+#include "random_draws.h"
 
 namespace sidestep {
 namespace {
@@ -77,11 +78,6 @@ double plain_least_violating(const std::vector<UnsafeArc>& arcs, double nominal,
   for (const HeadingInterval& h : keep) edges.push_back(h.from), edges.push_back(h.to);
   return plain_max_of_least(margins, nominal, edges, [&](double th) { return least(barriers, th) >= 0.0; });
 }
-
-struct Random {
-  std::uint64_t key, n = 0;
-  double uniform() { return unit_uniform(splitmix64(key ^ n++)); }
-};
 
 // Threats at distances from just inside the radius to `farthest` radii, spread round the
 // circle so that their arcs often cover it.

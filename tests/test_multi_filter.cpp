@@ -10,6 +10,7 @@
 #include "core/angles.h"
 #include "core/rng.h"
 #include "core/safety_filter.h"
+#include "random_draws.h"
 
 namespace sidestep {
 namespace {
@@ -63,11 +64,6 @@ bool covered(const std::vector<UnsafeArc>& arcs, double th) {
     if (std::abs(wrap(th - a.bearing)) < a.half_width - 1e-12) return true;
   return false;
 }
-
-struct Random {
-  std::uint64_t key, n = 0;
-  double uniform() { return unit_uniform(splitmix64(key ^ n++)); }
-};
 
 std::vector<UnsafeArc> random_arcs(Random& r, int count, double widest) {
   std::vector<UnsafeArc> arcs(static_cast<std::size_t>(count));
