@@ -83,6 +83,8 @@ static double least_of(std::span<const Sinusoid> terms, double theta) {
 // least_of without a cos per term: cos(theta - b) as cos theta cos b + sin theta sin b,
 // within `slack` of least_of. It only rules out headings; least_of decides, so the
 // choices keep least_of's bits.
+// On x86-64 (up to 64 terms) two terms at a time on SSE2, from the terms copied into lanes
+// once: each term by the same operations, so the same least term.
 struct QuickLeast {
   std::span<const Sinusoid> terms;
   double slack = 0.0;  // a bound on |quick - least_of|, with a margin of 1e5
@@ -92,13 +94,40 @@ struct QuickLeast {
     for (const Sinusoid& s : t) scale = std::max(scale, std::abs(s.offset) + s.amplitude);
     // Both ways to the cosine err by a few ulp: a term differs by ~1e-14 scale at most.
     slack = 1e-9 * scale + 1e-300;
+#if defined(__x86_64__)
+    if (t.size() > kLanes) return;
+    lanes_ = t.size() + t.size() % 2;
+    for (std::size_t k = 0; k < t.size(); ++k)
+      offset_[k] = t[k].offset, amplitude_[k] = t[k].amplitude, cos_[k] = t[k].unit.cos, sin_[k] = t[k].unit.sin;
+    if (t.size() % 2 != 0)  // a term that is never the least: inf - 0 (0 + 0)
+      offset_[t.size()] = kInf, amplitude_[t.size()] = cos_[t.size()] = sin_[t.size()] = 0.0;
+#endif
   }
   double operator()(SinCos u) const {
+#if defined(__x86_64__)
+    if (lanes_ > 0) {
+      const __m128d uc = _mm_set1_pd(u.cos), us = _mm_set1_pd(u.sin);
+      __m128d m = _mm_set1_pd(kInf);
+      for (std::size_t k = 0; k < lanes_; k += 2) {
+        const __m128d dot = _mm_add_pd(_mm_mul_pd(uc, _mm_load_pd(cos_ + k)), _mm_mul_pd(us, _mm_load_pd(sin_ + k)));
+        const __m128d term = _mm_sub_pd(_mm_load_pd(offset_ + k), _mm_mul_pd(_mm_load_pd(amplitude_ + k), dot));
+        m = _mm_min_pd(term, m);  // a NaN term leaves m, as std::min(m, term) does
+      }
+      return std::min(_mm_cvtsd_f64(m), _mm_cvtsd_f64(_mm_unpackhi_pd(m, m)));
+    }
+#endif
     double m = std::numeric_limits<double>::infinity();
     for (const Sinusoid& t : terms)
       m = std::min(m, t.offset - t.amplitude * (u.cos * t.unit.cos + u.sin * t.unit.sin));
     return m;
   }
+
+ private:
+#if defined(__x86_64__)
+  static constexpr std::size_t kLanes = 64;
+  std::size_t lanes_ = 0;  // terms in the lanes, padded to even; 0: none, `terms` is read
+  alignas(16) double offset_[kLanes], amplitude_[kLanes], cos_[kLanes], sin_[kLanes];
+#endif
 };
 
 // Whether every barrier a step ahead is 0 or more at theta, least_of's answer.
