@@ -14,10 +14,10 @@
 #include "core/bridged_spells.h"
 #include "core/crowd_table.h"
 #include "core/run.h"
+#include "core/runs_at_once.h"
 #include "core/scenario_io.h"
 #include "options.h"
 #include "run_progress.h"
-#include "runs_at_once.h"
 #include "seed_list.h"
 
 namespace sidestep::app {
@@ -183,7 +183,8 @@ std::vector<CrowdRow> fly_at_once(const std::vector<Job>& jobs, int threads, int
     }
   };
   std::vector<CrowdRow> rows(jobs.size());
-  run_at_once(order, at_once, [&](std::size_t k) {
+  run_at_once(order.size(), at_once, [&](std::size_t n) {
+    const std::size_t k = order[n];
     long counted = 0;  // of this run's aircraft-steps
     const StepCounter counter = [&](std::int64_t steps) {
       if (steps % 100 != 0) return;

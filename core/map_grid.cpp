@@ -2,14 +2,13 @@
 
 #include <algorithm>
 #include <cctype>
-#include <atomic>
 #include <charconv>
 #include <cmath>
 #include <cstdlib>
 #include <optional>
-#include <thread>
 
 #include "param_table.h"
+#include "runs_at_once.h"
 
 namespace sidestep {
 
@@ -86,16 +85,9 @@ std::string set_coordinate(Scenario& s, const std::string& key, double value) {
 
 std::vector<RunRecord> fly_all(const std::vector<Scenario>& cells, int threads) {
   std::vector<RunRecord> out(cells.size());
-  std::atomic<std::size_t> next{0};
-  auto worker = [&] {
-    for (std::size_t k; (k = next.fetch_add(1)) < cells.size();)
-      out[k] = fly_both(cells[k], static_cast<std::int64_t>(k), cells[k].sim.seed);
-  };
-  std::vector<std::thread> pool;
-  for (int i = 1; i < std::clamp<int>(threads, 1, static_cast<int>(cells.size())); ++i)
-    pool.emplace_back(worker);
-  worker();
-  for (std::thread& t : pool) t.join();
+  run_at_once(cells.size(), threads, [&](std::size_t k) {
+    out[k] = fly_both(cells[k], static_cast<std::int64_t>(k), cells[k].sim.seed);
+  });
   return out;
 }
 

@@ -3,11 +3,11 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
-#include <thread>
 
 #include "metrics.h"
 #include "rng.h"
 #include "run.h"
+#include "runs_at_once.h"
 #include "scenario_io.h"
 
 namespace sidestep {
@@ -93,19 +93,11 @@ std::vector<RunRecord> run_sweep(const SweepSpec& spec, std::int64_t first, std:
       throw std::runtime_error("run " + std::to_string(k) + " drew an impossible encounter: " +
                                problem + " (check the [sweep] ranges)");
   std::vector<RunRecord> out(static_cast<std::size_t>(n));
-  std::atomic<std::int64_t> next{0};
-  auto worker = [&] {
-    for (std::int64_t k; (k = next.fetch_add(1)) < n;) {
-      const auto i = static_cast<std::size_t>(k);
-      out[i] = fly_both(draw_encounter(spec, first + k), first + k, spec.seed);
-      if (done) done->fetch_add(1);
-    }
-  };
-  const int t = std::clamp<int>(threads, 1, static_cast<int>(std::max<std::int64_t>(1, n)));
-  std::vector<std::thread> pool;
-  for (int i = 1; i < t; ++i) pool.emplace_back(worker);
-  worker();
-  for (std::thread& th : pool) th.join();
+  run_at_once(out.size(), threads, [&](std::size_t i) {
+    const std::int64_t k = static_cast<std::int64_t>(i);
+    out[i] = fly_both(draw_encounter(spec, first + k), first + k, spec.seed);
+    if (done) done->fetch_add(1);
+  });
   return out;
 }
 

@@ -1,30 +1,24 @@
-// app/runs_at_once.h (`crowds --jobs`): every job once, never more than asked for at a
-// time, and a job's exception back on the caller with no job started after it.
+// core/runs_at_once.h (the runs of sweep, map and `crowds --jobs`): every job once, never
+// more than asked for at a time, and a job's exception back on the caller with no job
+// started after it.
 #include <gtest/gtest.h>
 
 #include <atomic>
 #include <chrono>
-#include <numeric>
 #include <stdexcept>
 #include <thread>
 #include <vector>
 
-#include "runs_at_once.h"
+#include "core/runs_at_once.h"
 
-namespace sidestep::app {
+namespace sidestep {
 namespace {
-
-std::vector<std::size_t> first(std::size_t n) {
-  std::vector<std::size_t> order(n);
-  std::iota(order.begin(), order.end(), std::size_t{0});
-  return order;
-}
 
 TEST(RunsAtOnce, EveryJobOnceAndAtMostTheAskedNumberAtATime) {
   for (int at_once : {1, 2, 3, 8}) {
     std::vector<std::atomic<int>> ran(40);
     std::atomic<int> running{0}, most{0};
-    run_at_once(first(ran.size()), at_once, [&](std::size_t k) {
+    run_at_once(ran.size(), at_once, [&](std::size_t k) {
       const int now = running.fetch_add(1) + 1;
       for (int seen = most.load(); now > seen && !most.compare_exchange_weak(seen, now);) {
       }
@@ -41,17 +35,17 @@ TEST(RunsAtOnce, EveryJobOnceAndAtMostTheAskedNumberAtATime) {
 TEST(RunsAtOnce, AJobsExceptionReachesTheCallerAndStopsTheRest) {
   std::vector<int> ran;  // one at a time: no lock needed
   try {
-    run_at_once({4, 2, 7, 0, 5}, 1, [&](std::size_t k) {
+    run_at_once(5, 1, [&](std::size_t k) {
       ran.push_back(static_cast<int>(k));
-      if (k == 7) throw std::runtime_error("job 7 failed");
+      if (k == 2) throw std::runtime_error("job 2 failed");
     });
     FAIL() << "no exception";
   } catch (const std::runtime_error& e) {
-    EXPECT_STREQ(e.what(), "job 7 failed");
+    EXPECT_STREQ(e.what(), "job 2 failed");
   }
-  EXPECT_EQ(ran, (std::vector<int>{4, 2, 7}));  // in the given order, none after the failure
-  run_at_once({}, 4, [](std::size_t) { FAIL() << "no jobs, no calls"; });
+  EXPECT_EQ(ran, (std::vector<int>{0, 1, 2}));  // in order, none after the failure
+  run_at_once(0, 4, [](std::size_t) { FAIL() << "no jobs, no calls"; });
 }
 
 }  // namespace
-}  // namespace sidestep::app
+}  // namespace sidestep
