@@ -161,15 +161,14 @@ std::vector<CrowdRow> fly_in_turn(const std::vector<Job>& jobs, int threads, Pro
 std::vector<CrowdRow> fly_at_once(const std::vector<Job>& jobs, int threads, int at_once,
                                   ProgressStyle style, std::optional<double> merge_gap) {
   auto aircraft = [&](std::size_t k) { return static_cast<long>(jobs[k].flight->s.aircraft.size()); };
-  auto work = [&](std::size_t k) {  // aircraft-steps at most
-    return aircraft(k) * static_cast<long>(max_steps(jobs[k].flight->s));
-  };
+  // Each run's aircraft-steps at most (a checked scenario's are at most the work limit).
+  std::vector<long> work(jobs.size());
+  for (std::size_t k = 0; k < jobs.size(); ++k)
+    work[k] = aircraft(k) * static_cast<long>(max_steps(jobs[k].flight->s));
   std::vector<std::size_t> order(jobs.size());
   std::iota(order.begin(), order.end(), std::size_t{0});
-  std::stable_sort(order.begin(), order.end(),
-                   [&](std::size_t a, std::size_t b) { return work(a) > work(b); });
-  long total = 0;
-  for (std::size_t k = 0; k < jobs.size(); ++k) total += work(k);
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return work[a] > work[b]; });
+  const long total = std::accumulate(work.begin(), work.end(), 0L);
   ProgressBar bar("crowds: " + std::to_string(jobs.size()) + " runs, " + std::to_string(at_once) +
                       " at once, aircraft-steps",
                   total, style);
@@ -194,7 +193,7 @@ std::vector<CrowdRow> fly_at_once(const std::vector<Job>& jobs, int threads, int
     };
     rows[k] = fly(jobs[k], threads, counter, merge_gap);
     rows[k].runs_at_once = at_once;
-    advance(work(k) - counted);  // a run that ended early: the steps it did not need
+    advance(work[k] - counted);  // a run that ended early: the steps it did not need
   });
   bar.update(total);
   return rows;
